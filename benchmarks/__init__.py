@@ -1,0 +1,1 @@
+"""drillwave benchmarks: ``python -m benchmarks`` prints a table of timings and ratios."""

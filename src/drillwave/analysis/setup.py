@@ -1,0 +1,308 @@
+"""From a :class:`~drillwave.case.Case` to the inputs of the frequency engine.
+
+One place decides, for every analysis, what a case means for the solvers: the top and bit
+boundaries, the damping along the string, the bit speed with a motor, the AOT's force and
+frequency. Every analysis calls these; none re-derives them.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from drillwave.case import Case, Component
+from drillwave.errors import InputError
+from drillwave.string.grid import Grid
+from drillwave.units import convert
+
+TOP_KINDS = ("fixed", "free", "rig")
+BIT_KINDS = ("free", "fixed", "rock")
+DEFAULT_DERRICK_LINE_LENGTH_M = 30.48
+"""Line length between crown and travelling block when the rig gives none [m] (100 ft)."""
+
+
+def top_boundary(case: Case, motion: str, kind: str | None = None):
+    """The top boundary for ``motion``.
+
+    ``kind`` is ``fixed``, ``free`` or ``rig`` (surface equipment on the hoisting line, axial
+    only). Default: ``rig`` for axial motion when the case has a ``rig`` section, else
+    ``fixed``.
+    """
+    from drillwave.frequency.boundaries import Boundary, rig_boundary
+
+    if kind is None:
+        kind = "rig" if (motion == "axial" and case.rig is not None) else "fixed"
+    if kind not in TOP_KINDS:
+        raise InputError(
+            f"top boundary '{kind}' is not one of {', '.join(TOP_KINDS)}",
+            file="<command line>",
+            where="--top",
+        )
+    if kind == "fixed":
+        return Boundary.fixed()
+    if kind == "free":
+        return Boundary.free()
+    if motion != "axial":
+        raise InputError(
+            "the rig boundary is axial; for torsion use fixed or free",
+            file="<command line>",
+            where="--top",
+        )
+    if case.rig is None:
+        raise InputError(
+            "top boundary 'rig' needs a rig section (surface_mass, lines, line_diameter)",
+            file=case.source,
+            where="rig",
+        )
+    rig = case.rig
+    return rig_boundary(
+        rig.surface_mass,
+        rig.lines,
+        rig.line_diameter,
+        rig.line_length or DEFAULT_DERRICK_LINE_LENGTH_M,
+        damping=rig.damping,
+    )
+
+
+def bit_rock_stiffness(case: Case) -> float | None:
+    """The bit–rock spring [N/m] of the case's bit, if it has one."""
+    bit = case.bit
+    return None if bit is None else bit.axial_stiffness
+
+
+def bit_boundary(
+    case: Case, motion: str, kind: str | None = None, rock_stiffness_n_per_m: float | None = None
+):
+    """The bit boundary for ``motion``.
+
+    ``kind`` is ``free``, ``fixed`` or ``rock`` (the bit–rock spring, axial). Default:
+    ``rock`` for axial motion when the bit has an ``axial_stiffness``, else ``free``.
+    ``rock_stiffness_n_per_m`` overrides the case's spring (formation sweeps).
+    """
+    from drillwave.frequency.boundaries import Boundary, rock_boundary
+
+    stiffness = (
+        rock_stiffness_n_per_m if rock_stiffness_n_per_m is not None else (bit_rock_stiffness(case))
+    )
+    if kind is None:
+        kind = "rock" if (motion == "axial" and stiffness is not None) else "free"
+    if kind not in BIT_KINDS:
+        raise InputError(
+            f"bit boundary '{kind}' is not one of {', '.join(BIT_KINDS)}",
+            file="<command line>",
+            where="--bit",
+        )
+    if kind == "fixed":
+        return Boundary.fixed()
+    if kind == "free":
+        return Boundary.free()
+    if stiffness is None:
+        raise InputError(
+            "bit boundary 'rock' needs the bit's axial_stiffness (bit-rock spring)",
+            file=case.source,
+            where=f"string[{len(case.string) - 1}].axial_stiffness",
+        )
+    return rock_boundary(stiffness)
+
+
+def damping_model(
+    case: Case,
+    *,
+    constant: float | None = None,
+    coulomb: bool | None = None,
+    displacement_amplitude_m: float | None = None,
+):
+    """The :class:`~drillwave.mechanics.damping.DampingModel` of a case.
+
+    ``constant`` overrides the case's constant axial damping level [N·s/m²] (one curve per
+    level in the bounce diagram); ``coulomb`` and ``displacement_amplitude_m`` override the
+    case's Coulomb settings (self-consistent iteration, sweeps).
+    """
+    from drillwave.mechanics.damping import DampingModel
+
+    spec = case.damping
+    mud = spec.mud
+    if mud and case.fluid.viscosity is None:
+        raise InputError(
+            "mud damping needs fluid.viscosity", file=case.source, where="fluid.viscosity"
+        )
+    return DampingModel(
+        constant_per_length_axial=spec.constant if constant is None else constant,
+        constant_per_length_torsional=spec.torsional_constant,
+        mud_viscosity_pa_s=case.fluid.viscosity if mud else None,
+        mud_density_kg_m3=case.fluid.density if mud else None,
+        coulomb=spec.coulomb if coulomb is None else coulomb,
+        displacement_amplitude_m=(
+            spec.axial_amplitude if displacement_amplitude_m is None else displacement_amplitude_m
+        ),
+        angle_amplitude_rad=spec.torsional_amplitude,
+    )
+
+
+def friction_per_element(case: Case, grid: Grid, *, static: bool = False) -> np.ndarray:
+    """Friction factor of each element [-] (kinetic, or static for eq. 4.11)."""
+    friction = case.require_friction()
+    cased, open_hole = friction.cased, friction.open_hole
+    if static:
+        cased = friction.static_cased if friction.static_cased is not None else cased
+        open_hole = (
+            friction.static_open_hole if friction.static_open_hole is not None else open_hole
+        )
+    return np.where(grid.cased, cased, open_hole)
+
+
+def needs_normal_force(case: Case) -> bool:
+    """True when the case's damping needs the torque-and-drag normal force."""
+    return bool(case.damping.coulomb)
+
+
+def normal_force_for_damping(case: Case, grid: Grid) -> np.ndarray:
+    """Per-element normal force [N] for Coulomb damping, from torque & drag.
+
+    Uses the case's operating mode (``rotating`` unless ``operation.mode`` says otherwise).
+    """
+    from drillwave.mechanics.torque_drag import torque_drag_for_case
+
+    result = torque_drag_for_case(case, grid)
+    return result.normal_force_n[operating_mode(case)]
+
+
+def operating_mode(case: Case) -> str:
+    """The torque-and-drag mode of the case's operating point."""
+    mode = case.operation.mode
+    if mode == "rotating":
+        return "rotating_on_bottom" if case.operation.wob > 0 else "rotating"
+    return mode
+
+
+def damping_for(
+    case: Case,
+    grid: Grid,
+    motion: str,
+    frequency_hz,
+    *,
+    constant: float | None = None,
+    normal_force_n: np.ndarray | None = None,
+    displacement_amplitude_m: float | np.ndarray | None = None,
+) -> np.ndarray:
+    """Viscous damping per length ``(n, nf)`` for the engine [N·s/m²] or [N·m·s/m].
+
+    ``displacement_amplitude_m`` may be an array ``(n,)`` or ``(n, nf)`` (self-consistent
+    Coulomb damping); a scalar overrides the case's assumed amplitude.
+    """
+    from drillwave.mechanics.damping import coulomb_equivalent_axial, damping_per_length
+
+    array_amplitude = displacement_amplitude_m is not None and np.ndim(displacement_amplitude_m)
+    coulomb = case.damping.coulomb
+    if coulomb and normal_force_n is None:
+        normal_force_n = normal_force_for_damping(case, grid)
+    friction = friction_per_element(case, grid) if coulomb else None
+    scalar_amplitude = None if array_amplitude else displacement_amplitude_m
+    model = damping_model(
+        case,
+        constant=constant,
+        coulomb=coulomb and not (array_amplitude and motion == "axial"),
+        displacement_amplitude_m=scalar_amplitude,
+    )
+    total = damping_per_length(
+        grid,
+        motion,
+        frequency_hz,
+        model,
+        normal_force_n=normal_force_n if model.coulomb else None,
+        friction=friction if model.coulomb else None,
+    )
+    if coulomb and array_amplitude and motion == "axial":
+        omega = 2 * np.pi * np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+        total = total + coulomb_equivalent_axial(
+            np.asarray(normal_force_n) / grid.length_m,
+            friction,
+            omega,
+            np.asarray(displacement_amplitude_m, dtype=float),
+        )
+    return total
+
+
+def bit_speed_rad_s(case: Case, surface_speed_rad_s, flow_rate_m3_s: float | None = None):
+    """Bit speed [rad/s]: surface speed plus motor speed (rev/gal × flow rate), if a motor."""
+    flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
+    motor_speed = sum(
+        c.rev_per_gal * flow for c in case.string if c.kind == "motor" and c.rev_per_gal is not None
+    )
+    return np.asarray(surface_speed_rad_s, dtype=float) + motor_speed
+
+
+def nozzle_pressure_drop_pa(
+    mud_density_kg_m3: float,
+    flow_rate_m3_s: float,
+    flow_area_m2: float,
+    discharge_coefficient: float,
+) -> float:
+    """Pressure drop across a nozzle [Pa], Shor (2016) eq. 4.8 with C_d squared (errata).
+
+    ``ΔP = ρ Q² / (2 C_d² A²)`` in SI, which is ``ρ[ppg] Q[gpm]² / (12032 C_d² A[in²]²)``
+    [psi] in oilfield units (Robinson 2010).
+    """
+    return (
+        mud_density_kg_m3 * flow_rate_m3_s**2 / (2.0 * discharge_coefficient**2 * flow_area_m2**2)
+    )
+
+
+def aot_force_n(case: Case, component: Component, flow_rate_m3_s: float | None = None) -> float:
+    """Force amplitude of an AOT [N]: given, or ΔP × shock-sub pump-open area (eq. 4.9)."""
+    if component.force is not None:
+        return component.force
+    flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
+    index = case.string.index(component)
+    if flow <= 0:
+        raise InputError(
+            "an AOT whose force comes from its nozzles needs operation.flow_rate > 0",
+            file=case.source,
+            where="operation.flow_rate",
+        )
+    if case.fluid.density <= 0:
+        raise InputError(
+            "an AOT whose force comes from its nozzles needs fluid.density > 0",
+            file=case.source,
+            where="fluid.density",
+        )
+    noz = component.nozzles
+    if noz is None:  # guarded by the schema; kept for direct callers
+        raise InputError(
+            "an aot needs force or nozzles", file=case.source, where=f"string[{index}]"
+        )
+    return (
+        nozzle_pressure_drop_pa(case.fluid.density, flow, noz.flow_area, noz.discharge_coefficient)
+        * noz.pump_open_area
+    )
+
+
+def aot_frequency_hz(
+    case: Case, component: Component, flow_rate_m3_s: float | None = None
+) -> float:
+    """Frequency of an AOT [Hz]: given, or frequency per flow × flow rate (per gpm)."""
+    if component.frequency is not None:
+        return component.frequency
+    flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
+    gpm = convert(flow, "m3/s", "gpm")
+    frequency = component.frequency_per_flow * gpm
+    if not math.isfinite(frequency) or frequency <= 0:
+        index = case.string.index(component)
+        raise InputError(
+            "the AOT frequency from frequency_per_flow needs operation.flow_rate > 0",
+            file=case.source,
+            where=f"string[{index}].frequency_per_flow",
+        )
+    return frequency
+
+
+def aot_components(case: Case) -> list[tuple[int, Component]]:
+    """The AOTs of a case as ``(index in string, component)``."""
+    return [(i, c) for i, c in enumerate(case.string) if c.kind == "aot"]
+
+
+def aot_node(grid: Grid, component_index: int) -> int:
+    """The node where an AOT's force acts: the bottom of the AOT (above the shock sub below)."""
+    placed = grid.components[component_index]
+    return placed.last_element

@@ -1,0 +1,531 @@
+"""Case files: everything the user states about a well, a string and an operating point.
+
+A case is YAML (see CONTRACT.md), validated once at load into frozen models whose quantities
+are SI floats. A quantity is a bare number, taken in the case's unit system (``units:
+oilfield`` or ``si``; per-field defaults in :data:`drillwave.units.DEFAULT_UNITS`), or a string
+with its unit (``"5 in"``, ``"19.5 lb/ft"``, ``"10 ppg"``). Relative paths are relative to the
+case file.
+
+Every error is an :class:`~drillwave.errors.InputError` naming the file, the field path
+(``string[2].id``) and the rule, e.g. ``id (5 in) must be smaller than od (4 in)``.
+
+Defaults that a field takes when it is left out are stated in its description below; nothing
+the user wrote is ever replaced. Friction factors have **no** default: an analysis that needs
+them refuses a case without a ``friction`` section.
+"""
+
+from __future__ import annotations
+
+from importlib import resources
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import pydantic
+import yaml
+from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo
+
+from drillwave.errors import InputError
+from drillwave.units import DEFAULT_UNITS, from_si, to_si
+
+COMPONENT_KINDS = (
+    "drill_pipe",
+    "hwdp",
+    "collar",
+    "shock_sub",
+    "aot",
+    "motor",
+    "stabilizer",
+    "mwd",
+    "jar",
+    "sub",
+    "bit",
+)
+"""Component kinds a ``string`` entry may have."""
+
+
+def _quantity(kind: str):
+    """A pydantic before-validator converting a case quantity of ``kind`` to SI."""
+
+    def convert(value: Any, info: ValidationInfo) -> float:
+        system = (info.context or {}).get("units", "si")
+        try:
+            return to_si(value, kind, system)
+        except InputError as exc:
+            raise ValueError(exc.message) from None
+
+    return BeforeValidator(convert)
+
+
+Length = Annotated[float, _quantity("length")]
+Diameter = Annotated[float, _quantity("diameter")]
+Force = Annotated[float, _quantity("force")]
+Wob = Annotated[float, _quantity("wob")]
+Torque = Annotated[float, _quantity("torque")]
+Density = Annotated[float, _quantity("density")]
+MassPerLength = Annotated[float, _quantity("mass_per_length")]
+Mass = Annotated[float, _quantity("mass")]
+Modulus = Annotated[float, _quantity("modulus")]
+Pressure = Annotated[float, _quantity("pressure")]
+Stiffness = Annotated[float, _quantity("stiffness")]
+TorsionalStiffness = Annotated[float, _quantity("torsional_stiffness")]
+Damping = Annotated[float, _quantity("damping")]
+AngularVelocity = Annotated[float, _quantity("angular_velocity")]
+Frequency = Annotated[float, _quantity("frequency")]
+FlowRate = Annotated[float, _quantity("flow_rate")]
+Viscosity = Annotated[float, _quantity("viscosity")]
+Area = Annotated[float, _quantity("area")]
+Inertia = Annotated[float, _quantity("inertia")]
+RevPerVolume = Annotated[float, _quantity("revolutions_per_volume")]
+Dimensionless = Annotated[float, _quantity("dimensionless")]
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
+
+
+def _fmt(value_si: float, kind: str, info_units: str) -> str:
+    """A value for an error message, in the case's unit system."""
+    unit = DEFAULT_UNITS[info_units][kind]
+    return f"{from_si(value_si, kind if kind != 'diameter' else 'length', unit):.4g} {unit}"
+
+
+def _check_id(value: float, info: ValidationInfo) -> float:
+    """ID must be smaller than the OD validated before it."""
+    od = info.data.get("od")
+    if od is not None and value >= od:
+        units = (info.context or {}).get("units", "si")
+        raise ValueError(
+            f"id ({_fmt(value, 'diameter', units)}) must be smaller than od "
+            f"({_fmt(od, 'diameter', units)})"
+        )
+    return value
+
+
+class Material(_Model):
+    """Material properties. Defaults: steel, E = 207 GPa, G = 79.3 GPa, ρ = 7850 kg/m³, η = 0."""
+
+    youngs_modulus: Modulus = Field(default=207e9, gt=0, description="Young's modulus [Pa]")
+    shear_modulus: Modulus = Field(default=79.3e9, gt=0, description="Shear modulus [Pa]")
+    density: Density = Field(default=7850.0, gt=0, description="Density [kg/m³]")
+    loss_factor: Dimensionless = Field(
+        default=0.0, ge=0, lt=1, description="Structural loss factor η [-] (complex modulus)"
+    )
+
+
+class MaterialOverride(_Model):
+    """Per-component material overrides; fields left out take the case-wide value."""
+
+    youngs_modulus: Modulus | None = Field(default=None, gt=0)
+    shear_modulus: Modulus | None = Field(default=None, gt=0)
+    density: Density | None = Field(default=None, gt=0)
+    loss_factor: Dimensionless | None = Field(default=None, ge=0, lt=1)
+
+
+class ToolJoint(_Model):
+    """Tool joints of a pipe component: OD, ID and length of one joint's tool joint (box + pin)."""
+
+    od: Diameter = Field(gt=0, description="Tool-joint OD [m]")
+    id: Diameter = Field(gt=0, description="Tool-joint ID [m]")
+    length: Length = Field(gt=0, description="Tool-joint length per joint [m]")
+
+    @pydantic.field_validator("id")
+    @classmethod
+    def _id_below_od(cls, value: float, info: ValidationInfo) -> float:
+        return _check_id(value, info)
+
+
+class Nozzles(_Model):
+    """What an AOT's force is computed from (Shor 2016 eq. 4.8–4.9)."""
+
+    flow_area: Area = Field(gt=0, description="Total flow area of the valve/nozzle [m²]")
+    discharge_coefficient: Dimensionless = Field(
+        default=0.95, gt=0, le=1, description="Nozzle discharge coefficient C_d [-] (0.95)"
+    )
+    pump_open_area: Area = Field(gt=0, description="Shock sub pump-open area [m²]")
+
+
+class Component(_Model):
+    """One component of the string, listed from the surface down to the bit.
+
+    ``length`` is required except for a ``bit`` (0). ``id`` may be 0 for a solid part. Mass per
+    length is ``weight`` where given, else geometry × density (plus tool joints where given).
+    """
+
+    kind: Literal[
+        "drill_pipe",
+        "hwdp",
+        "collar",
+        "shock_sub",
+        "aot",
+        "motor",
+        "stabilizer",
+        "mwd",
+        "jar",
+        "sub",
+        "bit",
+    ]
+    name: str | None = None
+    length: Length = Field(default=0.0, ge=0, description="Length [m]")
+    od: Diameter = Field(gt=0, description="Body outer diameter [m]")
+    id: Diameter = Field(default=0.0, ge=0, description="Body inner diameter [m]")
+    weight: MassPerLength | None = Field(
+        default=None, gt=0, description="Nominal weight per length (as a mass) [kg/m]"
+    )
+    joint_length: Length | None = Field(
+        default=None, gt=0, description="Length of one joint [m] (tool-joint spacing)"
+    )
+    tool_joint: ToolJoint | None = None
+    blade_od: Diameter | None = Field(default=None, gt=0, description="Stabilizer blade OD [m]")
+    material: MaterialOverride | None = None
+    axial_stiffness: Stiffness | None = Field(
+        default=None,
+        gt=0,
+        description="Axial spring stiffness [N/m]: shock sub spring, or bit–rock for a bit",
+    )
+    torsional_stiffness: TorsionalStiffness | None = Field(default=None, gt=0)
+    axial_damping: Damping | None = Field(default=None, ge=0, description="[N·s/m]")
+    lobes: int | None = Field(default=None, ge=1, description="Bit lobes (3 for a tricone)")
+    rev_per_gal: RevPerVolume | None = Field(
+        default=None, gt=0, description="Motor speed per flow [rad/m³] (input in rev/gal)"
+    )
+    frequency: Frequency | None = Field(default=None, gt=0, description="AOT frequency [Hz]")
+    frequency_per_flow: Annotated[float, _quantity("dimensionless")] | None = Field(
+        default=None, gt=0, description="AOT frequency per flow rate [Hz per gpm]"
+    )
+    force: Force | None = Field(default=None, gt=0, description="AOT force amplitude [N]")
+    nozzles: Nozzles | None = None
+
+    @pydantic.field_validator("id")
+    @classmethod
+    def _id_below_od(cls, value: float, info: ValidationInfo) -> float:
+        return _check_id(value, info)
+
+    @pydantic.model_validator(mode="after")
+    def _rules(self) -> Component:
+        if self.kind != "bit" and self.length <= 0:
+            raise ValueError(f"a {self.kind} needs a length > 0")
+        if self.kind == "shock_sub" and self.axial_stiffness is None:
+            raise ValueError(
+                "a shock_sub needs axial_stiffness (its spring rate, e.g. 7.5e4 lbf/in)"
+            )
+        if self.kind == "aot":
+            if self.force is None and self.nozzles is None:
+                raise ValueError("an aot needs force (amplitude) or nozzles to compute it from")
+            if self.frequency is None and self.frequency_per_flow is None:
+                raise ValueError("an aot needs frequency, or frequency_per_flow with a flow rate")
+        if self.tool_joint is not None and self.joint_length is None:
+            raise ValueError("tool_joint needs joint_length (the length of one joint)")
+        if self.tool_joint is not None and self.joint_length is not None:
+            if self.tool_joint.length >= self.joint_length:
+                raise ValueError("tool_joint.length must be shorter than joint_length")
+        if self.kind == "stabilizer" and self.blade_od is not None and self.blade_od < self.od:
+            raise ValueError("blade_od must not be smaller than od")
+        return self
+
+    @property
+    def label(self) -> str:
+        """The component's name, or its kind."""
+        return self.name or self.kind
+
+
+class Well(_Model):
+    """The well path and the hole around the string.
+
+    Exactly one of ``survey`` (a file), ``stations`` (``[[md, inc, azi], ...]``, MD in the
+    case's length unit, angles in degrees) or ``plan`` (see :mod:`drillwave.well.plans`).
+    ``casing_id`` is the hole diameter above ``casing_shoe_md``; where it is left out the
+    cased section takes ``hole_diameter`` (it only matters for buckling clearance).
+    """
+
+    survey: str | None = None
+    depth_unit: Literal["m", "ft"] | None = None
+    stations: list[list[float]] | None = None
+    plan: dict[str, Any] | None = None
+    hole_diameter: Diameter = Field(gt=0)
+    casing_shoe_md: Length = Field(default=0.0, ge=0, description="MD of the casing shoe [m]")
+    casing_id: Diameter | None = Field(default=None, gt=0)
+
+    @pydantic.model_validator(mode="after")
+    def _one_path(self) -> Well:
+        given = [n for n in ("survey", "stations", "plan") if getattr(self, n) is not None]
+        if len(given) != 1:
+            raise ValueError(
+                "give exactly one of survey (a file), stations ([[md, inc, azi], ...]) or plan; "
+                f"got {', '.join(given) if given else 'none'}"
+            )
+        if self.stations is not None:
+            for i, row in enumerate(self.stations):
+                if len(row) != 3:
+                    raise ValueError(f"stations[{i}] must be [md, inc, azi], got {row}")
+        return self
+
+
+class Fluid(_Model):
+    """Drilling fluid. ``viscosity`` is needed only for mud damping."""
+
+    density: Density = Field(ge=0, description="Mud density [kg/m³]")
+    viscosity: Viscosity | None = Field(default=None, gt=0, description="Plastic viscosity [Pa·s]")
+
+
+class Friction(_Model):
+    """Friction factors [-]: sliding (kinetic) by section; ``static`` for the AOT criterion.
+
+    ``static`` is the static friction factor of eq. 4.11 (default: the section's own factor).
+    """
+
+    cased: Dimensionless = Field(ge=0, le=2)
+    open_hole: Dimensionless = Field(ge=0, le=2)
+    static_cased: Dimensionless | None = Field(default=None, ge=0, le=2)
+    static_open_hole: Dimensionless | None = Field(default=None, ge=0, le=2)
+
+
+class Operation(_Model):
+    """Operating point. A missing ``bit_depth`` means the string's length."""
+
+    bit_depth: Length | None = Field(default=None, gt=0)
+    rpm: AngularVelocity = Field(default=0.0, ge=0, description="Surface rotary speed [rad/s]")
+    wob: Wob = Field(default=0.0, ge=0, description="Weight on bit [N]")
+    bit_torque: Torque = Field(default=0.0, ge=0, description="Torque at the bit [N·m]")
+    flow_rate: FlowRate = Field(default=0.0, ge=0, description="Flow rate [m³/s]")
+    mode: Literal["rotating", "sliding", "trip_in", "trip_out"] = "rotating"
+
+
+class Rig(_Model):
+    """Surface equipment on the hoisting line (Shor 2016 Table 4.2, eq. 4.17)."""
+
+    surface_mass: Mass = Field(gt=0, description="Mass of the surface equipment [kg]")
+    lines: int = Field(gt=0, description="Number of lines strung")
+    line_diameter: Diameter = Field(gt=0, description="Drill line diameter [m]")
+    line_length: Length | None = Field(
+        default=None,
+        gt=0,
+        description="Length of the lines between crown and block [m] (default: 100 ft derrick)",
+    )
+    damping: Damping = Field(default=0.0, ge=0, description="Damper on the hoist [N·s/m]")
+
+
+class DampingSpec(_Model):
+    """Damping along the string (Shor 2016 §3.4). All parts add.
+
+    ``levels`` are constant viscous damping levels compared side by side (the bit-bounce
+    diagram draws one curve per level); ``constant`` is the single level used otherwise.
+    """
+
+    constant: Annotated[float, _quantity("damping_per_length")] = Field(
+        default=0.0, ge=0, description="Constant axial viscous damping per length [N·s/m²]"
+    )
+    levels: list[Annotated[float, _quantity("damping_per_length")]] | None = Field(
+        default=None, description="Constant damping levels compared side by side [N·s/m²]"
+    )
+    torsional_constant: Annotated[float, _quantity("torsional_damping_per_length")] = Field(
+        default=0.0, ge=0, description="Constant torsional damping per length [N·m·s/m]"
+    )
+    mud: bool = False
+    coulomb: bool = False
+    axial_amplitude: Length = Field(
+        default=0.0127,
+        gt=0,
+        description="Axial displacement amplitude for Coulomb eq. 4.5 [m] (0.5 in, Shor §4.9.1)",
+    )
+    torsional_amplitude: Annotated[float, _quantity("angle")] = Field(
+        default=0.01, gt=0, description="[rad] for the torsional Coulomb equivalent"
+    )
+    self_consistent: bool = False
+
+
+class GridSpec(_Model):
+    """Discretisation: element length (default 30 ft) and tool joints as their own elements."""
+
+    element_length: Length = Field(default=9.144, gt=0)
+    tool_joints_as_elements: bool = False
+
+
+class Case(_Model):
+    """A validated case. Quantities are SI floats; see the module docstring for the file format."""
+
+    name: str = "unnamed"
+    description: str = ""
+    units: Literal["oilfield", "si"] = "oilfield"
+    well: Well
+    string: list[Component] = Field(min_length=1)
+    material: Material = Material()
+    fluid: Fluid = Fluid(density=0.0)
+    friction: Friction | None = None
+    operation: Operation = Operation()
+    rig: Rig | None = None
+    damping: DampingSpec = DampingSpec()
+    grid: GridSpec = GridSpec()
+    # Set by the loader (not part of the file): where the case came from.
+    source: str = Field(default="<case>", exclude=True)
+    base_dir: str | None = Field(default=None, exclude=True)
+
+    @pydantic.model_validator(mode="after")
+    def _string_rules(self) -> Case:
+        bits = [i for i, c in enumerate(self.string) if c.kind == "bit"]
+        if bits and bits != [len(self.string) - 1]:
+            raise ValueError("the bit must be the last component of string, and only one")
+        return self
+
+    @property
+    def bit(self) -> Component | None:
+        """The bit component, if the string ends with one."""
+        last = self.string[-1]
+        return last if last.kind == "bit" else None
+
+    @property
+    def string_length_m(self) -> float:
+        """Total length of the string as written [m]."""
+        return float(sum(c.length for c in self.string))
+
+    @property
+    def bit_depth_m(self) -> float:
+        """Bit depth of the operating point [m] (the string's length if not given)."""
+        if self.operation.bit_depth is not None:
+            return self.operation.bit_depth
+        return self.string_length_m
+
+    def require_friction(self) -> Friction:
+        """The friction section, or an InputError saying the analysis needs one."""
+        if self.friction is None:
+            raise InputError(
+                "this analysis needs a friction section with cased and open_hole factors "
+                "(no default is assumed)",
+                file=self.source,
+                where="friction",
+            )
+        return self.friction
+
+
+# ---------------------------------------------------------------------------------------------
+# Loading
+
+
+_PYDANTIC_LOC_PARTS = frozenset({"float", "int", "str", "bool", "none", "list", "dict"})
+
+
+def _format_loc(loc: tuple) -> str:
+    """A pydantic error location as a field path: ``('string', 2, 'id')`` → ``string[2].id``."""
+    path = ""
+    for part in loc:
+        if isinstance(part, int):
+            path += f"[{part}]"
+        elif "[" in str(part) or str(part) in _PYDANTIC_LOC_PARTS:
+            continue  # pydantic's own markers for union members and validators
+        else:
+            path += f".{part}" if path else str(part)
+    return path
+
+
+def _message(err: dict) -> str:
+    kind = err.get("type", "")
+    msg = str(err.get("msg", ""))
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, ") :]
+    if kind == "missing":
+        return "required field is missing"
+    if kind == "extra_forbidden":
+        return "unknown field (check the spelling; see the user guide for allowed fields)"
+    if kind == "literal_error":
+        return f"'{err.get('input')}' is not allowed: {msg.lower()}"
+    ops = {
+        "greater_than": ("gt", ">"),
+        "greater_than_equal": ("ge", ">="),
+        "less_than": ("lt", "<"),
+        "less_than_equal": ("le", "<="),
+    }
+    if kind in ops:
+        key, op = ops[kind]
+        limit = (err.get("ctx") or {}).get(key)
+        return f"must be {op} {limit} (in SI units), got {err.get('input')!r}"
+    return msg
+
+
+def _raise_validation(exc: pydantic.ValidationError, source: str) -> None:
+    err = exc.errors()[0]
+    raise InputError(_message(err), file=source, where=_format_loc(err["loc"]) or None) from None
+
+
+def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None = None) -> Case:
+    """Validate a parsed case mapping into a :class:`Case`.
+
+    Parameters
+    ----------
+    data : mapping
+        The parsed YAML.
+    source : str
+        The file name, for error messages.
+    base_dir : str, optional
+        Folder that relative paths in the case are relative to.
+
+    Raises
+    ------
+    InputError
+        Naming ``source``, the field path and the rule broken.
+    """
+    if not isinstance(data, dict):
+        raise InputError(
+            "a case file must be a YAML mapping (name:, well:, string:, ...)", file=source
+        )
+    units = data.get("units", "oilfield")
+    if units not in ("oilfield", "si"):
+        raise InputError(
+            f"'{units}' is not allowed: units must be oilfield or si", file=source, where="units"
+        )
+    try:
+        case = Case.model_validate(data, context={"units": units})
+    except pydantic.ValidationError as exc:
+        _raise_validation(exc, source)
+    return case.model_copy(update={"source": source, "base_dir": base_dir})
+
+
+def embedded_case_names() -> list[str]:
+    """Names of the example cases shipped with drillwave."""
+    folder = resources.files("drillwave") / "data" / "cases"
+    return sorted(p.name[:-5] for p in folder.iterdir() if p.name.endswith(".yaml"))
+
+
+def load_case(name_or_path: str | Path) -> Case:
+    """Load a case file, or an embedded case by name (see :func:`embedded_case_names`).
+
+    Raises
+    ------
+    InputError
+        For a missing or unreadable file, broken YAML, or any schema or physics rule broken.
+    """
+    text_path = str(name_or_path)
+    path = Path(text_path)
+    if not path.exists() and path.suffix == "" and text_path in embedded_case_names():
+        resource = resources.files("drillwave") / "data" / "cases" / f"{text_path}.yaml"
+        with resources.as_file(resource) as real:
+            return _load_file(real, source=f"{text_path}.yaml")
+    if not path.exists():
+        names = ", ".join(embedded_case_names())
+        raise InputError(f"no such file (embedded cases are: {names})", file=text_path)
+    return _load_file(path, source=text_path)
+
+
+def _load_file(path: Path, *, source: str) -> Case:
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise InputError(
+            f"cannot read the file ({exc.__class__.__name__}: {exc})", file=source
+        ) from None
+    try:
+        data = yaml.safe_load(text)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark is not None else None
+        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
+        raise InputError(f"broken YAML: {problem}", file=source, where=where) from None
+    if data is None:
+        raise InputError("the file is empty", file=source)
+    return case_from_mapping(data, source=source, base_dir=str(path.parent.resolve()))
+
+
+def resolve_path(case: Case, relative: str) -> Path:
+    """A path from the case file, relative to the case file's folder."""
+    path = Path(relative)
+    if not path.is_absolute() and case.base_dir is not None:
+        path = Path(case.base_dir) / path
+    return path

@@ -1,0 +1,348 @@
+"""The ``drillwave`` command line (CONTRACT.md).
+
+``drillwave <verb> [ARGS] [--json] [--units si|oilfield] [-o PATH]``
+
+Exit status: 0 success; 2 bad input, with one line ``error: <file>[:<where>]: <what>`` on
+stderr and no traceback; 1 an internal failure. ``--json`` prints one JSON object on stdout
+and nothing else there; JSON keys are SI with a unit suffix whatever ``--units`` says.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import numpy as np
+
+from drillwave.errors import InputError
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a bad command line as one ``error:`` line and exit 2."""
+
+    def error(self, message: str):  # noqa: D401 - argparse API
+        raise InputError(message, file="<command line>")
+
+
+def jsonable(value):
+    """Plain-Python form of results for ``json.dumps`` (arrays to lists, non-finite refused)."""
+    if isinstance(value, dict):
+        return {str(k): jsonable(v) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [jsonable(v) for v in value]
+    if isinstance(value, np.ndarray):
+        return jsonable(value.tolist())
+    if isinstance(value, np.bool_ | bool):
+        return bool(value)
+    if isinstance(value, np.integer):
+        return int(value)
+    if isinstance(value, np.floating | float):
+        number = float(value)
+        if not math.isfinite(number):
+            raise RuntimeError("a result is not finite; refusing to print NaN/inf")
+        return number
+    return value
+
+
+def _emit(args, payload: dict, human: Callable[[], str]) -> None:
+    if args.json:
+        sys.stdout.write(json.dumps(jsonable(payload)) + "\n")
+    else:
+        sys.stdout.write(human() + "\n")
+
+
+def _save_figure(result, args, name: str) -> None:
+    """Write ``result.plot()`` to ``-o PATH`` (a .png/.pdf/.svg file or a folder)."""
+    if not args.output:
+        return
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = Path(args.output)
+    if out.suffix.lower() not in (".png", ".pdf", ".svg"):
+        out.mkdir(parents=True, exist_ok=True)
+        out = out / f"{name}.png"
+    else:
+        out.parent.mkdir(parents=True, exist_ok=True)
+    fig = result.plot(units=args.units)
+    fig.savefig(out, dpi=120, bbox_inches="tight")
+    plt.close(fig)
+    if not args.json:
+        print(f"wrote {out}", file=sys.stderr)
+
+
+# ---------------------------------------------------------------------------------------------
+# verbs
+
+
+def _cmd_survey(args) -> None:
+    from drillwave.io.surveys import read_survey
+    from drillwave.units import display_units, from_si
+
+    survey = read_survey(args.file, depth_unit=args.depth_unit)
+
+    def human() -> str:
+        units = display_units(args.units)
+        length, dls = units["length"], units["dogleg"]
+        rows = [
+            f"{'MD':>10s} {'Inc':>7s} {'Azi':>7s} {'TVD':>10s} {'North':>10s} "
+            f"{'East':>10s} {'DLS':>7s}",
+            f"{'[' + length + ']':>10s} {'[deg]':>7s} {'[deg]':>7s} {'[' + length + ']':>10s} "
+            f"{'[' + length + ']':>10s} {'[' + length + ']':>10s} {'[' + dls + ']':>7s}",
+        ]
+        def conv(x):
+            return from_si(x, "length", length)
+        dls_values = from_si(np.radians(survey.dls_deg_per_30m) / 30.0, "dogleg", dls)
+        for i in range(survey.md_m.size):
+            rows.append(
+                f"{conv(survey.md_m[i]):10.2f} {survey.inc_deg[i]:7.2f} {survey.azi_deg[i]:7.2f} "
+                f"{conv(survey.tvd_m[i]):10.2f} {conv(survey.north_m[i]):10.2f} "
+                f"{conv(survey.east_m[i]):10.2f} {dls_values[i]:7.2f}"
+            )
+        return "\n".join(rows)
+
+    _emit(args, survey.to_json(), human)
+    _save_figure(survey, args, "survey")
+
+
+def _case_and_grid(args):
+    from drillwave.case import load_case
+    from drillwave.string.builder import build_grid
+
+    case = load_case(args.case)
+    depth = None
+    if getattr(args, "bit_depth", None) is not None:
+        depth = _length_argument(args.bit_depth, case.units, "--bit-depth")
+    return case, build_grid(case, depth)
+
+
+def _length_argument(text: str, system: str, name: str) -> float:
+    from drillwave.units import to_si
+
+    try:
+        value = float(text)
+    except ValueError:
+        value = text
+    try:
+        return to_si(value, "length", system)
+    except InputError as exc:
+        raise InputError(exc.message, file="<command line>", where=name) from None
+
+
+def _cmd_torque_drag(args) -> None:
+    from drillwave.mechanics.torque_drag import torque_drag_for_case
+
+    case, grid = _case_and_grid(args)
+    result = torque_drag_for_case(case, grid)
+
+    def human() -> str:
+        from drillwave.units import display_units, from_si
+
+        units = display_units(args.units)
+        f, t = units["force"], units["torque"]
+        lines = [
+            f"{case.name}: bit at {from_si(grid.bit_depth_m, 'length', units['length']):.1f}"
+            f" {units['length']}, {grid.n_elements} elements"
+        ]
+        for mode, value in result.hookload_n.items():
+            lines.append(f"  hookload {mode:20s} {from_si(value, 'force', f):10.2f} {f}")
+        torque = from_si(result.surface_torque_nm, "torque", t)
+        lines.append(f"  surface torque             {torque:10.1f} {t}")
+        return "\n".join(lines)
+
+    _emit(args, result.to_json(), human)
+    _save_figure(result, args, "torque-drag")
+
+
+def _cmd_check(args) -> None:
+    from drillwave.case import load_case
+    from drillwave.string.builder import build_grid
+    from drillwave.units import display_units, from_si
+
+    case = load_case(args.case)
+    grid = build_grid(case)
+    units = display_units(args.units)
+    length, dia = units["length"], units["diameter"]
+    components = []
+    for placed in grid.components:
+        comp = case.string[placed.index]
+        components.append(
+            {
+                "kind": placed.kind,
+                "name": placed.name,
+                "length_m": placed.length_m,
+                "md_top_m": placed.md_top_m,
+                "md_bottom_m": placed.md_bottom_m,
+                "od_m": comp.od,
+                "id_m": comp.id,
+                "elements": placed.last_element - placed.first_element,
+            }
+        )
+    air_weight = float(np.sum(grid.mass_per_length_kg_m * grid.length_m) * 9.80665)
+    payload = {
+        "name": case.name,
+        "units": case.units,
+        "valid": True,
+        "bit_depth_m": grid.bit_depth_m,
+        "string_length_m": case.string_length_m,
+        "n_elements": grid.n_elements,
+        "air_weight_n": air_weight,
+        "max_inclination_deg": float(np.degrees(grid.inclination_rad.max())),
+        "components": components,
+    }
+
+    def human() -> str:
+        def conv(x, u=length):
+            return from_si(x, "length", u)
+        out = [
+            f"{case.source}: valid — {case.name} ({case.units} units)",
+            f"  bit depth {conv(grid.bit_depth_m):.1f} {length}; string as written "
+            f"{conv(case.string_length_m):.1f} {length}; {grid.n_elements} elements; "
+            f"max inclination {payload['max_inclination_deg']:.1f} deg; air weight "
+            f"{from_si(air_weight, 'force', units['force']):.1f} {units['force']}",
+        ]
+        for c in components:
+            out.append(
+                f"  {c['kind']:11s} {c['name'][:22]:22s} {conv(c['length_m']):9.1f} {length}"
+                f"  OD {from_si(c['od_m'], 'length', dia):7.3f} ID "
+                f"{from_si(c['id_m'], 'length', dia):7.3f} {dia}  {c['elements']:4d} el."
+            )
+        return "\n".join(out)
+
+    _emit(args, payload, human)
+
+
+def _cmd_demo(args) -> None:
+    from drillwave.case import embedded_case_names
+
+    if args.list:
+        if args.json:
+            sys.stdout.write(json.dumps({"cases": embedded_case_names()}) + "\n")
+        else:
+            sys.stdout.write("\n".join(embedded_case_names()) + "\n")
+        return
+    from drillwave.report import write_report
+
+    out = Path(args.output or "drillwave-demo")
+    summary = write_report(args.case, out, units=args.units, progress=not args.json)
+    _emit(
+        args, summary, lambda: f"wrote {out / 'index.html'} ({len(summary['analyses'])} analyses)"
+    )
+
+
+def _cmd_report(args) -> None:
+    from drillwave.report import write_report
+
+    if not args.output:
+        raise InputError("report needs -o DIR (the folder to write)", file="<command line>")
+    out = Path(args.output)
+    summary = write_report(args.case, out, units=args.units, progress=not args.json)
+    _emit(
+        args, summary, lambda: f"wrote {out / 'index.html'} ({len(summary['analyses'])} analyses)"
+    )
+
+
+# ---------------------------------------------------------------------------------------------
+
+
+def _common(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--json", action="store_true", help="print one JSON object on stdout")
+    parser.add_argument(
+        "--units",
+        choices=("si", "oilfield"),
+        default="oilfield",
+        help="units of human tables and figures (JSON is always SI)",
+    )
+    parser.add_argument("-o", "--output", metavar="PATH", help="figure file or output folder")
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``drillwave``."""
+    parser = _Parser(prog="drillwave", description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
+
+    p = sub.add_parser("survey", help="minimum-curvature positions of a survey file")
+    p.add_argument("file")
+    p.add_argument(
+        "--depth-unit",
+        choices=("m", "ft"),
+        default=None,
+        help="depth unit where the file's header does not say (default m)",
+    )
+    _common(p)
+    p.set_defaults(func=_cmd_survey)
+
+    p = sub.add_parser("torque-drag", help="soft-string torque and drag")
+    p.add_argument("case")
+    p.add_argument("--bit-depth", help="bit depth (number in the case's length unit or '3000 m')")
+    _common(p)
+    p.set_defaults(func=_cmd_torque_drag)
+
+    p = sub.add_parser("check", help="validate a case and summarise it")
+    p.add_argument("case")
+    _common(p)
+    p.set_defaults(func=_cmd_check)
+
+    p = sub.add_parser("demo", help="run every analysis on an embedded case; --list the cases")
+    p.add_argument("--list", action="store_true", help="print the embedded case names")
+    p.add_argument("--case", default="horizontal-aot", help="embedded case name or case file")
+    _common(p)
+    p.set_defaults(func=_cmd_demo)
+
+    p = sub.add_parser("report", help="an HTML report with every analysis that applies")
+    p.add_argument("case")
+    _common(p)
+    p.set_defaults(func=_cmd_report)
+
+    for register in _EXTRA_VERBS:
+        register(sub, _common)
+    return parser
+
+
+_EXTRA_VERBS: list[Callable] = []
+
+
+def _register_frequency_verbs(sub, common) -> None:
+    try:
+        from drillwave.analysis.verbs import register
+    except ImportError:  # the frequency-domain analyses are optional parts of the tree
+        return
+    register(sub, common, _emit, _save_figure, _case_and_grid)
+
+
+_EXTRA_VERBS.append(_register_frequency_verbs)
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run ``drillwave``; returns the exit status."""
+    parser = build_parser()
+    try:
+        args = parser.parse_args(argv)
+        args.func(args)
+    except InputError as exc:
+        print(f"error: {exc.one_line()}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 1
+    except Exception as exc:  # an internal failure: one line, exit 1
+        if os.environ.get("DRILLWAVE_DEBUG"):
+            raise
+        print(
+            f"error: internal failure ({exc.__class__.__name__}: {exc}); "
+            "set DRILLWAVE_DEBUG=1 for a traceback",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,379 @@
+"""Build the :class:`~drillwave.string.grid.Grid` of a case for a bit depth.
+
+How the string reaches a bit depth
+----------------------------------
+The string is listed from the surface down to the bit. For a bit depth other than the listed
+length, **drill pipe is added or removed at the top**: the topmost component, which must then
+be ``drill_pipe``, is lengthened or shortened by the difference; everything below it (the BHA
+and any lower pipe sections) keeps its length and stays at the bottom. A bit depth that would
+shorten the top drill pipe below zero, a mismatch with no drill pipe on top, or a bit depth
+beyond the last survey station is an :class:`~drillwave.errors.InputError`.
+
+Elements
+--------
+Each component is cut into elements of at most ``element_length`` (default one 30 ft joint),
+of equal length within the component. With ``tool_joints_as_elements`` a component with tool
+joints is cut joint by joint into a body element and a tool-joint element (the joint's last
+``tool_joint.length``). Otherwise tool-joint mass is smeared into the mass per length and the
+tool-joint OD is the contact diameter. Zero-length components (the bit) have no elements.
+
+Shock subs (and any component with ``axial_stiffness`` other than the bit) are one element that
+is an axial spring; its mass counts for torque and drag.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from drillwave.case import Case, Component, resolve_path
+from drillwave.errors import InputError
+from drillwave.string.grid import Grid, PlacedComponent
+
+
+def well_survey(case: Case):
+    """The case's well path as a :class:`~drillwave.well.survey.Survey` (SI).
+
+    Reads the survey file, takes the stations or computes the plan. Depth sweeps should call
+    it once and pass the survey to :func:`build_grid`.
+    """
+    from drillwave.io.surveys import read_survey
+    from drillwave.well.plans import plan_from_mapping
+    from drillwave.well.survey import survey_from_stations
+
+    well = case.well
+    if well.survey is not None:
+        path = resolve_path(case, well.survey)
+        try:
+            return read_survey(path, depth_unit=well.depth_unit)
+        except InputError as exc:
+            raise exc.located(file=str(path)) from None
+    if well.stations is not None:
+        rows = np.asarray(well.stations, dtype=float)
+        factor = 0.3048 if case.units == "oilfield" else 1.0
+        return survey_from_stations(
+            rows[:, 0] * factor,
+            rows[:, 1],
+            rows[:, 2],
+            source="<stations>",
+            file=case.source,
+        )
+    try:
+        return plan_from_mapping(_plan_in_si(case), file=case.source, where="well.plan")
+    except InputError as exc:
+        raise exc.located(file=case.source) from None
+
+
+_PLAN_KINDS = {
+    "total_depth": "length",
+    "kickoff_md": "length",
+    "build_length": "length",
+    "lateral_length": "length",
+    "hold_length": "length",
+    "step": "length",
+    "build_rate": "dogleg",
+    "drop_rate": "dogleg",
+    "hold_inclination": "angle",
+    "final_inclination": "angle",
+    "azimuth": "angle",
+}
+
+
+def _plan_in_si(case: Case) -> dict:
+    """The plan mapping with quantities converted: lengths [m], angles [deg], rates [deg/30m]."""
+    from drillwave.units import to_si
+
+    out: dict = {}
+    for key, value in (case.well.plan or {}).items():
+        kind = _PLAN_KINDS.get(key)
+        if kind is None or key == "type":
+            out[key] = value
+            continue
+        try:
+            si = to_si(value, kind, case.units)
+        except InputError as exc:
+            raise InputError(exc.message, file=case.source, where=f"well.plan.{key}") from None
+        if kind == "length":
+            out[f"{key}_m"] = si
+        elif kind == "angle":
+            out[f"{key}_deg"] = math.degrees(si)
+        else:
+            out[f"{key}_deg_per_30m"] = math.degrees(si) * 30.0
+    return out
+
+
+def placed_lengths(case: Case, bit_depth_m: float) -> list[float]:
+    """Component lengths [m] for a bit depth (drill pipe added or removed at the top)."""
+    lengths = [c.length for c in case.string]
+    difference = bit_depth_m - sum(lengths)
+    if abs(difference) <= 1e-9 * max(1.0, bit_depth_m):
+        return lengths
+    top = case.string[0]
+    if top.kind != "drill_pipe":
+        raise InputError(
+            f"the string cannot reach the bit depth {bit_depth_m:.2f} m: it is "
+            f"{sum(lengths):.2f} m long and its top component is a {top.kind}, not drill_pipe "
+            "(only drill pipe is added or removed at the top)",
+            file=case.source,
+            where="operation.bit_depth",
+        )
+    if lengths[0] + difference < 0:
+        below = sum(lengths[1:])
+        raise InputError(
+            f"the string cannot reach the bit depth {bit_depth_m:.2f} m: the components below "
+            f"the top drill pipe are {below:.2f} m long; the bit depth must be at least that",
+            file=case.source,
+            where="operation.bit_depth",
+        )
+    lengths[0] += difference
+    return lengths
+
+
+def _material(case: Case, component: Component) -> tuple[float, float, float, float]:
+    base = case.material
+    over = component.material
+    def pick(name):
+        return (
+            getattr(over, name)
+            if over is not None and getattr(over, name) is not None
+            else getattr(base, name)
+        )
+    return (pick("youngs_modulus"), pick("shear_modulus"), pick("density"), pick("loss_factor"))
+
+
+def _segments(
+    component: Component, length: float, element_length: float, tool_joints_as_elements: bool
+) -> list[tuple[float, bool]]:
+    """(length, is_tool_joint) of the elements a component is cut into."""
+    if length <= 0:
+        return []
+    if component.kind == "shock_sub" or (
+        component.axial_stiffness is not None and component.kind != "bit"
+    ):
+        return [(length, False)]
+    if tool_joints_as_elements and component.tool_joint is not None:
+        joint = component.joint_length
+        tj = component.tool_joint.length
+        n_joints = max(1, round(length / joint))
+        joint_actual = length / n_joints
+        body = joint_actual - tj
+        if body <= 0:
+            return [(length, False)]
+        per_body = max(1, math.ceil(body / element_length - 1e-9))
+        out: list[tuple[float, bool]] = []
+        for _ in range(n_joints):
+            out.extend([(body / per_body, False)] * per_body)
+            out.append((tj, True))
+        return out
+    count = max(1, math.ceil(length / element_length - 1e-9))
+    return [(length / count, False)] * count
+
+
+def _mass_per_length(component: Component, density: float, smear_tool_joints: bool) -> float:
+    """Mass per length in air [kg/m] (weight if given, else geometry)."""
+    if component.weight is not None:
+        return component.weight
+    body = density * math.pi / 4 * (component.od**2 - component.id**2)
+    if smear_tool_joints and component.tool_joint is not None:
+        tj = component.tool_joint
+        tj_area = math.pi / 4 * (tj.od**2 - tj.id**2)
+        body_area = math.pi / 4 * (component.od**2 - component.id**2)
+        body += density * (tj_area - body_area) * tj.length / component.joint_length
+    return body
+
+
+def build_grid(
+    case: Case,
+    bit_depth_m: float | None = None,
+    *,
+    element_length_m: float | None = None,
+    tool_joints_as_elements: bool | None = None,
+    survey=None,
+) -> Grid:
+    """The discretised string of ``case`` with the bit at ``bit_depth_m``.
+
+    Parameters
+    ----------
+    case : Case
+        A validated case.
+    bit_depth_m : float, optional
+        Bit depth [m]; default the case's operating point.
+    element_length_m : float, optional
+        Longest element [m]; default ``case.grid.element_length`` (30 ft).
+    tool_joints_as_elements : bool, optional
+        Tool joints as their own short elements; default ``case.grid.tool_joints_as_elements``.
+    survey : Survey, optional
+        The case's well path, if already computed (:func:`well_survey`); saves re-reading it.
+
+    Raises
+    ------
+    InputError
+        If the string cannot reach the bit depth or the well path does not reach it.
+    """
+    depth = case.bit_depth_m if bit_depth_m is None else float(bit_depth_m)
+    if not math.isfinite(depth) or depth <= 0:
+        raise InputError(
+            f"bit depth must be a finite number > 0, got {depth}",
+            file=case.source,
+            where="operation.bit_depth",
+        )
+    element_length = element_length_m or case.grid.element_length
+    if element_length <= 0:
+        raise InputError(
+            "element length must be > 0", file=case.source, where="grid.element_length"
+        )
+    tj_elements = (
+        case.grid.tool_joints_as_elements
+        if tool_joints_as_elements is None
+        else tool_joints_as_elements
+    )
+    survey = well_survey(case) if survey is None else survey
+    last_md = float(survey.md_m[-1])
+    if depth > last_md + 1e-6:
+        raise InputError(
+            f"the bit depth {depth:.2f} m is beyond the well path, which ends at {last_md:.2f} m",
+            file=case.source,
+            where="operation.bit_depth",
+        )
+    lengths = placed_lengths(case, depth)
+
+    cols: dict[str, list] = {
+        k: []
+        for k in (
+            "length",
+            "od",
+            "id",
+            "contact",
+            "mass",
+            "rotary",
+            "E",
+            "G",
+            "rho",
+            "eta",
+            "kax",
+            "ktor",
+            "comp",
+        )
+    }
+    placed: list[PlacedComponent] = []
+    md = 0.0
+    for index, (component, length) in enumerate(zip(case.string, lengths, strict=True)):
+        E, G, rho, eta = _material(case, component)
+        first = len(cols["length"])
+        segments = _segments(component, length, element_length, tj_elements)
+        split_joints = any(is_tj for _, is_tj in segments)
+        smeared_mass = _mass_per_length(component, rho, smear_tool_joints=True)
+        # With tool joints as elements, body and joints take their geometric masses, scaled so
+        # that the component's mean mass per length is its weight where one is given.
+        scale = 1.0
+        if split_joints and component.weight is not None:
+            scale = component.weight / _mass_per_length(
+                component.model_copy(update={"weight": None}), rho, smear_tool_joints=True
+            )
+        for seg_length, is_tj in segments:
+            if is_tj:
+                od, id_ = component.tool_joint.od, component.tool_joint.id
+            else:
+                od, id_ = component.od, component.id
+            if split_joints:
+                mass = scale * rho * math.pi / 4 * (od**2 - id_**2)
+            else:
+                mass = smeared_mass
+            area = math.pi / 4 * (od**2 - id_**2)
+            polar = math.pi / 32 * (od**4 - id_**4)
+            contact = od
+            if component.tool_joint is not None and not is_tj:
+                contact = max(od, component.tool_joint.od)
+            if component.kind == "stabilizer" and component.blade_od is not None:
+                contact = component.blade_od
+            spring = (
+                component.axial_stiffness
+                if (component.axial_stiffness is not None and component.kind != "bit")
+                else 0.0
+            )
+            tspring = (
+                component.torsional_stiffness
+                if (component.torsional_stiffness is not None and component.kind != "bit")
+                else 0.0
+            )
+            cols["length"].append(seg_length)
+            cols["od"].append(od)
+            cols["id"].append(id_)
+            cols["contact"].append(contact)
+            cols["mass"].append(mass)
+            # rotary inertia consistent with the mass: ρ J_p scaled by the mass factor.
+            cols["rotary"].append(mass / area * polar if area > 0 else 0.0)
+            cols["E"].append(E)
+            cols["G"].append(G)
+            cols["rho"].append(rho)
+            cols["eta"].append(eta)
+            cols["kax"].append(spring)
+            cols["ktor"].append(tspring)
+            cols["comp"].append(index)
+        placed.append(
+            PlacedComponent(
+                index=index,
+                kind=component.kind,
+                name=component.label,
+                md_top_m=md,
+                md_bottom_m=md + length,
+                first_element=first,
+                last_element=len(cols["length"]),
+            )
+        )
+        md += length
+
+    length_arr = np.asarray(cols["length"], dtype=float)
+    if length_arr.size == 0:
+        raise InputError(
+            "the string has no element of positive length", file=case.source, where="string"
+        )
+    node_md = np.concatenate([[0.0], np.cumsum(length_arr)])
+    node_md[-1] = depth
+    points = survey.at(node_md)
+    inc = np.radians(points.inc_deg)
+    azi = np.radians(points.azi_deg)
+    tangent = np.stack([np.sin(inc) * np.cos(azi), np.sin(inc) * np.sin(azi), np.cos(inc)])
+    chord = np.linalg.norm(np.diff(tangent, axis=1), axis=0)
+    dogleg = 2.0 * np.arcsin(np.clip(chord / 2.0, 0.0, 1.0))
+    mid_md = 0.5 * (node_md[:-1] + node_md[1:])
+    cased = mid_md < case.well.casing_shoe_md
+    casing_id = case.well.casing_id or case.well.hole_diameter
+    hole = np.where(cased, casing_id, case.well.hole_diameter)
+    od = np.asarray(cols["od"])
+    id_ = np.asarray(cols["id"])
+    return Grid(
+        bit_depth_m=depth,
+        node_md_m=node_md,
+        length_m=length_arr,
+        od_m=od,
+        id_m=id_,
+        contact_od_m=np.asarray(cols["contact"]),
+        area_m2=np.pi / 4 * (od**2 - id_**2),
+        polar_moment_m4=np.pi / 32 * (od**4 - id_**4),
+        mass_per_length_kg_m=np.asarray(cols["mass"]),
+        rotary_inertia_per_length_kg_m=np.asarray(cols["rotary"]),
+        youngs_modulus_pa=np.asarray(cols["E"]),
+        shear_modulus_pa=np.asarray(cols["G"]),
+        density_kg_m3=np.asarray(cols["rho"]),
+        loss_factor=np.asarray(cols["eta"]),
+        axial_spring_n_per_m=np.asarray(cols["kax"]),
+        torsional_spring_nm_per_rad=np.asarray(cols["ktor"]),
+        inclination_rad=inc,
+        azimuth_rad=azi,
+        tvd_m=np.asarray(points.tvd_m, dtype=float),
+        north_m=np.asarray(points.north_m, dtype=float),
+        east_m=np.asarray(points.east_m, dtype=float),
+        dogleg_rad=dogleg,
+        cased=cased,
+        hole_diameter_m=hole,
+        component_index=np.asarray(cols["comp"], dtype=int),
+        components=tuple(placed),
+    )
+
+
+def grids_for_depths(case: Case, bit_depths_m, **options) -> list[Grid]:
+    """Grids for several bit depths [m], reading the well path once (depth sweeps)."""
+    survey = well_survey(case)
+    return [build_grid(case, float(d), survey=survey, **options) for d in bit_depths_m]
