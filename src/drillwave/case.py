@@ -359,12 +359,13 @@ class Case(_Model):
     source: str = Field(default="<case>", exclude=True)
     base_dir: str | None = Field(default=None, exclude=True)
 
-    @pydantic.model_validator(mode="after")
-    def _string_rules(self) -> Case:
-        bits = [i for i, c in enumerate(self.string) if c.kind == "bit"]
-        if bits and bits != [len(self.string) - 1]:
+    @pydantic.field_validator("string")
+    @classmethod
+    def _string_rules(cls, string: list[Component]) -> list[Component]:
+        bits = [i for i, c in enumerate(string) if c.kind == "bit"]
+        if bits and bits != [len(string) - 1]:
             raise ValueError("the bit must be the last component of string, and only one")
-        return self
+        return string
 
     @property
     def bit(self) -> Component | None:

@@ -175,6 +175,8 @@ SYNONYMS: dict[str, str] = {
     "N.m.s/m": "newton * second",
     "N·m·s/m": "newton * second",
     "N.m/A": "newton * meter / ampere",
+    "gal": "gallon", "bbl": "bbl_oil", "A": "ampere", "rev": "revolution", "W": "watt",
+    "kW": "kilowatt", "hp": "horsepower", "g": "gram", "l": "liter", "L": "liter",
     "1": "dimensionless",
     "-": "dimensionless",
     "": "dimensionless",
@@ -283,27 +285,48 @@ _KIND_DIMENSION = {"diameter": "length", "modulus": "pressure", "wob": "force"}
 _NUMBER_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
 
 
+_TOKEN = re.compile(r"^([A-Za-z°\"%#µ]+)(?:\^|\*\*)?(-?\d+)?$")
+
+
 def unit_of(name: str) -> pint.Unit:
-    """The pint unit for an exactly spelled unit name (synonym table first, then pint).
+    """The pint unit for an exactly spelled unit name.
+
+    The name is looked up in :data:`SYNONYMS`; failing that, it may be a product or quotient
+    of synonyms with integer powers (``"lbf*s/ft^2"``, ``"kN.m"``, ``"m3/s"``), each factor
+    spelled exactly as in the table. Nothing else is guessed (pint's plural and prefix
+    guessing, which would read ``"fts"`` as feet, is not used).
 
     Raises
     ------
     InputError
-        If the name is neither a synonym nor a unit pint knows.
+        If the name is not made of known unit names.
     """
     key = " ".join(name.split())
-    spelled = SYNONYMS.get(key)
-    if spelled is None:
-        spelled = SYNONYMS.get(key.replace(" ", ""), key)
+    if key in SYNONYMS:
+        return _parse(SYNONYMS[key], name)
+    compact = key.replace(" ", "")
+    if compact in SYNONYMS:
+        return _parse(SYNONYMS[compact], name)
+    unit = ureg.dimensionless
+    for i, part in enumerate(compact.split("/")):
+        for factor in re.split(r"[*·.]", part):
+            if factor == "1" and i == 0:
+                continue
+            match = _TOKEN.match(factor)
+            if not factor or match is None or match.group(1) not in SYNONYMS:
+                raise InputError(f"unknown unit '{name}'")
+            base = _parse(SYNONYMS[match.group(1)], name) ** int(match.group(2) or 1)
+            unit = unit / base if i > 0 else unit * base
+    return unit
+
+
+def _parse(spelled: str, name: str) -> pint.Unit:
+    if spelled == "dimensionless":
+        return ureg.dimensionless
     try:
-        return ureg.parse_units(spelled) if spelled != "dimensionless" else ureg.dimensionless
-    except (
-        pint.errors.UndefinedUnitError,
-        pint.errors.DefinitionSyntaxError,
-        ValueError,
-        AttributeError,
-        TypeError,
-    ) as exc:
+        return ureg.parse_units(spelled)
+    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, ValueError,
+            AttributeError, TypeError) as exc:  # a table entry pint cannot read
         raise InputError(f"unknown unit '{name}'") from exc
 
 
