@@ -68,23 +68,40 @@ def test_si_case_takes_si_defaults():
 @pytest.mark.parametrize(
     ("mutate", "where", "message"),
     [
-        (lambda d: d["string"][1].update(id=7), "string[1].id",
-         r"id \(7 in\) must be smaller than od \(6.5 in\)"),
-        (lambda d: d["string"][0].update(length="5000 fts"), "string[0].length",
-         "unknown unit 'fts'"),
-        (lambda d: d["string"][0].update(kind="drillpipe"), "string[0].kind",
-         "'drillpipe' is not allowed"),
+        (
+            lambda d: d["string"][1].update(id=7),
+            "string[1].id",
+            r"id \(7 in\) must be smaller than od \(6.5 in\)",
+        ),
+        (
+            lambda d: d["string"][0].update(length="5000 fts"),
+            "string[0].length",
+            "unknown unit 'fts'",
+        ),
+        (
+            lambda d: d["string"][0].update(kind="drillpipe"),
+            "string[0].kind",
+            "'drillpipe' is not allowed",
+        ),
         (lambda d: d["friction"].update(cased=-0.1), "friction.cased", "must be >= 0"),
         (lambda d: d["string"][0].update(colour="red"), "string[0].colour", "unknown field"),
         (lambda d: d["string"][1].pop("od"), "string[1].od", "required field is missing"),
-        (lambda d: d["string"].insert(1, {"kind": "shock_sub", "length": 7, "od": 8,
-                                           "id": 3}),
-         "string[1]", "needs axial_stiffness"),
-        (lambda d: d["string"].insert(0, {"kind": "bit", "od": 8.5}), "string",
-         "bit must be the last"),
+        (
+            lambda d: d["string"].insert(1, {"kind": "shock_sub", "length": 7, "od": 8, "id": 3}),
+            "string[1]",
+            "needs axial_stiffness",
+        ),
+        (
+            lambda d: d["string"].insert(0, {"kind": "bit", "od": 8.5}),
+            "string",
+            "bit must be the last",
+        ),
         (lambda d: d.update(units="imperial"), "units", "must be oilfield or si"),
-        (lambda d: d["string"][0].update(weight="19.5 ppg"), "string[0].weight",
-         "not a mass per length unit"),
+        (
+            lambda d: d["string"][0].update(weight="19.5 ppg"),
+            "string[0].weight",
+            "not a mass per length unit",
+        ),
     ],
 )
 def test_schema_errors_name_field_and_rule(mutate, where, message):

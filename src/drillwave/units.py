@@ -175,8 +175,16 @@ SYNONYMS: dict[str, str] = {
     "N.m.s/m": "newton * second",
     "N·m·s/m": "newton * second",
     "N.m/A": "newton * meter / ampere",
-    "gal": "gallon", "bbl": "bbl_oil", "A": "ampere", "rev": "revolution", "W": "watt",
-    "kW": "kilowatt", "hp": "horsepower", "g": "gram", "l": "liter", "L": "liter",
+    "gal": "gallon",
+    "bbl": "bbl_oil",
+    "A": "ampere",
+    "rev": "revolution",
+    "W": "watt",
+    "kW": "kilowatt",
+    "hp": "horsepower",
+    "g": "gram",
+    "l": "liter",
+    "L": "liter",
     "1": "dimensionless",
     "-": "dimensionless",
     "": "dimensionless",
@@ -325,8 +333,13 @@ def _parse(spelled: str, name: str) -> pint.Unit:
         return ureg.dimensionless
     try:
         return ureg.parse_units(spelled)
-    except (pint.errors.UndefinedUnitError, pint.errors.DefinitionSyntaxError, ValueError,
-            AttributeError, TypeError) as exc:  # a table entry pint cannot read
+    except (
+        pint.errors.UndefinedUnitError,
+        pint.errors.DefinitionSyntaxError,
+        ValueError,
+        AttributeError,
+        TypeError,
+    ) as exc:  # a table entry pint cannot read
         raise InputError(f"unknown unit '{name}'") from exc
 
 

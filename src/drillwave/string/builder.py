@@ -133,12 +133,14 @@ def placed_lengths(case: Case, bit_depth_m: float) -> list[float]:
 def _material(case: Case, component: Component) -> tuple[float, float, float, float]:
     base = case.material
     over = component.material
+
     def pick(name):
         return (
             getattr(over, name)
             if over is not None and getattr(over, name) is not None
             else getattr(base, name)
         )
+
     return (pick("youngs_modulus"), pick("shear_modulus"), pick("density"), pick("loss_factor"))
 
 
@@ -153,9 +155,8 @@ def _segments(
     ):
         return [(length, False)]
     if tool_joints_as_elements and component.tool_joint is not None:
-        joint = component.joint_length
         tj = component.tool_joint.length
-        n_joints = max(1, round(length / joint))
+        n_joints = _joint_count(component, length)
         joint_actual = length / n_joints
         body = joint_actual - tj
         if body <= 0:
@@ -170,17 +171,27 @@ def _segments(
     return [(length / count, False)] * count
 
 
-def _mass_per_length(component: Component, density: float, smear_tool_joints: bool) -> float:
-    """Mass per length in air [kg/m] (weight if given, else geometry)."""
+def _joint_count(component: Component, length: float) -> int:
+    """Whole joints in a pipe component of ``length`` [m] (at least one)."""
+    return max(1, round(length / component.joint_length))
+
+
+def _mass_per_length(component: Component, density: float, length: float) -> float:
+    """Mass per length in air [kg/m]: ``weight`` if given, else body plus tool joints.
+
+    Tool joints count as a whole number of joints over the placed length, the same count
+    the builder uses when it cuts tool joints into their own elements.
+    """
     if component.weight is not None:
         return component.weight
-    body = density * math.pi / 4 * (component.od**2 - component.id**2)
-    if smear_tool_joints and component.tool_joint is not None:
+    body_area = math.pi / 4 * (component.od**2 - component.id**2)
+    mass = density * body_area
+    if component.tool_joint is not None and length > 0:
         tj = component.tool_joint
         tj_area = math.pi / 4 * (tj.od**2 - tj.id**2)
-        body_area = math.pi / 4 * (component.od**2 - component.id**2)
-        body += density * (tj_area - body_area) * tj.length / component.joint_length
-    return body
+        tj_fraction = _joint_count(component, length) * tj.length / length
+        mass += density * (tj_area - body_area) * tj_fraction
+    return mass
 
 
 def build_grid(
@@ -263,7 +274,7 @@ def build_grid(
         first = len(cols["length"])
         segments = _segments(component, length, element_length, tj_elements)
         split_joints = any(is_tj for _, is_tj in segments)
-        smeared_mass = _mass_per_length(component, rho, smear_tool_joints=True)
+        smeared_mass = _mass_per_length(component, rho, length)
         # With tool joints as elements, body and joints take their geometric masses, scaled so
         # that the component's mean mass per length is its weight where one is given.
         scale = 1.0
