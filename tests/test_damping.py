@@ -279,6 +279,26 @@ def test_shapes_of_inner_functions():
         assert result.shape == (n, nf)
 
 
+def test_per_element_amplitude():
+    # Source: API contract: a 1-D amplitude (or steady speed) is one value per element (n,),
+    # not per frequency; the result must equal the element-by-element scalar calls (exact).
+    normal, mu, omega = np.array([100.0, 200.0, 300.0]), 0.3, np.array([1.0, 5.0])
+    amplitude = np.array([0.01, 0.02, 0.04])
+    c = dmp.coulomb_equivalent_axial(normal, mu, omega, amplitude)
+    t = dmp.coulomb_equivalent_torsional(normal, mu, 0.06, omega, amplitude, amplitude)
+    assert c.shape == t.shape == (3, 2)
+    for i in range(3):
+        np.testing.assert_array_equal(
+            c[i], dmp.coulomb_equivalent_axial(normal[i : i + 1], mu, omega, amplitude[i])[0]
+        )
+        np.testing.assert_array_equal(
+            t[i],
+            dmp.coulomb_equivalent_torsional(
+                normal[i : i + 1], mu, 0.06, omega, amplitude[i], amplitude[i]
+            )[0],
+        )
+
+
 def test_wrapper_sums_the_parts():
     # Source: the wrapper must equal the sum of the inner functions it calls (exact), with the
     # normal force per element divided by the element length.

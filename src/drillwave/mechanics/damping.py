@@ -57,6 +57,12 @@ def _column(values) -> np.ndarray:
     return np.atleast_1d(np.asarray(values, dtype=float))[:, np.newaxis]
 
 
+def _per_element(values) -> np.ndarray:
+    """A scalar or ``(n, nf)`` array as is; a 1-D array ``(n,)`` as a column ``(n, 1)``."""
+    array = np.asarray(values, dtype=float)
+    return array[:, np.newaxis] if array.ndim == 1 else array
+
+
 def _row(omega) -> np.ndarray:
     """Angular frequencies as a row ``(1, nf)``."""
     return np.atleast_1d(np.asarray(omega, dtype=float))[np.newaxis, :]
@@ -218,8 +224,9 @@ def mud_added_mass_per_length(
     Axial, Shor (2016) eq. 3.122: ``m' = 2π (r_o + r_i) √(ρ_m μ / (2ω))`` [kg/m]; torsional
     ``2π (r_o³ + r_i³) √(ρ_m μ / (2ω))`` [kg·m²/m]. It is the quadrature part of the same wall
     stress, so ``c_m = ω m'``. Together they load the pipe with ``(c_m + iω m') v`` per length;
-    :func:`damping_per_length` returns only the dissipative ``c_m`` (the added mass is a few
-    per cent of the steel's at most and is for the caller to add to the inertia if wanted).
+    :func:`damping_per_length` returns only the dissipative ``c_m``; the added mass (about
+    3.5 % of the steel's for 5 in drill pipe in 20 cP mud at 1 Hz, growing as 1/√ω) is for the
+    caller to add to the inertia if wanted.
 
     Parameters
     ----------
@@ -292,9 +299,10 @@ def coulomb_equivalent_axial(
         Coulomb (sliding) friction coefficient μ [-].
     omega : array_like, shape (nf,)
         Angular frequency [rad/s], > 0.
-    displacement_amplitude_m : float or array_like broadcastable to (n, nf)
-        Assumed axial displacement amplitude X [m], > 0 (Shor 2016 §4.4.2, tuned in §4.9.1).
-    steady_speed_m_s : float or array_like broadcastable to (n, nf), optional
+    displacement_amplitude_m : float or array_like, shape (n,) or (n, nf)
+        Assumed axial displacement amplitude X [m], > 0 (Shor 2016 §4.4.2, tuned in §4.9.1);
+        a 1-D array is one value per element.
+    steady_speed_m_s : float or array_like, shape (n,) or (n, nf), optional
         Steady axial sliding speed v₀ [m/s]; 0 (default) is the dissertation's regime.
 
     Returns
@@ -304,10 +312,10 @@ def coulomb_equivalent_axial(
     """
     w = _row(omega)
     force = _column(normal_force_per_length_n_per_m) * _column(friction)
-    amplitude = np.asarray(displacement_amplitude_m, dtype=float)
+    amplitude = _per_element(displacement_amplitude_m)
     damping = 4.0 * force / (np.pi * w * amplitude)
     if np.any(np.asarray(steady_speed_m_s) != 0.0):
-        damping = damping * coulomb_reversal_factor(steady_speed_m_s, w * amplitude)
+        damping = damping * coulomb_reversal_factor(_per_element(steady_speed_m_s), w * amplitude)
     return damping
 
 
@@ -346,9 +354,9 @@ def coulomb_equivalent_torsional(
         Radius at which the pipe touches the wall [m] (half the contact OD).
     omega : array_like, shape (nf,)
         Angular frequency [rad/s], > 0.
-    angle_amplitude_rad : float or array_like broadcastable to (n, nf)
-        Assumed twist amplitude Θ [rad], > 0.
-    steady_speed_rad_s : float or array_like broadcastable to (n, nf), optional
+    angle_amplitude_rad : float or array_like, shape (n,) or (n, nf)
+        Assumed twist amplitude Θ [rad], > 0; a 1-D array is one value per element.
+    steady_speed_rad_s : float or array_like, shape (n,) or (n, nf), optional
         Steady rotary speed Ω [rad/s]; 0 (default) is the reversing regime.
 
     Returns
@@ -360,10 +368,10 @@ def coulomb_equivalent_torsional(
     torque = (
         _column(normal_force_per_length_n_per_m) * _column(friction) * _column(contact_radius_m)
     )
-    amplitude = np.asarray(angle_amplitude_rad, dtype=float)
+    amplitude = _per_element(angle_amplitude_rad)
     damping = 4.0 * torque / (np.pi * w * amplitude)
     if np.any(np.asarray(steady_speed_rad_s) != 0.0):
-        damping = damping * coulomb_reversal_factor(steady_speed_rad_s, w * amplitude)
+        damping = damping * coulomb_reversal_factor(_per_element(steady_speed_rad_s), w * amplitude)
     return damping
 
 
