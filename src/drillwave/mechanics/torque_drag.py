@@ -45,7 +45,8 @@ second order in the element's angles, but the dogleg form stays right where the 
 through north and where the well passes through vertical (where ``Δφ`` is meaningless).
 
 Boundary conditions at the bit (node ``n``): off bottom (``trip_out``, ``trip_in``,
-``rotating``) the bit is free, ``F = 0`` and ``M = 0``; on bottom ``F = −WOB``
+``rotating``) the bit is free, ``F = 0`` (or a hanging load, :func:`soft_string`) and
+``M = 0``; on bottom ``F = −WOB``
 (``rotating_on_bottom``, ``sliding``) and ``M = bit torque`` (``rotating_on_bottom``).
 """
 
@@ -253,7 +254,9 @@ def soft_string(
     t_bit = np.repeat(
         [-float(bit_force_n) if m in ON_BOTTOM_MODES else float(hanging_load_n) for m in modes], k
     )
-    m_bit = np.repeat([float(bit_torque_nm) if m == "rotating_on_bottom" else 0.0 for m in modes], k)
+    m_bit = np.repeat(
+        [float(bit_torque_nm) if m == "rotating_on_bottom" else 0.0 for m in modes], k
+    )
     mu_rows = np.ascontiguousarray(np.tile(mu.reshape(k, n), (m_count, 1)))
 
     tension, normal, torque = _johancsik(
@@ -379,9 +382,7 @@ class TorqueDragResult:
             "normal_force_element_n": {m: v.tolist() for m, v in self.normal_force_n.items()},
             "friction": self.friction.tolist(),
             "tension_n": {m: v.tolist() for m, v in self.tension_n.items()},
-            "torque_nm": {
-                m: v.tolist() for m, v in self.torque_nm.items() if m in ROTATING_MODES
-            },
+            "torque_nm": {m: v.tolist() for m, v in self.torque_nm.items() if m in ROTATING_MODES},
             "hookload_n": {m: float(v) for m, v in self.hookload_n.items()},
             "surface_torque_nm": self.surface_torque_nm,
             "surface_torque_mode": self.surface_torque_mode,
@@ -658,7 +659,9 @@ def friction_sweep(
     )
     if factors.size == 0:
         raise InputError("at least one friction factor is needed", where="friction_factors")
-    cased = None if cased_factor_fixed is None else _check_number(cased_factor_fixed, "friction.cased")
+    cased = (
+        None if cased_factor_fixed is None else _check_number(cased_factor_fixed, "friction.cased")
+    )
     rho = _check_number(mud_density_kg_m3, "fluid.density")
     wob = _check_number(wob_n, "operation.wob")
     tob = _check_number(bit_torque_nm, "operation.bit_torque")
@@ -695,3 +698,96 @@ def friction_sweep(
             {m: _readonly(torque_top[modes.index(m)]) for m in rotating}
         ),
     )
+
+
+# --- case-level entry points (CLI, report, damping setup) -------------------------------------
+
+BROOMSTICK_FACTORS = (0.1, 0.2, 0.3, 0.4, 0.5)
+"""Open-hole friction factors of the case broomstick chart, with the case's own factor added."""
+
+BROOMSTICK_DEPTHS = 20
+"""Number of bit depths of the case broomstick chart."""
+
+
+def torque_drag_for_case(case, grid: Grid | None = None) -> TorqueDragResult:
+    """Torque and drag of a case at its operating point, all :data:`MODES`.
+
+    Parameters
+    ----------
+    case : drillwave.case.Case
+        A validated case with a ``friction`` section; mud density from ``fluid.density``,
+        WOB and bit torque from ``operation``.
+    grid : Grid, optional
+        The case's grid; built with :func:`drillwave.string.builder.build_grid` when omitted.
+
+    Returns
+    -------
+    TorqueDragResult
+
+    Raises
+    ------
+    InputError
+        Without a friction section, or on inputs :func:`torque_drag` refuses (located in the
+        case file).
+    """
+    friction = case.require_friction()
+    if grid is None:
+        from drillwave.string.builder import build_grid
+
+        grid = build_grid(case)
+    try:
+        return torque_drag(
+            grid,
+            mud_density_kg_m3=case.fluid.density,
+            friction_cased=friction.cased,
+            friction_open_hole=friction.open_hole,
+            wob_n=case.operation.wob,
+            bit_torque_nm=case.operation.bit_torque,
+        )
+    except InputError as exc:
+        raise exc.located(file=case.source) from None
+
+
+def broomstick_for_case(
+    case,
+    *,
+    bit_depths_m: Sequence[float] | None = None,
+    friction_factors: Sequence[float] | None = None,
+) -> BroomstickResult:
+    """Broomstick chart of a case: hookload vs bit depth for several open-hole factors.
+
+    The cased factor is held at the case's ``friction.cased``; the open-hole factor is swept.
+
+    Parameters
+    ----------
+    case : drillwave.case.Case
+        A validated case with a ``friction`` section.
+    bit_depths_m : sequence of float, optional
+        Bit depths [m]; default :data:`BROOMSTICK_DEPTHS` depths evenly from 1/20 of the
+        operating bit depth to the operating bit depth.
+    friction_factors : sequence of float, optional
+        Open-hole factors [-]; default :data:`BROOMSTICK_FACTORS` and the case's own
+        ``friction.open_hole``.
+
+    Returns
+    -------
+    BroomstickResult (modes ``trip_out``, ``trip_in``, ``rotating``)
+    """
+    friction = case.require_friction()
+    from drillwave.string.builder import grids_for_depths
+
+    bit = case.bit_depth_m
+    if bit_depths_m is None:
+        bit_depths_m = np.linspace(bit / BROOMSTICK_DEPTHS, bit, BROOMSTICK_DEPTHS)
+    if friction_factors is None:
+        friction_factors = sorted({*BROOMSTICK_FACTORS, float(friction.open_hole)})
+    grids = grids_for_depths(case, bit_depths_m)
+    try:
+        return friction_sweep(
+            grids,
+            friction_factors,
+            mud_density_kg_m3=case.fluid.density,
+            cased_factor_fixed=friction.cased,
+        )
+    except InputError as exc:
+        raise exc.located(file=case.source) from None

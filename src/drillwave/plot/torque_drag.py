@@ -51,14 +51,17 @@ def plot_torque_drag(result, ax=None, units: str = "si"):
     emd = from_si(result.element_md_m, "length", u["length"])
     for mode in result.modes:
         color, label = _MODE_STYLE[mode]
-        axes[0].plot(from_si(result.tension_n[mode], "force", u["force"]), md, color=color,
-                     label=label)
+        axes[0].plot(
+            from_si(result.tension_n[mode], "force", u["force"]), md, color=color, label=label
+        )
         per_length = result.normal_force_n[mode] / result.length_m
-        axes[1].plot(from_si(per_length, "stiffness", u["force_per_length"]), emd, color=color,
-                     label=label)
+        axes[1].plot(
+            from_si(per_length, "stiffness", u["force_per_length"]), emd, color=color, label=label
+        )
         if mode in ("rotating", "rotating_on_bottom"):
-            axes[2].plot(from_si(result.torque_nm[mode], "torque", u["torque"]), md,
-                         color=color, label=label)
+            axes[2].plot(
+                from_si(result.torque_nm[mode], "torque", u["torque"]), md, color=color, label=label
+            )
     axes[0].axvline(0.0, color="0.5", lw=0.8)
     axes[0].set_xlabel(f"axial force [{u['force']}] (tension +)")
     axes[1].set_xlabel(f"normal force per length [{u['force_per_length']}]")
@@ -101,10 +104,22 @@ def plot_broomstick(result, ax=None, units: str = "si"):
         loads = from_si(result.hookload_n[mode], "force", u["force"])
         for j, mu in enumerate(factors):
             alpha = 0.35 + 0.65 * (j + 1) / factors.size
-            ax.plot(loads[j, order], depth[order], color=color, alpha=alpha, lw=1.2,
-                    label=label if j == factors.size - 1 else None)
-            ax.annotate(f"{mu:g}", (loads[j, order[-1]], depth[order[-1]]), fontsize=6,
-                        color=color, textcoords="offset points", xytext=(2, -2))
+            ax.plot(
+                loads[j, order],
+                depth[order],
+                color=color,
+                alpha=alpha,
+                lw=1.2,
+                label=label if j == factors.size - 1 else None,
+            )
+            ax.annotate(
+                f"{mu:g}",
+                (loads[j, order[-1]], depth[order[-1]]),
+                fontsize=6,
+                color=color,
+                textcoords="offset points",
+                xytext=(2, -2),
+            )
     ax.set_xlabel(f"hookload [{u['force']}]")
     ax.set_ylabel(f"bit depth [{u['length']}]")
     if not ax.yaxis_inverted():
