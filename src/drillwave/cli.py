@@ -97,9 +97,11 @@ def _cmd_survey(args) -> None:
             f"{'[' + length + ']':>10s} {'[deg]':>7s} {'[deg]':>7s} {'[' + length + ']':>10s} "
             f"{'[' + length + ']':>10s} {'[' + length + ']':>10s} {'[' + dls + ']':>7s}",
         ]
+
         def conv(x):
             return from_si(x, "length", length)
-        dls_values = from_si(np.radians(survey.dls_deg_per_30m) / 30.0, "dogleg", dls)
+
+        dls_values = from_si(survey.dls_rad_per_m, "dogleg", dls)
         for i in range(survey.md_m.size):
             rows.append(
                 f"{conv(survey.md_m[i]):10.2f} {survey.inc_deg[i]:7.2f} {survey.azi_deg[i]:7.2f} "
@@ -201,6 +203,7 @@ def _cmd_check(args) -> None:
     def human() -> str:
         def conv(x, u=length):
             return from_si(x, "length", u)
+
         out = [
             f"{case.source}: valid — {case.name} ({case.units} units)",
             f"  bit depth {conv(grid.bit_depth_m):.1f} {length}; string as written "

@@ -30,6 +30,7 @@ import numpy as np
 from drillwave.case import Case, Component, resolve_path
 from drillwave.errors import InputError
 from drillwave.string.grid import Grid, PlacedComponent
+from drillwave.units import to_si
 
 
 def well_survey(case: Case):
@@ -51,7 +52,7 @@ def well_survey(case: Case):
             raise exc.located(file=str(path)) from None
     if well.stations is not None:
         rows = np.asarray(well.stations, dtype=float)
-        factor = 0.3048 if case.units == "oilfield" else 1.0
+        factor = to_si(1.0, "length", case.units)
         return survey_from_stations(
             rows[:, 0] * factor,
             rows[:, 1],
@@ -82,8 +83,6 @@ _PLAN_KINDS = {
 
 def _plan_in_si(case: Case) -> dict:
     """The plan mapping with quantities converted: lengths [m], angles [deg], rates [deg/30m]."""
-    from drillwave.units import to_si
-
     out: dict = {}
     for key, value in (case.well.plan or {}).items():
         kind = _PLAN_KINDS.get(key)

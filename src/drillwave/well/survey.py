@@ -125,13 +125,28 @@ def minimum_curvature(md_m, inc_rad, azi_rad):
         Dogleg angle β of each interval [rad] (eq. C.8).
     """
     md = np.asarray(md_m, dtype=float)
-    t = tangent_vectors(inc_rad, azi_rad)
-    t1, t2 = t[:-1], t[1:]
-    beta = dogleg_angle(t1, t2)
-    step = (0.5 * np.diff(md) * ratio_factor(beta))[:, None] * (t1 + t2)
-    pos = np.zeros((md.shape[0], 3))
-    np.cumsum(step, axis=0, out=pos[1:])
-    return pos[:, 2], pos[:, 0], pos[:, 1], beta
+    inc = np.asarray(inc_rad, dtype=float)
+    azi = np.asarray(azi_rad, dtype=float)
+    # tangent components (eq. C.2), kept as separate 1-D arrays: faster than (n, 3) stacks
+    sin_inc = np.sin(inc)
+    tn = sin_inc * np.cos(azi)
+    te = sin_inc * np.sin(azi)
+    tv = np.cos(inc)
+    dn, de, dv = np.diff(tn), np.diff(te), np.diff(tv)
+    sn, se, sv = tn[1:] + tn[:-1], te[1:] + te[:-1], tv[1:] + tv[:-1]
+    # β = 2 atan2(|t2 − t1|, |t2 + t1|), as dogleg_angle (eq. C.8)
+    beta = 2.0 * np.arctan2(
+        np.sqrt(dn * dn + de * de + dv * dv), np.sqrt(sn * sn + se * se + sv * sv)
+    )
+    half = 0.5 * np.diff(md) * ratio_factor(beta)  # eq. C.10
+    n = md.shape[0]
+    north = np.zeros(n)
+    east = np.zeros(n)
+    tvd = np.zeros(n)
+    np.cumsum(half * sn, out=north[1:])
+    np.cumsum(half * se, out=east[1:])
+    np.cumsum(half * sv, out=tvd[1:])
+    return tvd, north, east, beta
 
 
 def _sin_ratio(x, beta):
@@ -269,8 +284,7 @@ class Survey:
 
     def __post_init__(self):
         n = None
-        for name in ("md_m", "inc_deg", "azi_deg", "tvd_m", "north_m", "east_m",
-                     "dls_deg_per_30m"):
+        for name in ("md_m", "inc_deg", "azi_deg", "tvd_m", "north_m", "east_m", "dls_deg_per_30m"):
             arr = _frozen_array(getattr(self, name))
             if arr.ndim != 1 or (n is not None and arr.shape[0] != n):
                 raise ValueError(f"Survey.{name} must be 1-D with one value per station")
@@ -306,6 +320,13 @@ class Survey:
         """Dogleg angle of each interval [rad], shape (n − 1,) (Shor 2016 eq. C.8)."""
         t = self.tangents
         return dogleg_angle(t[:-1], t[1:])
+
+    @property
+    def dls_rad_per_m(self) -> np.ndarray:
+        """Dogleg severity of the interval ending at each station [rad/m], 0 at the first."""
+        out = np.zeros(self.n_stations)
+        out[1:] = self.dogleg_rad / np.diff(self.md_m)
+        return out
 
     @property
     def closure_azimuth_deg(self) -> float:
@@ -471,7 +492,8 @@ class Survey:
         return {"source": self.source, "stations": stations}
 
     def plot(self, units: str = "si", *, azimuth_deg: float | None = None, fig=None):
-        """Plan view, vertical section and DLS against MD (:func:`drillwave.plot.survey.plot_survey`).
+        """Plan view, vertical section and DLS against MD (see
+        :func:`drillwave.plot.survey.plot_survey`).
 
         Parameters
         ----------
@@ -560,47 +582,61 @@ def survey_from_stations(
         try:
             arr = np.asarray(values, dtype=float)
         except (TypeError, ValueError) as exc:
-            raise InputError(f"{name} values must be numbers ({exc})", file=err_file,
-                             where=where) from None
+            raise InputError(
+                f"{name} values must be numbers ({exc})", file=err_file, where=where
+            ) from None
         if arr.ndim != 1:
-            raise InputError(f"{name} must be a 1-D list of numbers, one per station",
-                             file=err_file, where=where)
+            raise InputError(
+                f"{name} must be a 1-D list of numbers, one per station", file=err_file, where=where
+            )
         arrays[name] = arr
     md, inc, azi = arrays["md"], arrays["inclination"], arrays["azimuth"]
     if not (md.shape == inc.shape == azi.shape):
         raise InputError(
             f"MD, inclination and azimuth must have one value per station "
-            f"(got {md.shape[0]}, {inc.shape[0]}, {azi.shape[0]})", file=err_file, where=where)
+            f"(got {md.shape[0]}, {inc.shape[0]}, {azi.shape[0]})",
+            file=err_file,
+            where=where,
+        )
     n = md.shape[0]
     if station_labels is not None and len(station_labels) != n:
         raise ValueError("station_labels must have one label per station")
     if n < 2:
-        raise InputError(f"a survey needs at least two stations, got {n}", file=err_file,
-                         where=where)
-    for name, arr, unit in (("MD", md, "m"), ("inclination", inc, "deg"),
-                            ("azimuth", azi, "deg")):
+        raise InputError(
+            f"a survey needs at least two stations, got {n}", file=err_file, where=where
+        )
+    for name, arr, unit in (("MD", md, "m"), ("inclination", inc, "deg"), ("azimuth", azi, "deg")):
         bad = np.flatnonzero(~np.isfinite(arr))
         if bad.size:
             i = int(bad[0])
-            raise InputError(f"{name} {arr[i]!r} {unit} is not a finite number", file=err_file,
-                             where=label(i))
-    for name, value in (("tie-in TVD", tie_in_tvd_m), ("tie-in north", tie_in_north_m),
-                        ("tie-in east", tie_in_east_m)):
+            raise InputError(
+                f"{name} {arr[i]!r} {unit} is not a finite number", file=err_file, where=label(i)
+            )
+    for name, value in (
+        ("tie-in TVD", tie_in_tvd_m),
+        ("tie-in north", tie_in_north_m),
+        ("tie-in east", tie_in_east_m),
+    ):
         if not np.isfinite(value):
-            raise InputError(f"{name} {value!r} m is not a finite number", file=err_file,
-                             where=where)
+            raise InputError(
+                f"{name} {value!r} m is not a finite number", file=err_file, where=where
+            )
     steps = np.diff(md)
     bad = np.flatnonzero(~(steps > 0))
     if bad.size:
         i = int(bad[0]) + 1
         raise InputError(
             f"MD must increase strictly from station to station: {md[i]:.6g} m follows "
-            f"{md[i - 1]:.6g} m", file=err_file, where=label(i))
+            f"{md[i - 1]:.6g} m",
+            file=err_file,
+            where=label(i),
+        )
     bad = np.flatnonzero((inc < 0.0) | (inc > 180.0))
     if bad.size:
         i = int(bad[0])
-        raise InputError(f"inclination {inc[i]:.6g} deg is outside [0, 180] deg",
-                         file=err_file, where=label(i))
+        raise InputError(
+            f"inclination {inc[i]:.6g} deg is outside [0, 180] deg", file=err_file, where=label(i)
+        )
     azi = np.mod(azi, 360.0)
     azi = np.where(azi >= 360.0, 0.0, azi)  # np.mod(-1e-17, 360) rounds to 360
 
@@ -611,7 +647,9 @@ def survey_from_stations(
         raise InputError(
             f"stations {label(i - 1)} and {label(i)} point in opposite directions "
             f"(dogleg 180 deg): the minimum-curvature arc between them is undefined",
-            file=err_file, where=label(i))
+            file=err_file,
+            where=label(i),
+        )
     return Survey(
         md_m=md,
         inc_deg=inc,
