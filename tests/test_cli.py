@@ -55,8 +55,7 @@ def bad_cases(tmp_path):
     cases.append((["survey", str(tmp_path / "no-such-file.csv")], ["no-such-file.csv"]))
     case_edits = {
         "id-ge-od.yaml": (CASE.replace("id: 2.875", "id: 7"), "string[1].id"),
-        "unknown-unit.yaml": (CASE.replace("length: 5000,", "length: 5000 fts,"),
-                              "unknown unit"),
+        "unknown-unit.yaml": (CASE.replace("length: 5000,", "length: 5000 fts,"), "unknown unit"),
         "negative-friction.yaml": (CASE.replace("cased: 0.2", "cased: -0.2"), "friction.cased"),
         "broken.yaml": ("well: [1, 2\n  x: : y\n", "broken YAML"),
         "unknown-kind.yaml": (CASE.replace("kind: collar", "kind: colar"), "string[1].kind"),
@@ -82,8 +81,12 @@ def test_every_bad_input_is_one_error_line_and_exit_2(tmp_path, capsys):
 def test_console_script_prints_no_traceback(tmp_path):
     # The installed entry point, in a separate process, as a user runs it.
     path = write(tmp_path, "bad.yaml", CASE.replace("kind: collar", "kind: colar"))
-    proc = subprocess.run([sys.executable, "-m", "drillwave.cli", "check", path],
-                          capture_output=True, text=True, check=False)
+    proc = subprocess.run(
+        [sys.executable, "-m", "drillwave.cli", "check", path],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
     assert proc.returncode == 2
     assert proc.stderr.startswith("error: ") and "Traceback" not in proc.stderr
     assert len(proc.stderr.strip().splitlines()) == 1
