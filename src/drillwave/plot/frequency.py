@@ -1,0 +1,102 @@
+"""Figures of the frequency-domain engine.
+
+API
+---
+``plot_response(response, ax=None, units="si", quantity="displacement", frequency_index=None)``
+    Amplitude along MD of a :class:`drillwave.frequency.solve.Response` (Shor 2016 Fig. 4.3).
+``plot_spectrum(frequency_hz, values, ax=None, kind="magnitude", label=None)``
+    Magnitude or phase [deg] of a complex spectrum (mobility, bit impedance) against frequency.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drillwave.errors import InputError
+from drillwave.units import display_units, from_si
+
+_KINDS = {
+    ("axial", "displacement"): ("length", "Displacement amplitude", "m"),
+    ("axial", "force"): ("force", "Force amplitude", "N"),
+    ("torsional", "displacement"): ("angle", "Twist amplitude", "rad"),
+    ("torsional", "force"): ("torque", "Torque amplitude", "N.m"),
+}
+
+
+def _axes(ax):
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        _, ax = plt.subplots()
+    return ax
+
+
+def plot_response(
+    response, ax=None, units: str = "si", quantity: str = "displacement", frequency_index=None
+):
+    """Plot ``|U|`` or ``|F|`` against MD (MD increasing downwards), one curve per frequency.
+
+    Parameters
+    ----------
+    response : Response
+    ax : matplotlib Axes, optional
+    units : {'si', 'oilfield'}
+        Display units (MD in ft and force in lbf for ``oilfield``; angles stay in rad).
+    quantity : {'displacement', 'force'}
+    frequency_index : int, sequence of int or None
+        Frequencies to draw; default: all when there are at most 8, else 8 spread evenly.
+    """
+    if units not in ("si", "oilfield"):
+        raise InputError(
+            f"units '{units}' is not one of si, oilfield", file="<argument>", where="units"
+        )
+    key = (response.motion, quantity)
+    if key not in _KINDS:
+        raise InputError(
+            f"quantity '{quantity}' is not one of displacement, force",
+            file="<argument>",
+            where="quantity",
+        )
+    kind, label, si_unit = _KINDS[key]
+    values = response.displacement if quantity == "displacement" else response.force
+    nf = response.frequency_hz.size
+    if frequency_index is None:
+        idx = np.arange(nf) if nf <= 8 else np.unique(np.linspace(0, nf - 1, 8).astype(int))
+    else:
+        idx = np.atleast_1d(np.asarray(frequency_index, dtype=int))
+    shown = display_units(units)
+    md_unit = shown["length"]
+    md = from_si(response.node_md_m, "length", md_unit)
+    unit = si_unit if kind == "angle" else shown[kind]
+    ax = _axes(ax)
+    for i in idx:
+        amp = np.abs(values[:, i])
+        if kind != "angle":
+            amp = from_si(amp, kind, unit)
+        ax.plot(amp, md, label=f"{response.frequency_hz[i]:.3g} Hz")
+    ax.set_xlabel(f"{label} [{unit}]")
+    ax.set_ylabel(f"MD [{md_unit}]")
+    if not ax.yaxis_inverted():
+        ax.invert_yaxis()
+    ax.legend(fontsize="small")
+    return ax
+
+
+def plot_spectrum(frequency_hz, values, ax=None, kind: str = "magnitude", label=None):
+    """Magnitude (log scale) or phase [deg] of a complex spectrum against frequency [Hz]."""
+    if kind not in ("magnitude", "phase"):
+        raise InputError(
+            f"kind '{kind}' is not one of magnitude, phase", file="<argument>", where="kind"
+        )
+    ax = _axes(ax)
+    values = np.asarray(values)
+    if kind == "magnitude":
+        ax.semilogy(frequency_hz, np.abs(values), label=label)
+        ax.set_ylabel("Magnitude")
+    else:
+        ax.plot(frequency_hz, np.degrees(np.angle(values)), label=label)
+        ax.set_ylabel("Phase [deg]")
+    ax.set_xlabel("Frequency [Hz]")
+    if label is not None:
+        ax.legend(fontsize="small")
+    return ax
