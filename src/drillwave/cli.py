@@ -21,6 +21,10 @@ import numpy as np
 
 from drillwave.errors import InputError
 
+DEMO_CASES = ("horizontal-aot", "vibounce")
+"""Cases ``drillwave demo`` runs: the default (a horizontal well with an AOT) and the
+bit-bounce case of Shor (2016) Tables 4.1-4.2."""
+
 
 class _Parser(argparse.ArgumentParser):
     """argparse that reports a bad command line as one ``error:`` line and exit 2."""
@@ -231,13 +235,13 @@ def _cmd_demo(args) -> None:
         else:
             sys.stdout.write("\n".join(embedded_case_names()) + "\n")
         return
-    from drillwave.report import write_report
+    from drillwave.report import write_demo
 
     out = Path(args.output or "drillwave-demo")
-    summary = write_report(args.case, out, units=args.units, progress=not args.json)
-    _emit(
-        args, summary, lambda: f"wrote {out / 'index.html'} ({len(summary['analyses'])} analyses)"
-    )
+    cases = [args.case] if args.case else list(DEMO_CASES)
+    summary = write_demo(cases, out, units=args.units, progress=not args.json)
+    count = sum(len(c["analyses"]) for c in summary["cases"])
+    _emit(args, summary, lambda: f"wrote {out / 'index.html'} ({count} analyses)")
 
 
 def _cmd_report(args) -> None:
@@ -295,7 +299,13 @@ def build_parser() -> argparse.ArgumentParser:
 
     p = sub.add_parser("demo", help="run every analysis on an embedded case; --list the cases")
     p.add_argument("--list", action="store_true", help="print the embedded case names")
-    p.add_argument("--case", default="horizontal-aot", help="embedded case name or case file")
+    p.add_argument(
+        "--case",
+        default=None,
+        help="embedded case name or case file (default: the demo cases "
+        + ", ".join(DEMO_CASES)
+        + ")",
+    )
     _common(p)
     p.set_defaults(func=_cmd_demo)
 

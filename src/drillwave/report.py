@@ -143,3 +143,27 @@ def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, 
         parts.append("</ul>")
     parts.append("</body></html>")
     (folder / "index.html").write_text("\n".join(parts), encoding="utf-8")
+
+
+def write_demo(
+    cases: list[str], folder: Path, *, units: str = "oilfield", progress: bool = True
+) -> dict:
+    """One report per case in ``folder/<case>/`` and an ``index.html`` linking them."""
+    folder = Path(folder)
+    summaries = []
+    for name in cases:
+        if progress:
+            print(f"{name}:", file=sys.stderr)
+        sub = folder / Path(name).stem
+        summaries.append(write_report(name, sub, units=units, progress=progress))
+    links = "\n".join(
+        f"<li><a href='{Path(s['folder']).name}/index.html'>{html.escape(s['case'])}</a>: "
+        f"{html.escape(', '.join(s['analyses']))}</li>"
+        for s in summaries
+    )
+    (folder / "index.html").write_text(
+        "<!doctype html><html><head><meta charset='utf-8'><title>drillwave demo</title>"
+        f"</head><body><h1>drillwave demo</h1><ul>{links}</ul></body></html>",
+        encoding="utf-8",
+    )
+    return {"folder": str(folder), "cases": summaries}

@@ -764,7 +764,8 @@ def broomstick_for_case(
         A validated case with a ``friction`` section.
     bit_depths_m : sequence of float, optional
         Bit depths [m]; default :data:`BROOMSTICK_DEPTHS` depths evenly from 1/20 of the
-        operating bit depth to the operating bit depth.
+        operating bit depth (or the shallowest depth the string reaches, if deeper) to the
+        operating bit depth.
     friction_factors : sequence of float, optional
         Open-hole factors [-]; default :data:`BROOMSTICK_FACTORS` and the case's own
         ``friction.open_hole``.
@@ -774,11 +775,12 @@ def broomstick_for_case(
     BroomstickResult (modes ``trip_out``, ``trip_in``, ``rotating``)
     """
     friction = case.require_friction()
-    from drillwave.string.builder import grids_for_depths
+    from drillwave.string.builder import grids_for_depths, shallowest_bit_depth_m
 
     bit = case.bit_depth_m
     if bit_depths_m is None:
-        bit_depths_m = np.linspace(bit / BROOMSTICK_DEPTHS, bit, BROOMSTICK_DEPTHS)
+        shallowest = max(bit / BROOMSTICK_DEPTHS, shallowest_bit_depth_m(case) + 1.0)
+        bit_depths_m = np.linspace(min(shallowest, bit), bit, BROOMSTICK_DEPTHS)
     if friction_factors is None:
         friction_factors = sorted({*BROOMSTICK_FACTORS, float(friction.open_hole)})
     grids = grids_for_depths(case, bit_depths_m)

@@ -102,6 +102,16 @@ def _plan_in_si(case: Case) -> dict:
     return out
 
 
+def shallowest_bit_depth_m(case: Case) -> float:
+    """The shallowest bit depth the string can reach [m]: all of it but the top drill pipe.
+
+    A string whose top component is not drill pipe reaches only its own length.
+    """
+    if case.string[0].kind != "drill_pipe":
+        return case.string_length_m
+    return float(sum(c.length for c in case.string[1:]))
+
+
 def placed_lengths(case: Case, bit_depth_m: float) -> list[float]:
     """Component lengths [m] for a bit depth (drill pipe added or removed at the top)."""
     lengths = [c.length for c in case.string]

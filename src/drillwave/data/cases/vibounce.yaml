@@ -21,4 +21,4 @@ fluid: {density: 10 ppg}
 friction: {cased: 0.2, open_hole: 0.3}
 rig: {surface_mass: 35000 lb, lines: 10, line_diameter: 1.5 in}
 operation: {bit_depth: 8487.2 ft, rpm: 100, wob: 30 klbf}
-damping: {levels: [0.5, 1.0, 2.0], constant: 1.0}
+damping: {levels: [25, 50, 100], constant: 50}   # N·s/m² per metre of string (the text lost the values)

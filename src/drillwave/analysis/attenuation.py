@@ -1,0 +1,580 @@
+"""Attenuation of axial vibration along the string and the AOT's acceleration at a recorder.
+
+Shor (2016) §4.9.1: two downhole recorders at fixed distances above the bit; the ratio of the
+axial acceleration amplitudes they see,
+
+    Z_U/L = |a_upper| / |a_lower|,   a = −ω² U                   (eq. 4.20, DESIGN.md errata)
+
+against bit depth, for a range of frictional damping (Fig. 4.20). At one frequency the ratio of
+RMS values of harmonic signals is the ratio of their amplitudes, so eq. 4.20 needs no time
+signal. Friction enters as the energy-equivalent viscous damping of Coulomb wall friction
+(eq. 4.5, ``C = 4 μ N / (π ω X)`` per length, with the torque-and-drag normal force ``N`` of
+each bit depth and the case's assumed amplitude ``X``, 0.5 in by default, §4.9.1). Each curve
+scales that Coulomb damping by a factor (``friction_scales``; equivalently the friction factor
+μ of eq. 4.5 with ``N`` held, or ``X`` divided by the factor); scale 1 is "as calculated by
+Coulomb friction", larger scales are the blue→violet curves of Fig. 4.20. The curves always
+include Coulomb wall friction, whether or not the case's damping section switches it on (this
+is the analysis of frictional damping); scale 0 removes it. The case's other damping (constant,
+mud, structural η) is kept in every curve.
+
+Shor (2016) §4.9.2, Fig. 4.24: the acceleration amplitude the AOT produces at a recorder a fixed
+distance from it in the string, as the bit — and the tool with it — moves through the curve:
+:func:`recorder_acceleration_for_case`, with the case's own damping.
+
+Sensors are taken at the grid node nearest to the asked position; the node MDs are reported.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from drillwave.analysis import setup
+from drillwave.analysis.spectra import (
+    _length_unit,
+    case_damping,
+    case_normal_force_n,
+    check_bit_depths,
+    check_frequencies,
+    compact_damping,
+)
+from drillwave.case import Case
+from drillwave.errors import InputError
+from drillwave.string.grid import GRAVITY, Grid
+from drillwave.units import from_si
+
+SOURCES = ("bit", "aot")
+"""Where the harmonic force acts: a unit force at the bit, or the case's AOTs."""
+
+DEFAULT_FRICTION_SCALES = (1.0, 2.0, 4.0, 8.0)
+"""Multiples of the Coulomb-equivalent damping drawn by default (Fig. 4.20: "as calculated by
+Coulomb friction" and three levels of increasing friction)."""
+
+_CLI = "<command line>"
+
+
+# ------------------------------------------------------------------------------------------
+# Pure array functions
+# ------------------------------------------------------------------------------------------
+
+
+def attenuation_ratio(displacement_upper, displacement_lower) -> np.ndarray:
+    """``Z_U/L = |a_upper| / |a_lower|`` (Shor 2016 eq. 4.20).
+
+    With ``a = −ω² U`` at one frequency the ω² cancels: the ratio of displacement amplitudes.
+
+    Parameters
+    ----------
+    displacement_upper, displacement_lower : array_like, complex
+        Displacements [m] at the upper and lower sensor (same shape).
+
+    Returns
+    -------
+    ndarray
+        The ratio [-] (< 1: the vibration decays upwards from the lower sensor).
+    """
+    return np.abs(np.asarray(displacement_upper)) / np.abs(np.asarray(displacement_lower))
+
+
+def friction_damping_levels(base, coulomb, scales) -> np.ndarray:
+    """Damping per length for each friction level: ``base + s · coulomb``.
+
+    Parameters
+    ----------
+    base : array_like, shape (n,) or (n, 1)
+        Damping without wall friction [N·s/m²].
+    coulomb : array_like, shape (n,) or (n, 1)
+        Coulomb-equivalent damping of the wall friction at scale 1 [N·s/m²].
+    scales : array_like, shape (ns,)
+        Friction scales [-].
+
+    Returns
+    -------
+    ndarray, shape (n, ns)
+        One column per level (the engine's frequency axis carries the levels).
+    """
+    b = np.asarray(base, dtype=float).reshape(-1, 1)
+    c = np.asarray(coulomb, dtype=float).reshape(-1, 1)
+    return b + c * np.asarray(scales, dtype=float)[np.newaxis, :]
+
+
+# ------------------------------------------------------------------------------------------
+# Results
+# ------------------------------------------------------------------------------------------
+
+
+def _label(scale: float) -> str:
+    return f"coulomb x{scale:g}"
+
+
+@dataclass(frozen=True, eq=False)
+class AttenuationResult:
+    """Attenuation between two sensors against bit depth (Shor 2016 Fig. 4.20).
+
+    Attributes
+    ----------
+    bit_depth_m : ndarray, shape (nd,)
+        [m].
+    frequency_hz : float
+        Frequency of the harmonic force [Hz].
+    source : str
+        ``bit`` (a unit force at the bit) or ``aot`` (the case's AOTs).
+    upper_sensor_from_bit_m, lower_sensor_from_bit_m : float
+        Asked distances of the sensors above the bit [m].
+    upper_sensor_md_m, lower_sensor_md_m : ndarray, shape (nd,)
+        MD of the sensor nodes at each bit depth [m].
+    friction_scale : dict of str to float
+        Scale of the Coulomb-equivalent damping of each curve [-].
+    attenuation : dict of str to ndarray (nd,)
+        ``Z_U/L`` per friction level [-].
+    upper_acceleration_m_s2, lower_acceleration_m_s2 : dict of str to ndarray (nd,)
+        Acceleration amplitudes at the sensors [m/s²] for the source's force.
+    """
+
+    bit_depth_m: np.ndarray
+    frequency_hz: float
+    source: str
+    upper_sensor_from_bit_m: float
+    lower_sensor_from_bit_m: float
+    upper_sensor_md_m: np.ndarray
+    lower_sensor_md_m: np.ndarray
+    friction_scale: dict
+    attenuation: dict
+    upper_acceleration_m_s2: dict
+    lower_acceleration_m_s2: dict
+
+    def to_json(self) -> dict:
+        """``{"bit_depth_m", "attenuation": {"<label>": [...]}, ...}``."""
+        return {
+            "bit_depth_m": self.bit_depth_m.tolist(),
+            "attenuation": {k: v.tolist() for k, v in self.attenuation.items()},
+            "friction_scale": dict(self.friction_scale),
+            "frequency_hz": self.frequency_hz,
+            "source": self.source,
+            "upper_sensor_from_bit_m": self.upper_sensor_from_bit_m,
+            "lower_sensor_from_bit_m": self.lower_sensor_from_bit_m,
+            "upper_sensor_md_m": self.upper_sensor_md_m.tolist(),
+            "lower_sensor_md_m": self.lower_sensor_md_m.tolist(),
+            "upper_acceleration_m_s2": {
+                k: v.tolist() for k, v in self.upper_acceleration_m_s2.items()
+            },
+            "lower_acceleration_m_s2": {
+                k: v.tolist() for k, v in self.lower_acceleration_m_s2.items()
+            },
+        }
+
+    def plot(self, ax=None, units: str = "si"):
+        """``Z_U/L`` against bit depth, one curve per friction level (low red → high violet).
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+
+        length_unit = _length_unit(units)
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+        else:
+            fig = ax.figure
+        depth = from_si(self.bit_depth_m, "length", length_unit)
+        colors = plt.get_cmap("rainbow")(np.linspace(1.0, 0.0, max(len(self.attenuation), 2)))
+        for color, (label, z) in zip(colors, self.attenuation.items(), strict=False):
+            ax.plot(depth, z, color=color, label=label)
+        ax.set_xlabel(f"bit depth [{length_unit}]")
+        ax.set_ylabel("attenuation $Z_{U/L}$ = |a upper| / |a lower| [-]")
+        ax.set_title(f"{self.source} source at {self.frequency_hz:g} Hz")
+        ax.legend()
+        return fig
+
+
+@dataclass(frozen=True, eq=False)
+class RecorderResult:
+    """Acceleration the AOT produces at a recorder as the tool moves (Shor 2016 Fig. 4.24).
+
+    Attributes
+    ----------
+    bit_depth_m, aot_md_m, recorder_md_m : ndarray, shape (nd,)
+        Bit depth, MD of the AOT's force node and of the recorder node [m].
+    acceleration_m_s2 : ndarray, shape (nd,)
+        Axial acceleration amplitude ``ω² |U|`` at the recorder [m/s²].
+    frequency_hz : float
+        AOT frequency [Hz].
+    force_n : float
+        Total AOT force amplitude [N].
+    recorder_from_aot_m : float
+        Asked distance of the recorder above the AOT [m] (negative: below).
+    """
+
+    bit_depth_m: np.ndarray
+    aot_md_m: np.ndarray
+    recorder_md_m: np.ndarray
+    acceleration_m_s2: np.ndarray
+    frequency_hz: float
+    force_n: float
+    recorder_from_aot_m: float
+
+    @property
+    def acceleration_g(self) -> np.ndarray:
+        """Acceleration amplitude in standard gravities [-]."""
+        return self.acceleration_m_s2 / GRAVITY
+
+    def to_json(self) -> dict:
+        """``{"bit_depth_m", "aot_md_m", "recorder_md_m", "acceleration_m_s2",
+        "acceleration_g", ...}``."""
+        return {
+            "bit_depth_m": self.bit_depth_m.tolist(),
+            "aot_md_m": self.aot_md_m.tolist(),
+            "recorder_md_m": self.recorder_md_m.tolist(),
+            "acceleration_m_s2": self.acceleration_m_s2.tolist(),
+            "acceleration_g": self.acceleration_g.tolist(),
+            "frequency_hz": self.frequency_hz,
+            "force_n": self.force_n,
+            "recorder_from_aot_m": self.recorder_from_aot_m,
+        }
+
+    def plot(self, ax=None, units: str = "si"):
+        """Acceleration amplitude [g] at the recorder against bit depth.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+
+        length_unit = _length_unit(units)
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
+        else:
+            fig = ax.figure
+        ax.plot(from_si(self.bit_depth_m, "length", length_unit), self.acceleration_g)
+        ax.set_xlabel(f"bit depth [{length_unit}]")
+        ax.set_ylabel("axial acceleration amplitude at the recorder [g]")
+        ax.set_title(
+            f"AOT at {self.frequency_hz:g} Hz, recorder {self.recorder_from_aot_m:g} m above it"
+        )
+        return fig
+
+
+# ------------------------------------------------------------------------------------------
+# Helpers
+# ------------------------------------------------------------------------------------------
+
+
+def _aots(case: Case, where: str):
+    aots = setup.aot_components(case)
+    if not aots:
+        raise InputError(
+            "the case has no aot component in its string; add one or use the bit source",
+            file=_CLI,
+            where=where,
+        )
+    return aots
+
+
+def _aot_frequency(case: Case, where: str = "--frequency") -> float:
+    """The common frequency of the case's AOTs [Hz]."""
+    freqs = {setup.aot_frequency_hz(case, comp) for _, comp in _aots(case, where)}
+    if len(freqs) > 1:
+        raise InputError(
+            "the case's AOTs run at different frequencies "
+            f"({', '.join(f'{f:g}' for f in sorted(freqs))} Hz); give the frequency",
+            file=_CLI,
+            where=where,
+        )
+    return freqs.pop()
+
+
+def _aot_sources(case: Case, grid: Grid):
+    from drillwave.frequency.solve import Source
+
+    return tuple(
+        Source(
+            node=setup.aot_node(grid, index), amplitude=setup.aot_force_n(case, comp), kind="force"
+        )
+        for index, comp in setup.aot_components(case)
+    )
+
+
+def _distance(value, where: str) -> float:
+    try:
+        d = float(value)
+    except (TypeError, ValueError):
+        raise InputError("give a distance in metres", file=_CLI, where=where) from None
+    if not np.isfinite(d):
+        raise InputError("the distance must be finite [m]", file=_CLI, where=where)
+    return d
+
+
+def _coulomb_per_length(case: Case, grid: Grid, omega: float) -> np.ndarray:
+    """Coulomb-equivalent axial damping at scale 1 per element [N·s/m²] (eq. 4.5)."""
+    from drillwave.mechanics.damping import coulomb_equivalent_axial
+
+    normal = case_normal_force_n(case, grid)
+    friction = setup.friction_per_element(case, grid)
+    return coulomb_equivalent_axial(
+        normal / grid.length_m, friction, np.array([omega]), case.damping.axial_amplitude
+    )[:, 0]
+
+
+# ------------------------------------------------------------------------------------------
+# Case entry points
+# ------------------------------------------------------------------------------------------
+
+
+def attenuation_for_case(
+    case: Case,
+    *,
+    upper_sensor_from_bit_m: float,
+    lower_sensor_from_bit_m: float,
+    frequency_hz: float | None = None,
+    source: str = "bit",
+    bit_depths_m=None,
+    friction_scales: Sequence[float] = DEFAULT_FRICTION_SCALES,
+    top: str | None = None,
+    bit: str | None = None,
+) -> AttenuationResult:
+    """Attenuation ``Z_U/L`` between two sensors against bit depth (Shor 2016 eq. 4.20).
+
+    Parameters
+    ----------
+    case : Case
+    upper_sensor_from_bit_m, lower_sensor_from_bit_m : float
+        Distances of the two sensors above the bit [m] (they travel with the BHA); the upper
+        one must be farther from the bit, both inside the string at every bit depth.
+    frequency_hz : float, optional
+        Frequency of the harmonic force [Hz], > 0; default the AOT's frequency when the case
+        has an AOT; required otherwise.
+    source : {'bit', 'aot'}
+        A unit axial force at the bit (bit–rock excitation) or the case's AOT forces at their
+        nodes.
+    bit_depths_m : array_like, optional
+        Bit depths [m]; default 40 from 30 % of TD to TD.
+    friction_scales : sequence of float
+        Multiples (≥ 0) of the Coulomb-equivalent damping, one curve each (module notes).
+    top, bit : str, optional
+        Boundary kinds (default the case's, see :mod:`drillwave.analysis.setup`).
+
+    Returns
+    -------
+    AttenuationResult
+
+    Raises
+    ------
+    InputError
+        Upper sensor not above the lower one or outside the string (``--upper-sensor``,
+        ``--lower-sensor``), frequency ≤ 0 or missing (``--frequency``), ``source="aot"``
+        without an AOT or an unknown source (``--source``), bit depths outside the well path
+        (``--depths``), bad friction scales (``--friction-scales``).
+    """
+    from drillwave.frequency.solve import Source, solve
+    from drillwave.string.builder import build_grid, well_survey
+
+    if source not in SOURCES:
+        raise InputError(
+            f"source '{source}' is not one of {', '.join(SOURCES)}", file=_CLI, where="--source"
+        )
+    if source == "aot":
+        _aots(case, "--source")
+    if frequency_hz is None:
+        if not setup.aot_components(case):
+            raise InputError(
+                "the case has no AOT to take the frequency from; give the frequency [Hz]",
+                file=_CLI,
+                where="--frequency",
+            )
+        frequency = _aot_frequency(case)
+    else:
+        frequency = float(check_frequencies(frequency_hz)[0])
+        if np.size(frequency_hz) != 1:
+            raise InputError("give one frequency [Hz]", file=_CLI, where="--frequency")
+    scales = np.atleast_1d(np.asarray(friction_scales, dtype=float))
+    if scales.ndim != 1 or scales.size == 0:
+        raise InputError("give one or more friction scales", file=_CLI, where="--friction-scales")
+    if not np.all(np.isfinite(scales)) or np.any(scales < 0):
+        raise InputError(
+            "friction scales must be finite and >= 0", file=_CLI, where="--friction-scales"
+        )
+    upper = _distance(upper_sensor_from_bit_m, "--upper-sensor")
+    lower = _distance(lower_sensor_from_bit_m, "--lower-sensor")
+    if lower < 0:
+        raise InputError(
+            f"the lower sensor must be at or above the bit (distance >= 0 m), got {lower:g} m",
+            file=_CLI,
+            where="--lower-sensor",
+        )
+    if upper <= lower:
+        raise InputError(
+            f"the upper sensor ({upper:g} m above the bit) must be farther above the bit than "
+            f"the lower sensor ({lower:g} m)",
+            file=_CLI,
+            where="--upper-sensor",
+        )
+    survey = well_survey(case)
+    depths = check_bit_depths(case, bit_depths_m, survey)
+    if upper >= float(depths.min()):
+        raise InputError(
+            f"the upper sensor ({upper:g} m above the bit) is outside the string at the "
+            f"shallowest bit depth {depths.min():.2f} m",
+            file=_CLI,
+            where="--upper-sensor",
+        )
+    top_b = setup.top_boundary(case, "axial", top)
+    bit_b = setup.bit_boundary(case, "axial", bit)
+    omega = 2.0 * np.pi * frequency
+    f_columns = np.full(scales.size, frequency)  # the engine's frequency axis carries the levels
+    z = np.empty((depths.size, scales.size))
+    au = np.empty_like(z)
+    al = np.empty_like(z)
+    upper_md = np.empty(depths.size)
+    lower_md = np.empty(depths.size)
+    for i, depth in enumerate(depths):
+        grid = build_grid(case, float(depth), survey=survey)
+        base = setup.damping_for(
+            case,
+            grid,
+            "axial",
+            np.array([frequency]),
+            normal_force_n=np.zeros(grid.n_elements),
+        )[:, 0]
+        damping = friction_damping_levels(base, _coulomb_per_length(case, grid, omega), scales)
+        sources = (
+            _aot_sources(case, grid)
+            if source == "aot"
+            else (Source(node=grid.n_elements, amplitude=1.0, kind="force"),)
+        )
+        response = solve(
+            grid,
+            f_columns,
+            motion="axial",
+            top=top_b,
+            bit=bit_b,
+            sources=sources,
+            damping_per_length=compact_damping(damping),
+        )
+        nu = grid.node_at(grid.bit_depth_m - upper)
+        nl = grid.node_at(grid.bit_depth_m - lower)
+        upper_md[i] = grid.node_md_m[nu]
+        lower_md[i] = grid.node_md_m[nl]
+        du, dl = response.displacement[nu], response.displacement[nl]
+        if np.any(np.abs(dl) == 0):
+            raise InputError(
+                "the lower sensor sits on a node that does not move (a fixed bit?); move it "
+                "above the bit",
+                file=_CLI,
+                where="--lower-sensor",
+            )
+        z[i] = attenuation_ratio(du, dl)
+        au[i] = omega**2 * np.abs(du)
+        al[i] = omega**2 * np.abs(dl)
+    labels = [_label(s) for s in scales]
+    return AttenuationResult(
+        bit_depth_m=depths,
+        frequency_hz=frequency,
+        source=source,
+        upper_sensor_from_bit_m=upper,
+        lower_sensor_from_bit_m=lower,
+        upper_sensor_md_m=upper_md,
+        lower_sensor_md_m=lower_md,
+        friction_scale={lab: float(s) for lab, s in zip(labels, scales, strict=True)},
+        attenuation={lab: z[:, k] for k, lab in enumerate(labels)},
+        upper_acceleration_m_s2={lab: au[:, k] for k, lab in enumerate(labels)},
+        lower_acceleration_m_s2={lab: al[:, k] for k, lab in enumerate(labels)},
+    )
+
+
+def recorder_acceleration_for_case(
+    case: Case,
+    *,
+    recorder_from_aot_m: float,
+    bit_depths_m=None,
+    top: str | None = None,
+    bit: str | None = None,
+) -> RecorderResult:
+    """Acceleration amplitude the AOT produces at a recorder as the tool moves (Fig. 4.24).
+
+    Shor (2016) §4.9.2. The recorder sits a fixed distance from the AOT in the string (it is
+    part of the BHA or the string and travels with the tool); the AOT's force (eq. 4.8–4.9 or
+    as given) acts at its node at its frequency, with the case's damping (Coulomb friction
+    from the torque-and-drag normal force of every bit depth when the case asks for it). With
+    several AOTs all act; the distance is measured from the uppermost.
+
+    Parameters
+    ----------
+    case : Case
+        A case with at least one ``aot`` component.
+    recorder_from_aot_m : float
+        Distance of the recorder above the AOT's force node [m]; negative values place it
+        below the tool (e.g. an MWD between the AOT and the bit, as in §4.9.2). It must lie
+        inside the string at every bit depth.
+    bit_depths_m : array_like, optional
+        Bit depths [m]; default 40 from 30 % of TD to TD.
+    top, bit : str, optional
+        Boundary kinds (default the case's).
+
+    Returns
+    -------
+    RecorderResult
+
+    Raises
+    ------
+    InputError
+        No AOT in the case (``--source``), recorder outside the string
+        (``--recorder-from-aot``), bit depths outside the well path (``--depths``).
+    """
+    from drillwave.frequency.solve import solve
+    from drillwave.string.builder import build_grid, well_survey
+
+    aots = _aots(case, "--source")
+    frequency = _aot_frequency(case)
+    distance = _distance(recorder_from_aot_m, "--recorder-from-aot")
+    survey = well_survey(case)
+    depths = check_bit_depths(case, bit_depths_m, survey)
+    top_b = setup.top_boundary(case, "axial", top)
+    bit_b = setup.bit_boundary(case, "axial", bit)
+    f = np.array([frequency])
+    omega = 2.0 * np.pi * frequency
+    first = aots[0][0]
+    acc = np.empty(depths.size)
+    aot_md = np.empty(depths.size)
+    rec_md = np.empty(depths.size)
+    force = 0.0
+    for i, depth in enumerate(depths):
+        grid = build_grid(case, float(depth), survey=survey)
+        node = setup.aot_node(grid, first)
+        target = grid.node_md_m[node] - distance
+        if target < -1e-9 or target > grid.bit_depth_m + 1e-9:
+            raise InputError(
+                f"the recorder ({distance:g} m above the AOT) is outside the string at bit "
+                f"depth {depth:.2f} m, where the AOT is at MD {grid.node_md_m[node]:.2f} m; "
+                f"allowed: {grid.node_md_m[node] - grid.bit_depth_m:.2f} m to "
+                f"{grid.node_md_m[node]:.2f} m",
+                file=_CLI,
+                where="--recorder-from-aot",
+            )
+        sources = _aot_sources(case, grid)
+        force = float(abs(sum(s.amplitude for s in sources)))
+        response = solve(
+            grid,
+            f,
+            motion="axial",
+            top=top_b,
+            bit=bit_b,
+            sources=sources,
+            damping_per_length=case_damping(case, grid, "axial", f),
+        )
+        rnode = grid.node_at(target)
+        acc[i] = omega**2 * abs(response.displacement[rnode, 0])
+        aot_md[i] = grid.node_md_m[node]
+        rec_md[i] = grid.node_md_m[rnode]
+    return RecorderResult(
+        bit_depth_m=depths,
+        aot_md_m=aot_md,
+        recorder_md_m=rec_md,
+        acceleration_m_s2=acc,
+        frequency_hz=frequency,
+        force_n=force,
+        recorder_from_aot_m=distance,
+    )

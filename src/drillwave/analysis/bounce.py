@@ -1,0 +1,663 @@
+"""Roller-cone bit bounce: the phase of the bit dynamic stiffness against rotary speed.
+
+Shor (2016) §4.6.2 and §4.7 (after ViBounce, Nicholson 1986, Kriesels et al. 1999). A bit with
+``lobes`` cones (3 for a tricone) excites the string axially at ``lobes × N`` where ``N`` is the
+bit speed (eq. 4.15, ``ω = RPM · 2π · 3 / 60``); with a motor the bit speed is the surface
+speed plus the motor's rev/gal × flow rate. The string above the bit, hung from the rig (the
+surface-equipment mass on the hoisting-line spring, eq. 4.17 with the DESIGN.md erratum), has
+at the bit the dynamic stiffness
+
+    z_bit(ω) = F_bit / U_bit   [N/m]                                    (eq. 4.16–4.18)
+
+computed by the frequency engine (:func:`drillwave.frequency.solve.end_dynamic_stiffness`, a
+stable Möbius propagation of the rig's ``k + iωc − mω²`` down the chain of element matrices
+instead of the raw product of eq. 4.16). When the bit has an ``axial_stiffness`` (the bit–rock
+spring of Table 4.1, which ViBounce carries as the last element of the chain product), it is
+in series below the string: ``z = z_bit k_r / (z_bit + k_r)``, i.e. the force–displacement
+phase is taken at the rock face, where the lobed bottom-hole pattern is imposed.
+
+The phase between force and displacement is the angle of ``z`` (eq. 4.19), ``φ = arg z``,
+in ``[0°, 180°]`` for the passive string (``Im z ≥ 0``): near 0° the string behaves as a spring
+(force and displacement in phase), near 180° as a mass. Fig. 4.6: with ``φ > 90°`` there are
+parts of each cycle where force and displacement increase together, which the dissertation
+reads as energy being pumped into the bit–rock interaction, so a phase above the threshold
+(90° by default) marks a bounce-prone rotary speed (§4.7: "if greater than a threshold value
+the trilobed bottomhole pattern may form in competent rock").
+
+Unsafe windows
+--------------
+``unsafe_rpm_by_curve`` are the RPM intervals where that curve's phase is above the threshold;
+``unsafe_rpm`` is their union over all curves (a speed is flagged when *any* of the damping
+levels or collar lengths compared says bounce is possible: the conservative reading, since the
+damping of a real well is uncertain). Interval ends are the linearly interpolated threshold
+crossings between RPM samples; a window that reaches an end of the RPM range stops there.
+
+Default RPM range: 20–250 RPM (surface), which covers the rotary speeds of the ViBounce
+demonstration (Fig. 4.7–4.8) and of roller-cone drilling generally; 500 points.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from drillwave.case import Case
+from drillwave.errors import InputError
+
+DEFAULT_RPM_MIN = 20.0
+"""Lowest surface rotary speed of the default bounce diagram [rpm]."""
+DEFAULT_RPM_MAX = 250.0
+"""Highest surface rotary speed of the default bounce diagram [rpm]."""
+DEFAULT_N_RPM = 500
+"""Number of rotary speeds of the default bounce diagram [-]."""
+DEFAULT_THRESHOLD_DEG = 90.0
+"""Phase above which a rotary speed is bounce-prone [deg] (Shor 2016 Fig. 4.6)."""
+
+_OPTION = "<command line>"
+
+
+# ---------------------------------------------------------------------------------------------
+# Pure array functions
+
+
+def rpm_to_rad_s(rpm) -> np.ndarray:
+    """Rotary speed [rpm] to angular speed [rad/s]."""
+    from drillwave.units import convert
+
+    return np.asarray(rpm, dtype=float) * convert(1.0, "rpm", "rad/s")
+
+
+def excitation_frequency_hz(bit_speed_rad_s, lobes: int) -> np.ndarray:
+    """Axial excitation frequency of a lobed bit [Hz], Shor (2016) eq. 4.15.
+
+    ``f = lobes · Ω_bit / (2π)``; for a tricone at surface speed only,
+    ``ω = 2π f = RPM · 2π · 3 / 60``.
+
+    Parameters
+    ----------
+    bit_speed_rad_s : array_like
+        Bit rotary speed [rad/s].
+    lobes : int
+        Lobes of the bottom-hole pattern (cones of a roller-cone bit) [-].
+    """
+    return lobes * np.asarray(bit_speed_rad_s, dtype=float) / (2.0 * np.pi)
+
+
+def series_rock_spring(string_stiffness, rock_stiffness_n_per_m: float | None) -> np.ndarray:
+    """Bit dynamic stiffness with the bit–rock spring in series below the string [N/m].
+
+    ``z = z_s k_r / (z_s + k_r)`` (two springs in series: the bit element of Shor 2016
+    Table 4.1 as the last factor of the chain product eq. 4.16). ``None`` returns ``z_s``.
+    """
+    z = np.asarray(string_stiffness, dtype=complex)
+    if rock_stiffness_n_per_m is None:
+        return z
+    k = float(rock_stiffness_n_per_m)
+    return z * k / (z + k)
+
+
+def phase_deg(dynamic_stiffness) -> np.ndarray:
+    """Phase of force relative to displacement [deg], Shor (2016) eq. 4.19.
+
+    ``φ = arg z``, taken in ``(−90°, 270°]``: passive strings (``Im z ≥ 0``) give
+    ``0 ≤ φ ≤ 180°`` and the range is continuous across 180°, so that an undamped mass-like
+    stiffness whose imaginary part is a rounding-level negative number reads 180°, not −180°.
+    """
+    z = np.asarray(dynamic_stiffness, dtype=complex)
+    phi = np.degrees(np.arctan2(z.imag, z.real))
+    return np.where(phi <= -90.0, phi + 360.0, phi)
+
+
+def unsafe_intervals(rpm, phase, threshold_deg: float) -> list[list[float]]:
+    """RPM intervals ``[[lo, hi], ...]`` where ``phase > threshold_deg`` [rpm].
+
+    Ends are the linear interpolations of the threshold crossing between neighbouring samples;
+    an interval open at an end of the range stops at that end. ``rpm`` must increase.
+
+    Parameters
+    ----------
+    rpm : array_like, shape (n,)
+        Increasing rotary speeds [rpm].
+    phase : array_like, shape (n,)
+        Phase at each speed [deg].
+    threshold_deg : float
+        Threshold [deg].
+    """
+    x = np.asarray(rpm, dtype=float)
+    p = np.asarray(phase, dtype=float)
+    above = p > threshold_deg
+    if not np.any(above):
+        return []
+    edges = np.diff(above.astype(np.int8))
+    starts = np.flatnonzero(edges == 1) + 1  # first index above
+    stops = np.flatnonzero(edges == -1)  # last index above
+    if above[0]:
+        starts = np.concatenate([[0], starts])
+    if above[-1]:
+        stops = np.concatenate([stops, [x.size - 1]])
+
+    def crossing(i: np.ndarray) -> np.ndarray:  # between samples i and i + 1
+        t = (threshold_deg - p[i]) / (p[i + 1] - p[i])
+        return x[i] + t * (x[i + 1] - x[i])
+
+    lo = x[starts].copy()
+    inner = starts > 0
+    lo[inner] = crossing(starts[inner] - 1)
+    hi = x[stops].copy()
+    inner = stops < x.size - 1
+    hi[inner] = crossing(stops[inner])
+    return [[float(a), float(b)] for a, b in zip(lo, hi, strict=True)]
+
+
+def union_of_intervals(intervals: Sequence[Sequence[float]]) -> list[list[float]]:
+    """The union of closed intervals ``[[lo, hi], ...]`` as sorted, disjoint intervals."""
+    merged: list[list[float]] = []
+    for lo, hi in sorted((float(a), float(b)) for a, b in intervals):
+        if merged and lo <= merged[-1][1]:
+            merged[-1][1] = max(merged[-1][1], hi)
+        else:
+            merged.append([lo, hi])
+    return merged
+
+
+def compact_damping(damping_per_length):
+    """Damping per length in its most compact broadcastable form.
+
+    ``(n, nf)`` arrays that do not change with frequency become ``(n, 1)`` (and a scalar when
+    they are uniform), so that the engine can share identical elements cheaply.
+    """
+    d = np.asarray(damping_per_length, dtype=float)
+    if d.ndim == 2 and d.shape[1] > 1 and np.all(d == d[:, :1]):
+        d = d[:, :1]
+    if d.ndim >= 1 and d.size and np.all(d == d.flat[0]):
+        return float(d.flat[0])
+    return d
+
+
+def bit_dynamic_stiffness(
+    params,
+    frequency_hz,
+    *,
+    top,
+    damping_per_length=0.0,
+    rock_stiffness_n_per_m: float | None = None,
+) -> np.ndarray:
+    """Dynamic stiffness at the bit looking up the string to the top boundary [N/m].
+
+    One vectorised engine call (:func:`drillwave.frequency.solve.end_dynamic_stiffness`),
+    then the bit–rock spring in series (:func:`series_rock_spring`); Shor (2016)
+    eq. 4.16–4.18 (rig term per DESIGN.md errata).
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+        The axial line.
+    frequency_hz : array_like, shape (nf,)
+        Excitation frequencies [Hz], > 0.
+    top : drillwave.frequency.boundaries.Boundary
+        The top boundary (the rig).
+    damping_per_length : float or array broadcastable to (n, nf)
+        Viscous damping per length [N·s/m²].
+    rock_stiffness_n_per_m : float, optional
+        Bit–rock spring in series [N/m]; None for the bare string.
+
+    Returns
+    -------
+    ndarray, shape (nf,), complex
+    """
+    from drillwave.frequency.solve import end_dynamic_stiffness
+
+    z = end_dynamic_stiffness(
+        params,
+        np.asarray(frequency_hz, dtype=float),
+        motion="axial",
+        top=top,
+        damping_per_length=compact_damping(damping_per_length),
+        at="bit",
+    )
+    return series_rock_spring(z, rock_stiffness_n_per_m)
+
+
+# ---------------------------------------------------------------------------------------------
+# Result
+
+
+@dataclass(frozen=True, eq=False)
+class BounceResult:
+    """A bit-bounce phase diagram (Shor 2016 Fig. 4.7 / 4.8).
+
+    Attributes
+    ----------
+    rpm : ndarray, shape (n_rpm,)
+        Surface rotary speeds [rpm].
+    frequency_hz : ndarray, shape (n_rpm,)
+        Excitation frequency at the bit, lobes × bit speed [Hz] (eq. 4.15).
+    labels : tuple of str
+        One label per curve (``"C = 50 N·s/m²"``, ``"27.4 m collar below shock sub"``).
+    phase_deg : ndarray, shape (n_curves, n_rpm)
+        Phase of the bit dynamic stiffness [deg] (eq. 4.19).
+    bit_dynamic_stiffness_n_per_m : ndarray, shape (n_curves, n_rpm), complex
+        ``z`` at the bit [N/m] (rock spring in series where the bit has one).
+    threshold_deg : float
+        Phase threshold [deg].
+    unsafe_rpm_by_curve : tuple of tuple of (lo, hi)
+        Per curve, the RPM intervals with phase above the threshold [rpm].
+    unsafe_rpm : tuple of (lo, hi)
+        Union over all curves [rpm].
+    damping_levels_n_s_per_m2 : ndarray, shape (n_curves,)
+        Constant viscous damping per length of each curve [N·s/m²].
+    collar_below_shock_sub_m : ndarray or None, shape (n_curves,)
+        Length of collar between shock sub and bit of each curve [m] (Fig. 4.8 variant), or
+        None for the damping comparison (Fig. 4.7).
+    lobes : int
+        Lobes of the bit [-].
+    rock_stiffness_n_per_m : float or None
+        Bit–rock spring in series [N/m], if any.
+    case_name : str
+    """
+
+    rpm: np.ndarray
+    frequency_hz: np.ndarray
+    labels: tuple[str, ...]
+    phase_deg: np.ndarray
+    bit_dynamic_stiffness_n_per_m: np.ndarray
+    threshold_deg: float
+    unsafe_rpm_by_curve: tuple[tuple[tuple[float, float], ...], ...]
+    unsafe_rpm: tuple[tuple[float, float], ...]
+    damping_levels_n_s_per_m2: np.ndarray
+    collar_below_shock_sub_m: np.ndarray | None
+    lobes: int
+    rock_stiffness_n_per_m: float | None
+    case_name: str = ""
+
+    def to_json(self) -> dict:
+        """Plain-JSON form (CONTRACT.md ``bounce``)."""
+        out = {
+            "rpm": self.rpm.tolist(),
+            "frequency_hz": self.frequency_hz.tolist(),
+            "phase_deg": {
+                lab: row.tolist() for lab, row in zip(self.labels, self.phase_deg, strict=True)
+            },
+            "unsafe_rpm": [list(w) for w in self.unsafe_rpm],
+            "unsafe_rpm_by_curve": {
+                lab: [list(w) for w in wins]
+                for lab, wins in zip(self.labels, self.unsafe_rpm_by_curve, strict=True)
+            },
+            "threshold_deg": float(self.threshold_deg),
+            "damping_per_length_n_s_per_m2": {
+                lab: float(c)
+                for lab, c in zip(self.labels, self.damping_levels_n_s_per_m2, strict=True)
+            },
+            "bit_stiffness_magnitude_n_per_m": {
+                lab: np.abs(row).tolist()
+                for lab, row in zip(self.labels, self.bit_dynamic_stiffness_n_per_m, strict=True)
+            },
+            "lobes": int(self.lobes),
+            "rock_stiffness_n_per_m": self.rock_stiffness_n_per_m,
+        }
+        if self.collar_below_shock_sub_m is not None:
+            out["collar_below_shock_sub_m"] = {
+                lab: float(v)
+                for lab, v in zip(self.labels, self.collar_below_shock_sub_m, strict=True)
+            }
+        return out
+
+    def plot(self, ax=None, units: str = "si"):
+        """Phase against surface RPM, threshold line and shaded unsafe windows.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from drillwave.plot.bounce import plot_bounce
+
+        return plot_bounce(self, ax=ax, units=units)
+
+
+# ---------------------------------------------------------------------------------------------
+# Case → diagram
+
+
+def damping_label(level: float) -> str:
+    """Curve label of a damping level [N·s/m²]: ``"C = 50 N·s/m²"``."""
+    return f"C = {level:g} N·s/m²"
+
+
+def collar_label(length_m: float) -> str:
+    """Curve label of a collar length below the shock sub [m]."""
+    return f"{length_m:.4g} m collar below shock sub"
+
+
+def case_with_collar_below_shock_sub(case: Case, length_m: float) -> Case:
+    """The case with ``length_m`` of collar between shock sub and bit (Shor 2016 Fig. 4.8).
+
+    Collar length is moved from the collar directly above the shock sub to the collar
+    directly below it (created from a copy of the upper collar if the shock sub sits on the
+    bit; removed if ``length_m`` is 0), so the string's total length and everything else stay
+    the same.
+
+    Raises
+    ------
+    InputError
+        Without exactly one shock sub, without a collar directly above it, with something
+        other than a collar or the bit directly below it, or when the upper collar would get
+        a length ≤ 0.
+    """
+    where = "shock_sub_collar_lengths_m"
+    if not math.isfinite(length_m) or length_m < 0:
+        raise InputError(
+            f"collar length below the shock sub must be finite and >= 0 m, got {length_m}",
+            file=_OPTION,
+            where=where,
+        )
+    subs = [i for i, c in enumerate(case.string) if c.kind == "shock_sub"]
+    if len(subs) != 1:
+        raise InputError(
+            f"the collar-length comparison needs exactly one shock_sub in the string, found "
+            f"{len(subs)}",
+            file=case.source,
+            where="string",
+        )
+    s = subs[0]
+    if s == 0 or case.string[s - 1].kind != "collar":
+        raise InputError(
+            "the collar-length comparison needs a collar directly above the shock sub to move "
+            "length from",
+            file=case.source,
+            where=f"string[{s}]",
+        )
+    upper = case.string[s - 1]
+    below = case.string[s + 1] if s + 1 < len(case.string) else None
+    if below is not None and below.kind not in ("collar", "bit"):
+        raise InputError(
+            f"the collar-length comparison needs a collar (or the bit) directly below the "
+            f"shock sub, found a {below.kind}",
+            file=case.source,
+            where=f"string[{s + 1}]",
+        )
+    has_lower = below is not None and below.kind == "collar"
+    current = below.length if has_lower else 0.0
+    new_upper = upper.length + current - length_m
+    if new_upper <= 1e-9:
+        raise InputError(
+            f"{length_m:.4g} m of collar below the shock sub leaves none above it: the collars "
+            f"around the shock sub are {upper.length + current:.4g} m long in total; give "
+            "lengths below that",
+            file=_OPTION,
+            where=where,
+        )
+    string = list(case.string)
+    string[s - 1] = upper.model_copy(update={"length": new_upper})
+    if has_lower:
+        if length_m > 0:
+            string[s + 1] = below.model_copy(update={"length": float(length_m)})
+        else:
+            del string[s + 1]
+    elif length_m > 0:
+        string.insert(s + 1, upper.model_copy(update={"length": float(length_m)}))
+    return case.model_copy(update={"string": string})
+
+
+def _check_levels(levels) -> np.ndarray:
+    arr = np.atleast_1d(np.asarray(levels, dtype=float))
+    if arr.ndim != 1 or arr.size == 0:
+        raise InputError(
+            "damping levels must be a non-empty list of numbers [N·s/m²]",
+            file=_OPTION,
+            where="levels",
+        )
+    if not np.all(np.isfinite(arr)) or np.any(arr < 0):
+        raise InputError(
+            f"damping levels must be finite and >= 0 N·s/m², got {arr.tolist()}",
+            file=_OPTION,
+            where="levels",
+        )
+    return arr
+
+
+def _lobes(case: Case, lobes: int | None) -> int:
+    if lobes is not None:
+        if isinstance(lobes, bool) or int(lobes) != lobes or lobes < 1:
+            raise InputError(
+                f"lobes must be a whole number >= 1, got {lobes!r}", file=_OPTION, where="lobes"
+            )
+        return int(lobes)
+    bit = case.bit
+    if bit is None:
+        raise InputError(
+            "the bounce diagram needs a bit (the last string component, kind: bit) with lobes "
+            "(3 for a tricone)",
+            file=case.source,
+            where="string",
+        )
+    if bit.lobes is None:
+        raise InputError(
+            "the bounce diagram needs the bit's lobes (the excitation is lobes × bit speed; "
+            "lobes: 3 for a tricone roller-cone bit)",
+            file=case.source,
+            where=f"string[{len(case.string) - 1}].lobes",
+        )
+    return int(bit.lobes)
+
+
+def _rpm_grid(rpm_min, rpm_max, n_rpm) -> np.ndarray:
+    lo = DEFAULT_RPM_MIN if rpm_min is None else float(rpm_min)
+    hi = DEFAULT_RPM_MAX if rpm_max is None else float(rpm_max)
+    if not (math.isfinite(lo) and lo >= 0):
+        raise InputError(
+            f"rpm_min must be finite and >= 0, got {lo}", file=_OPTION, where="--rpm-min"
+        )
+    if not math.isfinite(hi):
+        raise InputError(f"rpm_max must be finite, got {hi}", file=_OPTION, where="--rpm-max")
+    if lo >= hi:
+        raise InputError(
+            f"rpm_min ({lo:g}) must be smaller than rpm_max ({hi:g})",
+            file=_OPTION,
+            where="--rpm-min",
+        )
+    if isinstance(n_rpm, bool) or int(n_rpm) != n_rpm or n_rpm < 2:
+        raise InputError(
+            f"n_rpm must be a whole number >= 2, got {n_rpm!r}", file=_OPTION, where="--n-rpm"
+        )
+    return np.linspace(lo, hi, int(n_rpm))
+
+
+def bit_phase_for_case(
+    case: Case,
+    rpm,
+    *,
+    level: float | None = None,
+    collar_below_shock_sub_m: float | None = None,
+    lobes: int | None = None,
+    top: str = "rig",
+    rock_spring: bool = True,
+    bit_depth_m: float | None = None,
+) -> tuple[np.ndarray, np.ndarray]:
+    """Bit dynamic stiffness [N/m] and its phase [deg] at any surface speeds (one curve).
+
+    The single-curve kernel of :func:`bounce_for_case` (same arguments); ``level`` defaults to
+    the case's ``damping.constant``. Returns ``(z, phase_deg)``, each shape of ``rpm``.
+    """
+    from drillwave.analysis.setup import bit_rock_stiffness, damping_for, top_boundary
+    from drillwave.frequency.elements import line_parameters
+    from drillwave.string.builder import build_grid
+
+    n_lobes = _lobes(case, lobes)
+    rpm = np.asarray(rpm, dtype=float)
+    c = float(_check_levels(case.damping.constant if level is None else level)[0])
+    variant = (
+        case
+        if collar_below_shock_sub_m is None
+        else case_with_collar_below_shock_sub(case, float(collar_below_shock_sub_m))
+    )
+    boundary = top_boundary(variant, "axial", top)
+    grid = build_grid(variant, bit_depth_m)
+    frequency = _frequencies(variant, rpm.ravel(), n_lobes)
+    k_rock = bit_rock_stiffness(variant) if rock_spring else None
+    z = bit_dynamic_stiffness(
+        line_parameters(grid, "axial"),
+        frequency,
+        top=boundary,
+        damping_per_length=damping_for(variant, grid, "axial", frequency, constant=c),
+        rock_stiffness_n_per_m=k_rock,
+    )
+    return z.reshape(rpm.shape), phase_deg(z).reshape(rpm.shape)
+
+
+def _frequencies(case: Case, rpm: np.ndarray, lobes: int) -> np.ndarray:
+    from drillwave.analysis.setup import bit_speed_rad_s
+
+    frequency = excitation_frequency_hz(bit_speed_rad_s(case, rpm_to_rad_s(rpm)), lobes)
+    if np.any(frequency <= 0):
+        raise InputError(
+            "the bit must turn at every rotary speed of the diagram (bit speed > 0): raise "
+            "rpm_min above 0 or give a motor with flow",
+            file=_OPTION,
+            where="--rpm-min",
+        )
+    return frequency
+
+
+def bounce_for_case(
+    case: Case,
+    *,
+    rpm_min: float | None = None,
+    rpm_max: float | None = None,
+    n_rpm: int = DEFAULT_N_RPM,
+    levels: Sequence[float] | None = None,
+    shock_sub_collar_lengths_m: Sequence[float] | None = None,
+    threshold_deg: float = DEFAULT_THRESHOLD_DEG,
+    lobes: int | None = None,
+    top: str = "rig",
+    rock_spring: bool = True,
+    bit_depth_m: float | None = None,
+) -> BounceResult:
+    """The bit-bounce phase diagram of a case (Shor 2016 §4.6.2, Fig. 4.7–4.8).
+
+    Parameters
+    ----------
+    case : Case
+        Needs a ``rig`` section (for the default top) and a bit with ``lobes``.
+    rpm_min, rpm_max : float, optional
+        Surface rotary speed range [rpm]; default 20–250.
+    n_rpm : int
+        Number of speeds, ≥ 2; default 500.
+    levels : sequence of float, optional
+        Constant axial viscous damping levels [N·s/m²], one curve each (Fig. 4.7); default
+        the case's ``damping.levels``, else its ``damping.constant``. Mud and Coulomb damping
+        switched on in the case are added to every level.
+    shock_sub_collar_lengths_m : sequence of float, optional
+        Lengths of collar between shock sub and bit [m], one curve each (Fig. 4.8), made with
+        :func:`case_with_collar_below_shock_sub` (total length unchanged). Without
+        ``levels`` these curves use the case's ``damping.constant``; with ``levels`` every
+        length is drawn at every level.
+    threshold_deg : float
+        Phase above which a speed is bounce-prone [deg], in (0, 180); default 90 (Fig. 4.6).
+    lobes : int, optional
+        Override of the bit's ``lobes``.
+    top : {'rig', 'fixed', 'free'}
+        Top boundary; default the rig (surface mass on the hoisting-line spring).
+    rock_spring : bool
+        Put the bit's ``axial_stiffness`` (bit–rock spring) in series below the string;
+        default True (Table 4.1 lists it as the last element of the chain).
+    bit_depth_m : float, optional
+        Bit depth [m]; default the case's operating point.
+
+    Returns
+    -------
+    BounceResult
+
+    Raises
+    ------
+    InputError
+        ``rpm_min >= rpm_max``, ``n_rpm < 2``, negative levels, a threshold outside (0, 180),
+        no rig for the rig boundary, a bit without lobes, a bad collar length.
+    """
+    from drillwave.analysis.setup import bit_rock_stiffness, damping_for, top_boundary
+    from drillwave.frequency.elements import line_parameters
+    from drillwave.string.builder import build_grid
+
+    rpm = _rpm_grid(rpm_min, rpm_max, n_rpm)
+    thr = float(threshold_deg)
+    if not (math.isfinite(thr) and 0.0 < thr < 180.0):
+        raise InputError(
+            f"threshold_deg must be in (0, 180) degrees, got {threshold_deg!r}",
+            file=_OPTION,
+            where="--threshold",
+        )
+    n_lobes = _lobes(case, lobes)
+    if levels is not None:
+        level_values = _check_levels(levels)
+    elif shock_sub_collar_lengths_m is None and case.damping.levels:
+        level_values = _check_levels(case.damping.levels)
+    else:
+        level_values = _check_levels(case.damping.constant)
+
+    if shock_sub_collar_lengths_m is None:
+        variants = [(None, case)]
+    else:
+        lengths = np.atleast_1d(np.asarray(shock_sub_collar_lengths_m, dtype=float))
+        if lengths.ndim != 1 or lengths.size == 0:
+            raise InputError(
+                "shock_sub_collar_lengths_m must be a non-empty list of lengths [m]",
+                file=_OPTION,
+                where="shock_sub_collar_lengths_m",
+            )
+        variants = [(float(x), case_with_collar_below_shock_sub(case, float(x))) for x in lengths]
+
+    frequency = _frequencies(case, rpm, n_lobes)
+    labels: list[str] = []
+    zs: list[np.ndarray] = []
+    curve_levels: list[float] = []
+    curve_lengths: list[float] = []
+    for length, variant in variants:
+        boundary = top_boundary(variant, "axial", top)
+        grid = build_grid(variant, bit_depth_m)
+        params = line_parameters(grid, "axial")
+        k_rock = bit_rock_stiffness(variant) if rock_spring else None
+        # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
+        other = compact_damping(damping_for(variant, grid, "axial", frequency, constant=0.0))
+        for level in level_values:
+            damping = other + float(level)
+            zs.append(
+                bit_dynamic_stiffness(
+                    params,
+                    frequency,
+                    top=boundary,
+                    damping_per_length=damping,
+                    rock_stiffness_n_per_m=k_rock,
+                )
+            )
+            curve_levels.append(float(level))
+            if length is None:
+                labels.append(damping_label(float(level)))
+            else:
+                curve_lengths.append(length)
+                label = collar_label(length)
+                if level_values.size > 1:
+                    label = f"{damping_label(float(level))}, {label}"
+                labels.append(label)
+    z = np.vstack(zs)
+    phase = phase_deg(z)
+    by_curve = tuple(tuple((lo, hi) for lo, hi in unsafe_intervals(rpm, row, thr)) for row in phase)
+    union = tuple((lo, hi) for lo, hi in union_of_intervals([w for c in by_curve for w in c]))
+    return BounceResult(
+        rpm=rpm,
+        frequency_hz=frequency,
+        labels=tuple(labels),
+        phase_deg=phase,
+        bit_dynamic_stiffness_n_per_m=z,
+        threshold_deg=thr,
+        unsafe_rpm_by_curve=by_curve,
+        unsafe_rpm=union,
+        damping_levels_n_s_per_m2=np.asarray(curve_levels),
+        collar_below_shock_sub_m=None
+        if shock_sub_collar_lengths_m is None
+        else np.asarray(curve_lengths),
+        lobes=n_lobes,
+        rock_stiffness_n_per_m=(bit_rock_stiffness(case) if rock_spring else None),
+        case_name=case.name,
+    )

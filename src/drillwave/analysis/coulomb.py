@@ -1,0 +1,219 @@
+"""Self-consistent equivalent-linear Coulomb damping (an option; the default is Shor's).
+
+Shor (2016) eq. 4.5 replaces wall friction by a viscous damper per length
+``C = 4 μ N / (π ω X)`` with an *assumed* displacement amplitude ``X`` — one value for the whole
+string, tuned to 0.5 in against field data (§4.9.1). That is the default in every analysis.
+
+With ``case.damping.self_consistent`` (or by calling :func:`self_consistent_response`) ``X`` is
+made consistent with the response instead: per element and per frequency, ``X_e`` is iterated
+to the element's computed amplitude ``|U|_e = (|U_e| + |U_{e+1}|) / 2`` (the mean of its two
+nodes, the same averaging as the AOT's element force) until the fixed-point residual
+``max |(|U|_e − X_e)| / X_e ≤ tol``.
+
+The iteration is done in logarithms, ``log X ← log X + β (log |U| − log X)``. For one degree of
+freedom the map ``log X → log |U|`` is increasing with a slope in (0, 1) (more assumed amplitude,
+less damping, more response, but less than proportionally), so plain substitution (``β = 1``)
+converges monotonically; the slope approaches 1 where friction dominates, which makes it slow.
+The iteration starts with ``β = 1`` and under-relaxes (``β`` halved, down to 1/8, then
+recovering by 25 % per step) whenever the residual grows. (A per-element secant
+extrapolation was tried and rejected: the map is non-local and it overshot.) On the
+embedded ``horizontal-aot`` case it converges to 1e-3 in about 20 solves.
+
+Amplitude floor
+---------------
+Where the force reaching a section is below its friction limit, the equivalent-linear model
+drives ``X`` towards 0 (less motion, more damping, less motion): the section sticks. ``X`` is
+kept at least ``amplitude_floor_m`` (default :data:`DEFAULT_AMPLITUDE_FLOOR_M`, 1 µm), which
+avoids dividing by zero and caps the equivalent damping at ``4 μ N / (π ω X_floor)``. Elements
+whose computed amplitude is below the floor count as converged when ``X`` sits on the floor.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+from drillwave.case import Case
+from drillwave.errors import InputError
+from drillwave.string.grid import Grid
+
+DEFAULT_TOLERANCE = 1e-3
+"""Relative fixed-point residual at which the iteration stops [-]."""
+
+DEFAULT_MAX_ITERATIONS = 50
+"""Largest number of solves."""
+
+DEFAULT_AMPLITUDE_FLOOR_M = 1e-6
+"""Smallest amplitude X an element may take [m] (1 µm): below it the section is stuck."""
+
+
+def element_amplitude(displacement) -> np.ndarray:
+    """Element amplitude ``(|U_e| + |U_{e+1}|) / 2`` from nodal values (n+1, ...) → (n, ...)."""
+    mag = np.abs(np.asarray(displacement))
+    return 0.5 * (mag[:-1] + mag[1:])
+
+
+def _positive(value, where: str, *, integer: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise InputError(f"{where} must be a number, got {value!r}", where=where)
+    if not math.isfinite(float(value)) or value <= 0:
+        raise InputError(f"{where} must be finite and > 0, got {value!r}", where=where)
+    if integer and int(value) != value:
+        raise InputError(f"{where} must be a whole number, got {value!r}", where=where)
+    return float(value)
+
+
+def self_consistent_response(
+    case: Case,
+    grid: Grid,
+    frequency_hz,
+    sources: Sequence,
+    *,
+    top=None,
+    bit=None,
+    loads: Sequence = (),
+    normal_force_n: np.ndarray | None = None,
+    tol: float = DEFAULT_TOLERANCE,
+    max_iterations: int = DEFAULT_MAX_ITERATIONS,
+    amplitude_floor_m: float = DEFAULT_AMPLITUDE_FLOOR_M,
+    initial_amplitude_m: float | np.ndarray | None = None,
+):
+    """Axial response with Coulomb damping at the self-consistent amplitude.
+
+    Shor (2016) eq. 4.5 with ``X`` per element and frequency equal to the computed local
+    amplitude (module docstring). Other damping (constant, mud, hysteresis) is as the case says.
+
+    Parameters
+    ----------
+    case : Case
+        Damping, friction, fluid and boundaries come from it (``drillwave.analysis.setup``).
+    grid : Grid
+        The string at the bit depth of interest.
+    frequency_hz : array_like (nf,)
+        Frequencies [Hz], each > 0.
+    sources : sequence of drillwave.frequency.solve.Source
+        Harmonic sources (their amplitudes set the amplitude the damping follows).
+    top, bit : Boundary, optional
+        Default: :func:`~drillwave.analysis.setup.top_boundary` /
+        :func:`~drillwave.analysis.setup.bit_boundary` of the case for axial motion.
+    loads : sequence of LumpedLoad
+        Lumped loads, as for :func:`~drillwave.frequency.solve.solve`.
+    normal_force_n : ndarray (n,), optional
+        Element normal force [N]; default from torque and drag in the case's operating mode.
+    tol : float
+        Relative residual ``max |(|U| − X)/X|`` to stop at [-] (default 1e-3).
+    max_iterations : int
+        Largest number of solves (default 50).
+    amplitude_floor_m : float
+        Smallest X [m] (default 1 µm).
+    initial_amplitude_m : float or ndarray, optional
+        Starting X [m] (scalar, (n,) or (n, nf)); default the case's ``damping.axial_amplitude``.
+
+    Returns
+    -------
+    response : drillwave.frequency.solve.Response
+        The response computed with the final X.
+    iterations : int
+        Number of solves made.
+    converged : bool
+        Whether the residual reached ``tol``. Without Coulomb damping in the case the first
+        solve is the answer (``iterations == 1``, converged).
+
+    Raises
+    ------
+    InputError
+        A frequency ≤ 0 (``frequency_hz``), bad ``tol``/``max_iterations``/
+        ``amplitude_floor_m``, no sources.
+    """
+    from drillwave.analysis import setup
+    from drillwave.frequency.solve import solve
+
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    if f.ndim != 1 or f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise InputError(
+            f"source frequencies must be finite and > 0 Hz, got {np.asarray(frequency_hz)!r}",
+            where="frequency_hz",
+        )
+    tol = _positive(tol, "tol")
+    max_iterations = int(_positive(max_iterations, "max_iterations", integer=True))
+    floor = _positive(amplitude_floor_m, "amplitude_floor_m")
+    sources = tuple(sources)
+    if not sources:
+        raise InputError("at least one source is needed", where="sources")
+    top = setup.top_boundary(case, "axial") if top is None else top
+    bit = setup.bit_boundary(case, "axial") if bit is None else bit
+    n, nf = grid.n_elements, f.size
+    coulomb = bool(case.damping.coulomb)
+    if coulomb and normal_force_n is None:
+        normal_force_n = case_normal_force(case, grid)
+
+    def run(amplitude):
+        damping = setup.damping_for(
+            case,
+            grid,
+            "axial",
+            f,
+            normal_force_n=normal_force_n,
+            displacement_amplitude_m=amplitude,
+        )
+        return solve(
+            grid,
+            f,
+            motion="axial",
+            top=top,
+            bit=bit,
+            sources=sources,
+            loads=loads,
+            damping_per_length=damping,
+        )
+
+    if not coulomb:
+        return run(None), 1, True
+    start = case.damping.axial_amplitude if initial_amplitude_m is None else initial_amplitude_m
+    x = np.maximum(np.broadcast_to(np.asarray(start, dtype=float), (n, nf)).copy(), floor)
+    if not np.all(np.isfinite(x)):
+        raise InputError("initial_amplitude_m must be finite", where="initial_amplitude_m")
+    resid_prev = None
+    beta = 1.0
+    response = None
+    for iteration in range(1, max_iterations + 1):
+        response = run(x)
+        computed = np.maximum(element_amplitude(response.displacement), floor)
+        residual = float(np.max(np.abs(computed - x) / x))
+        if residual <= tol:
+            return response, iteration, True
+        if resid_prev is not None and residual > resid_prev:
+            beta = max(0.5 * beta, 0.125)  # under-relax after a growing residual
+        else:
+            beta = min(1.25 * beta, 1.0)
+        resid_prev = residual
+        x = np.maximum(x ** (1.0 - beta) * computed**beta, floor)
+    return response, max_iterations, False
+
+
+def case_normal_force(case: Case, grid: Grid) -> np.ndarray:
+    """Element normal force [N] of the case's operating mode by soft-string torque and drag.
+
+    The same numbers as :func:`~drillwave.mechanics.torque_drag.torque_drag_for_case` (mud
+    density, kinetic friction, WOB, bit torque), computing the operating mode only.
+    """
+    from drillwave.analysis.setup import operating_mode
+    from drillwave.mechanics.torque_drag import torque_drag
+
+    friction = case.require_friction()
+    mode = operating_mode(case)
+    try:
+        result = torque_drag(
+            grid,
+            mud_density_kg_m3=case.fluid.density,
+            friction_cased=friction.cased,
+            friction_open_hole=friction.open_hole,
+            wob_n=case.operation.wob,
+            bit_torque_nm=case.operation.bit_torque,
+            modes=(mode,),
+        )
+    except InputError as exc:
+        raise exc.located(file=case.source) from None
+    return np.asarray(result.normal_force_n[mode], dtype=float)

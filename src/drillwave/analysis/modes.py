@@ -1,0 +1,290 @@
+"""Natural frequencies and mode shapes of a case's string (axial or torsional).
+
+The undamped natural frequencies come from the engine's root finding on the real, pole-free
+characteristic function of the chain (:func:`drillwave.frequency.modes.natural_frequencies`;
+Shor 2016 §4.6.1 checks them against eq. 4.14, ``ω_n = (n + ½) π v / l`` for a rod fixed at
+the top and free at the bit). The mode shapes are the undamped shapes along MD. With the case's
+damping (constant, mud, Coulomb as the case says; :func:`drillwave.analysis.setup.damping_for`)
+the resonance frequencies actually seen are the peaks of the damped driving-point mobility
+``|V/F|``: at the bit, or — when the bit is fixed and cannot be driven — at the top (or, with
+both ends fixed, at the node where the first mode is largest). A mode with a node at the driving
+point shows no peak there.
+
+Boundaries (as in :mod:`drillwave.analysis.setup`): ``top`` is ``fixed``, ``free`` or ``rig``
+(default: ``rig`` for axial motion when the case has a rig section, else ``fixed``); ``bit`` is
+``free``, ``fixed`` or ``rock`` (default: ``rock`` for axial motion when the bit has an
+``axial_stiffness``, else ``free``).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drillwave.case import Case
+from drillwave.errors import InputError
+
+_OPTION = "<command line>"
+_COARSE_PER_MODE = 400
+"""Frequency samples per mode spacing for the damped-peak scan [-]."""
+_FINE_POINTS = 201
+"""Samples of the refinement grid around each coarse peak [-]."""
+_MAX_COARSE = 50_000
+"""Most samples of the damped-peak scan [-]."""
+_CHUNK = 4096
+"""Frequencies per engine call in the damped-peak scan [-] (bounds memory)."""
+
+
+def resolved_top_kind(case: Case, motion: str, kind: str | None) -> str:
+    """The top boundary kind used for ``kind=None`` (mirrors ``setup.top_boundary``)."""
+    if kind is not None:
+        return kind
+    return "rig" if (motion == "axial" and case.rig is not None) else "fixed"
+
+
+def resolved_bit_kind(case: Case, motion: str, kind: str | None) -> str:
+    """The bit boundary kind used for ``kind=None`` (mirrors ``setup.bit_boundary``)."""
+    from drillwave.analysis.setup import bit_rock_stiffness
+
+    if kind is not None:
+        return kind
+    return "rock" if (motion == "axial" and bit_rock_stiffness(case) is not None) else "free"
+
+
+def driving_node(top_kind: str, bit_kind: str, first_shape: np.ndarray) -> int:
+    """Node where the damped driving-point response is taken (see module docstring)."""
+    n = first_shape.size - 1
+    if bit_kind != "fixed":
+        return n
+    if top_kind != "fixed":
+        return 0
+    return int(np.argmax(np.abs(first_shape)))
+
+
+def refine_peaks(response, coarse_hz: np.ndarray, peaks_hz: np.ndarray) -> np.ndarray:
+    """Refine peak frequencies [Hz] on a fine grid around each coarse peak.
+
+    ``response(f) -> complex array`` is evaluated once on all refinement windows (each two
+    coarse steps either side of a peak); the peak of each window is then located with
+    :func:`drillwave.frequency.solve.peak_frequencies`.
+    """
+    from drillwave.frequency.solve import peak_frequencies
+
+    if peaks_hz.size == 0:
+        return peaks_hz
+    step = float(coarse_hz[1] - coarse_hz[0])
+    t = np.linspace(-2.0, 2.0, _FINE_POINTS)
+    windows = np.maximum(peaks_hz[:, None] + step * t[None, :], 0.5 * coarse_hz[0])
+    values = np.abs(response(windows.ravel())).reshape(windows.shape)
+    out = []
+    for f, y in zip(windows, values, strict=True):
+        found = peak_frequencies(y, f)
+        if found.size:
+            out.append(found[np.argmax(np.interp(found, f, y))])
+        else:  # the maximum sits at a window edge: keep the coarse estimate
+            out.append(f[np.argmax(y)])
+    return np.unique(np.asarray(out, dtype=float))
+
+
+@dataclass(frozen=True, eq=False)
+class ModesResult:
+    """Natural frequencies and mode shapes of a string.
+
+    Attributes
+    ----------
+    frequencies_hz : ndarray, shape (count,)
+        Undamped natural frequencies [Hz], ascending.
+    mode_shapes : ndarray, shape (count, n+1)
+        Undamped displacement (or twist) shapes at the nodes, max |u| = 1, largest entry +1.
+    md_m : ndarray, shape (n+1,)
+        MD of the nodes [m].
+    motion : str
+        ``axial`` or ``torsional``.
+    top, bit : str
+        Boundary kinds used (``fixed|free|rig``, ``free|fixed|rock``).
+    damped_peak_frequencies_hz : ndarray
+        Peaks of the damped driving-point mobility at :attr:`driving_node` [Hz], ascending, up
+        to a little above the highest natural frequency.
+    driving_node : int
+        Node of the damped driving-point response (n = the bit).
+    bit_depth_m : float
+        Bit depth [m].
+    case_name : str
+    """
+
+    frequencies_hz: np.ndarray
+    mode_shapes: np.ndarray
+    md_m: np.ndarray
+    motion: str
+    top: str
+    bit: str
+    damped_peak_frequencies_hz: np.ndarray
+    driving_node: int
+    bit_depth_m: float
+    case_name: str = ""
+
+    @property
+    def periods_s(self) -> np.ndarray:
+        """Periods of the natural frequencies [s]."""
+        return 1.0 / self.frequencies_hz
+
+    def to_json(self) -> dict:
+        """Plain-JSON form (CONTRACT.md ``modes``)."""
+        return {
+            "frequencies_hz": self.frequencies_hz.tolist(),
+            "motion": self.motion,
+            "top": self.top,
+            "bit": self.bit,
+            "mode_shapes": self.mode_shapes.tolist(),
+            "md_m": self.md_m.tolist(),
+            "damped_peak_frequencies_hz": self.damped_peak_frequencies_hz.tolist(),
+            "driving_node_md_m": float(self.md_m[self.driving_node]),
+            "bit_depth_m": float(self.bit_depth_m),
+        }
+
+    def plot(self, ax=None, units: str = "si"):
+        """Mode shapes against MD (MD downwards), one line per mode.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from drillwave.units import display_units, from_si
+
+        if units not in ("si", "oilfield"):
+            raise InputError(f"units '{units}' is not one of si, oilfield", where="units")
+        length_unit = display_units(units)["length"]
+        if ax is None:
+            import matplotlib.pyplot as plt
+
+            fig, ax = plt.subplots(figsize=(6, 7), constrained_layout=True)
+        else:
+            fig = ax.figure
+        md = from_si(self.md_m, "length", length_unit)
+        for i, (f, shape) in enumerate(zip(self.frequencies_hz, self.mode_shapes, strict=True)):
+            ax.plot(shape, md, lw=1.3, label=f"mode {i + 1}: {f:.4g} Hz")
+        ax.axvline(0.0, color="0.5", lw=0.8)
+        ax.set_xlim(-1.05, 1.05)
+        ax.set_xlabel("normalised " + ("axial displacement" if self.motion == "axial" else "twist"))
+        ax.set_ylabel(f"MD [{length_unit}]")
+        if not ax.yaxis_inverted():
+            ax.invert_yaxis()
+        ax.grid(True, alpha=0.3)
+        ax.legend(loc="best", fontsize="small")
+        title = f"{self.motion.capitalize()} modes (top {self.top}, bit {self.bit})"
+        if self.case_name:
+            title = f"{self.case_name}: {title}"
+        ax.set_title(title)
+        return fig
+
+
+def modes_for_case(
+    case: Case,
+    *,
+    motion: str = "axial",
+    top: str | None = None,
+    bit: str | None = None,
+    count: int = 5,
+    bit_depth_m: float | None = None,
+) -> ModesResult:
+    """Natural frequencies, mode shapes and damped resonance peaks of a case's string.
+
+    Parameters
+    ----------
+    case : Case
+    motion : {'axial', 'torsional'}
+    top : {'fixed', 'free', 'rig'}, optional
+        Top boundary; default ``rig`` for axial motion with a rig section, else ``fixed``.
+    bit : {'free', 'fixed', 'rock'}, optional
+        Bit boundary; default ``rock`` for axial motion when the bit has an axial_stiffness,
+        else ``free``.
+    count : int
+        Number of lowest natural frequencies, ≥ 1; default 5.
+    bit_depth_m : float, optional
+        Bit depth [m]; default the case's operating point.
+
+    Returns
+    -------
+    ModesResult
+
+    Raises
+    ------
+    InputError
+        An unknown motion or boundary kind, ``count < 1``, a rig boundary without a rig
+        section or for torsion, a rock boundary without a bit–rock spring.
+    """
+    from drillwave.analysis.bounce import compact_damping
+    from drillwave.analysis.setup import bit_boundary, damping_for, top_boundary
+    from drillwave.frequency.elements import line_parameters
+    from drillwave.frequency.solve import (
+        driving_point_mobility,
+        mode_shapes,
+        natural_frequencies,
+        peak_frequencies,
+    )
+    from drillwave.string.builder import build_grid
+
+    if motion not in ("axial", "torsional"):
+        raise InputError(
+            f"motion '{motion}' is not one of axial, torsional", file=_OPTION, where="--motion"
+        )
+    if isinstance(count, bool) or int(count) != count or count < 1:
+        raise InputError(
+            f"count must be a whole number >= 1, got {count!r}", file=_OPTION, where="--count"
+        )
+    count = int(count)
+    top_kind = resolved_top_kind(case, motion, top)
+    bit_kind = resolved_bit_kind(case, motion, bit)
+    top_b = top_boundary(case, motion, top_kind)
+    bit_b = bit_boundary(case, motion, bit_kind)
+    grid = build_grid(case, bit_depth_m)
+    params = line_parameters(grid, motion)
+
+    freqs = natural_frequencies(params, motion=motion, top=top_b, bit=bit_b, count=count)
+    if freqs.size == 0:
+        raise InputError(
+            "no natural frequency found for these boundaries", file=case.source, where="string"
+        )
+    shapes = np.atleast_2d(mode_shapes(params, freqs, motion=motion, top=top_b, bit=bit_b)).astype(
+        float
+    )
+    node = driving_node(top_kind, bit_kind, shapes[0])
+
+    # Damped peaks: coarse scan to a little above the highest mode, then refinement.
+    spacing = freqs[0] if freqs.size == 1 else float(np.min(np.diff(freqs)))
+    spacing = min(spacing, float(freqs[0]))
+    f_max = float(freqs[-1]) + 0.5 * spacing
+    n_coarse = int(np.clip(_COARSE_PER_MODE * f_max / spacing, 200, _MAX_COARSE))
+    coarse = np.linspace(f_max / n_coarse, f_max, n_coarse)
+
+    def response(f):
+        f = np.asarray(f, dtype=float)
+        out = np.empty(f.size, dtype=complex)
+        for start in range(0, f.size, _CHUNK):  # bounded memory: (n, chunk) arrays
+            part = f[start : start + _CHUNK]
+            out[start : start + _CHUNK] = driving_point_mobility(
+                params,
+                part,
+                node,
+                motion=motion,
+                top=top_b,
+                bit=bit_b,
+                damping_per_length=compact_damping(damping_for(case, grid, motion, part)),
+            )
+        return out
+
+    coarse_peaks = peak_frequencies(np.abs(response(coarse)), coarse)
+    damped = refine_peaks(response, coarse, coarse_peaks)
+    return ModesResult(
+        frequencies_hz=np.asarray(freqs, dtype=float),
+        mode_shapes=shapes,
+        md_m=np.asarray(grid.node_md_m, dtype=float),
+        motion=motion,
+        top=top_kind,
+        bit=bit_kind,
+        damped_peak_frequencies_hz=damped,
+        driving_node=node,
+        bit_depth_m=float(grid.bit_depth_m),
+        case_name=case.name,
+    )

@@ -1,0 +1,795 @@
+"""High-frequency vibration analysis: frequency intensity maps (Shor 2016 §4.8).
+
+A harmonic force of unit (or given) amplitude acts at the bit; the frequency-domain engine
+gives the steady response along the string at every frequency at once. The magnitude of the
+response at one sensor, against frequency and bit depth, is the *frequency intensity map* of
+Shor (2016) Fig. 4.12–4.14: near the bit the peaks are the BHA / bit–rock resonances and shift
+with the formation (the bit–rock spring, §4.8.1); at the surface they are the drill-pipe
+resonances and fall as the string lengthens (§4.8.2).
+
+Sensor position
+---------------
+``sensor="bit"`` is the bit node, ``"surface"`` node 0. A sensor given as a number is an MD
+measured from the surface that stays at that **fixed MD** while the bit deepens (a sensor
+that the string slides past, e.g. a fixed point of reference in the hole); it must lie inside
+the string at every bit depth. ``sensor_from_bit_m`` instead places the sensor a **fixed
+distance above the bit** (a sensor sub or recorder in the BHA, which travels with the bit);
+that is the position of a downhole recorder and what §4.8.1 measured. The response is taken
+at the grid node nearest to the asked position; the actual node MD is reported
+(``sensor_md_m``).
+
+Frequencies and depths
+----------------------
+Default frequencies: 0.5–100 Hz on a **linear** grid of 0.1 Hz steps (996 values), the
+resolution of the FFT maps of Fig. 4.12–4.14 and fine enough to resolve the drill-pipe
+harmonics (spacing ``c / 2L`` ≈ 0.8 Hz for 3 km of pipe). Default bit depths: 40 depths from
+30 % of the case's bit depth (TD) to TD, raised where needed so that at least one element of
+top drill pipe remains (the builder adds or removes pipe at the top).
+
+Damping is the case's (:func:`drillwave.analysis.setup.damping_for`) at every frequency;
+Coulomb wall friction (eq. 4.5) uses the torque-and-drag normal force of each bit depth.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from drillwave.analysis import setup
+from drillwave.case import Case
+from drillwave.errors import InputError
+from drillwave.string.builder import shallowest_bit_depth_m
+from drillwave.string.grid import Grid
+from drillwave.units import convert, from_si
+
+QUANTITIES = ("acceleration", "displacement", "force")
+"""Response quantities of a map."""
+
+DEFAULT_FREQUENCY_MIN_HZ = 0.5
+DEFAULT_FREQUENCY_MAX_HZ = 100.0
+DEFAULT_FREQUENCY_STEP_HZ = 0.1
+DEFAULT_DEPTH_COUNT = 40
+DEFAULT_START_FRACTION = 0.3
+"""Default depth sweep: from 30 % of TD to TD in 40 steps."""
+
+SHOR_BIT_STIFFNESS_N_PER_M = convert(2.85e6, "lbf/in", "N/m")
+"""Bit–rock spring of the ViBounce string, Shor (2016) Table 4.2: 2.85e6 lbf/in [N/m]."""
+
+FORMATION_SCALES: Mapping[str, float] = {"soft": 0.1, "medium": 1.0, "hard": 10.0}
+"""Default formations as multiples of the case's bit–rock stiffness (or of Shor's Table 4.2
+value when the bit has none). Shor (2016) §4.8.1 chose the springs to fit the data and prints
+none; a decade either side spans the 13–15 Hz shift of Fig. 4.12 and is our choice."""
+
+_UNITS = {
+    ("axial", "acceleration"): "m/s^2",
+    ("axial", "displacement"): "m",
+    ("axial", "force"): "N",
+    ("torsional", "acceleration"): "rad/s^2",
+    ("torsional", "displacement"): "rad",
+    ("torsional", "force"): "N.m",
+}
+_CLI = "<command line>"
+
+
+# ------------------------------------------------------------------------------------------
+# Pure array functions
+# ------------------------------------------------------------------------------------------
+
+
+def default_frequencies_hz() -> np.ndarray:
+    """The default frequency grid [Hz]: 0.5–100 Hz in 0.1 Hz steps (linear)."""
+    count = round((DEFAULT_FREQUENCY_MAX_HZ - DEFAULT_FREQUENCY_MIN_HZ) / DEFAULT_FREQUENCY_STEP_HZ)
+    return np.linspace(DEFAULT_FREQUENCY_MIN_HZ, DEFAULT_FREQUENCY_MAX_HZ, count + 1)
+
+
+def sensor_quantity(displacement, force, frequency_hz, quantity: str) -> np.ndarray:
+    """The response quantity at a node from its displacement and force.
+
+    Parameters
+    ----------
+    displacement : array_like, shape (..., nf)
+        Complex displacement [m] or twist [rad].
+    force : array_like, shape (..., nf)
+        Complex internal force [N] or torque [N·m].
+    frequency_hz : array_like, shape (nf,)
+        [Hz].
+    quantity : {'acceleration', 'displacement', 'force'}
+        Acceleration is ``−ω² U`` (Shor 2016 eq. 4.10 with the DESIGN.md errata).
+
+    Returns
+    -------
+    ndarray, shape (..., nf), complex
+    """
+    if quantity == "displacement":
+        return np.asarray(displacement)
+    if quantity == "force":
+        return np.asarray(force)
+    if quantity == "acceleration":
+        omega = 2.0 * np.pi * np.asarray(frequency_hz, dtype=float)
+        return -(omega**2) * np.asarray(displacement)
+    raise ValueError(f"quantity must be one of {QUANTITIES}, got {quantity!r}")
+
+
+def uniform_rod_bit_displacement(
+    force, stiffness, inertia_per_length, length_m, frequency_hz, *, loss_factor=0.0, damping=0.0
+) -> np.ndarray:
+    """Closed form: displacement at the free end of a uniform rod fixed at the other end.
+
+    ``k* U'' = (iωc − ω²ρA) U``, ``U(0) = 0``, ``k* U'(L) = F`` give ``U = B sinh γx`` and
+
+        U(L) = F tanh(γL) / (k* γ),   γ² = (iωc − ω²ρA) / k*,   k* = k (1 + iη)
+
+    (Shor 2016 eq. 3.52–3.54). A reference for tests and a check of a map column.
+
+    Parameters
+    ----------
+    force : complex
+        Force at the free end [N], positive towards the free end (tension).
+    stiffness : float
+        ``E A`` [N].
+    inertia_per_length : float
+        ``ρ A`` [kg/m].
+    length_m : float
+        [m].
+    frequency_hz : array_like, shape (nf,)
+        [Hz].
+    loss_factor : float
+        η [-].
+    damping : float
+        Viscous damping per length ``c`` [N·s/m²].
+
+    Returns
+    -------
+    ndarray, shape (nf,), complex
+        ``U(L)`` [m].
+    """
+    omega = 2.0 * np.pi * np.asarray(frequency_hz, dtype=float)
+    kstar = stiffness * (1.0 + 1j * loss_factor)
+    gamma = np.sqrt((1j * omega * damping - omega**2 * inertia_per_length) / kstar)
+    return force * np.tanh(gamma * length_m) / (kstar * gamma)
+
+
+# ------------------------------------------------------------------------------------------
+# Validation shared by the spectra, attenuation and recorder analyses
+# ------------------------------------------------------------------------------------------
+
+
+def check_frequencies(frequency_hz, where: str = "--frequency") -> np.ndarray:
+    """Frequencies [Hz] as a 1-D array, finite and > 0, or an InputError at ``where``."""
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    if f.ndim != 1 or f.size == 0:
+        raise InputError("give one or more frequencies [Hz]", file=_CLI, where=where)
+    if not np.all(np.isfinite(f)) or np.any(f <= 0):
+        raise InputError(
+            f"frequencies must be finite and > 0 Hz, got {f[~(np.isfinite(f) & (f > 0))][0]}",
+            file=_CLI,
+            where=where,
+        )
+    return f
+
+
+def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.ndarray:
+    """``count`` bit depths from 30 % of TD (or the shallowest reachable) to TD [m]."""
+    td = case.bit_depth_m
+    # One element of drill pipe at the top at the shallowest.
+    reachable = shallowest_bit_depth_m(case) + case.grid.element_length
+    start = max(DEFAULT_START_FRACTION * td, min(td, reachable))
+    if start >= td:
+        return np.array([td])
+    return np.linspace(start, td, count)
+
+
+def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--depths") -> np.ndarray:
+    """Bit depths [m] inside the well path and reachable by the string, or InputError."""
+    if bit_depths_m is None:
+        depths = default_bit_depths_m(case)
+    else:
+        depths = np.atleast_1d(np.asarray(bit_depths_m, dtype=float))
+    if depths.ndim != 1 or depths.size == 0:
+        raise InputError("give one or more bit depths [m]", file=_CLI, where=where)
+    if not np.all(np.isfinite(depths)):
+        raise InputError("bit depths must be finite numbers [m]", file=_CLI, where=where)
+    last = float(survey.md_m[-1])
+    fixed = case.string[0].kind != "drill_pipe"
+    lowest = case.string_length_m if fixed else sum(c.length for c in case.string[1:])
+    for d in depths:
+        if d > last + 1e-6:
+            raise InputError(
+                f"bit depth {d:.2f} m is beyond the well path, which ends at {last:.2f} m",
+                file=_CLI,
+                where=where,
+            )
+        if fixed and abs(d - lowest) > 1e-6 * max(1.0, lowest):
+            raise InputError(
+                f"bit depth {d:.2f} m: the string's top component is not drill pipe, so the "
+                f"only bit depth is the string length {lowest:.2f} m",
+                file=_CLI,
+                where=where,
+            )
+        if not fixed and d <= lowest:
+            raise InputError(
+                f"bit depth {d:.2f} m is outside the reach of the string: bit depths must be "
+                f"above {lowest:.2f} m (the components below the top drill pipe) and at most "
+                f"{last:.2f} m (the end of the well path)",
+                file=_CLI,
+                where=where,
+            )
+    return depths
+
+
+def case_normal_force_n(case: Case, grid: Grid) -> np.ndarray:
+    """Per-element wall normal force [N] at the case's operating mode (for Coulomb damping)."""
+    try:
+        from drillwave.mechanics.torque_drag import torque_drag_for_case  # noqa: F401
+    except ImportError:
+        pass
+    else:
+        return setup.normal_force_for_damping(case, grid)
+    from drillwave.mechanics.torque_drag import ON_BOTTOM_MODES, torque_drag
+
+    mode = setup.operating_mode(case)
+    friction = case.require_friction()
+    result = torque_drag(
+        grid,
+        mud_density_kg_m3=case.fluid.density,
+        friction_cased=friction.cased,
+        friction_open_hole=friction.open_hole,
+        wob_n=case.operation.wob if mode in ON_BOTTOM_MODES else 0.0,
+        bit_torque_nm=case.operation.bit_torque if mode == "rotating_on_bottom" else 0.0,
+        modes=(mode,),
+    )
+    return np.asarray(result.normal_force_n[mode], dtype=float)
+
+
+def case_damping(case: Case, grid: Grid, motion: str, frequency_hz) -> np.ndarray:
+    """The case's damping per length ``(n, nf)`` for one grid (normal force from T&D)."""
+    normal = case_normal_force_n(case, grid) if setup.needs_normal_force(case) else None
+    return compact_damping(
+        setup.damping_for(case, grid, motion, frequency_hz, normal_force_n=normal)
+    )
+
+
+def compact_damping(damping) -> np.ndarray:
+    """The same damping ``(n, nf)`` in its smallest broadcastable shape.
+
+    ``(1, 1)`` when uniform, ``(n, 1)`` when independent of frequency, ``(1, nf)`` when the
+    same for every element; the engine shares the work of identical elements and detects
+    these shapes cheaply.
+    """
+    c = np.asarray(damping, dtype=float)
+    if c.ndim != 2 or c.size == 0:
+        return c
+    same_frequency = bool(np.all(c == c[:, :1]))
+    same_element = bool(np.all(c == c[:1, :]))
+    if same_frequency and same_element:
+        return c[:1, :1].copy()
+    if same_frequency:
+        return c[:, :1].copy()
+    if same_element:
+        return c[:1, :].copy()
+    return c
+
+
+def _check_motion(motion: str) -> str:
+    if motion not in ("axial", "torsional"):
+        raise InputError(
+            f"motion '{motion}' is not one of axial, torsional", file=_CLI, where="--motion"
+        )
+    return motion
+
+
+def _check_quantity(quantity: str) -> str:
+    if quantity not in QUANTITIES:
+        raise InputError(
+            f"quantity '{quantity}' is not one of {', '.join(QUANTITIES)}",
+            file=_CLI,
+            where="--quantity",
+        )
+    return quantity
+
+
+def _check_force(force) -> complex:
+    try:
+        value = complex(force)
+    except (TypeError, ValueError):
+        raise InputError(
+            "the force amplitude must be a number", file=_CLI, where="--force"
+        ) from None
+    if not np.isfinite(value) or value == 0:
+        raise InputError(
+            "the force amplitude must be finite and non-zero [N or N·m]",
+            file=_CLI,
+            where="--force",
+        )
+    return value
+
+
+def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, float, str]:
+    """Check the sensor options: returns ``(mode, value, label)``.
+
+    ``mode`` is ``bit``, ``surface``, ``md`` (fixed MD ``value``) or ``from_bit`` (``value``
+    above the bit).
+    """
+    shallowest = float(np.min(depths))
+    if sensor_from_bit_m is not None:
+        if sensor not in (None, "bit"):
+            raise InputError(
+                "give the sensor either as an MD or as a distance above the bit, not both",
+                file=_CLI,
+                where="--sensor-from-bit",
+            )
+        d = float(sensor_from_bit_m)
+        if not np.isfinite(d) or d < 0 or d >= shallowest:
+            raise InputError(
+                f"the sensor must be inside the string: its distance above the bit must be "
+                f">= 0 and below the shallowest bit depth {shallowest:.2f} m, got {d}",
+                file=_CLI,
+                where="--sensor-from-bit",
+            )
+        return "from_bit", d, f"{d:g} m above the bit"
+    if sensor is None or sensor == "bit":
+        return "bit", 0.0, "bit"
+    if sensor == "surface":
+        return "surface", 0.0, "surface"
+    if isinstance(sensor, str):
+        try:
+            sensor = float(sensor)
+        except ValueError:
+            raise InputError(
+                f"sensor '{sensor}' is not bit, surface or an MD [m]",
+                file=_CLI,
+                where="--sensor-md",
+            ) from None
+    md = float(sensor)
+    if not np.isfinite(md) or md < 0 or md > shallowest:
+        raise InputError(
+            f"sensor MD {md} m is outside the string: it must be between 0 m and the "
+            f"shallowest bit depth {shallowest:.2f} m (or give --sensor-from-bit)",
+            file=_CLI,
+            where="--sensor-md",
+        )
+    return "md", md, f"MD {md:g} m"
+
+
+def sensor_node(grid: Grid, mode: str, value: float) -> int:
+    """The node of a sensor resolved by :func:`resolve_sensor` on one grid."""
+    if mode == "bit":
+        return grid.n_elements
+    if mode == "surface":
+        return 0
+    if mode == "md":
+        return grid.node_at(value)
+    return grid.node_at(grid.bit_depth_m - value)
+
+
+# ------------------------------------------------------------------------------------------
+# Results
+# ------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True, eq=False)
+class SpectraResult:
+    """A frequency intensity map (Shor 2016 Fig. 4.12–4.14).
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (nf,)
+        [Hz].
+    bit_depth_m : ndarray, shape (nd,)
+        [m].
+    magnitude : ndarray, shape (nd, nf)
+        Response magnitude at the sensor, one row per bit depth, in :attr:`unit` for the
+        force :attr:`force_amplitude` at the bit.
+    sensor : str
+        Where the sensor is (``bit``, ``surface``, ``MD 1200 m``, ``30 m above the bit``).
+    sensor_md_m : ndarray, shape (nd,)
+        MD of the sensor node at each bit depth [m].
+    quantity : str
+        ``acceleration`` | ``displacement`` | ``force``.
+    unit : str
+        Unit of :attr:`magnitude` (``m/s^2``, ``m``, ``N`` ...).
+    motion : str
+        ``axial`` | ``torsional``.
+    force_amplitude : float
+        Magnitude of the harmonic force [N] or torque [N·m] at the bit.
+    natural_frequencies_hz : tuple of ndarray
+        Undamped natural frequencies below the top frequency at each bit depth [Hz] (empty
+        arrays when not computed).
+    """
+
+    frequency_hz: np.ndarray
+    bit_depth_m: np.ndarray
+    magnitude: np.ndarray
+    sensor: str
+    sensor_md_m: np.ndarray
+    quantity: str
+    unit: str
+    motion: str
+    force_amplitude: float
+    natural_frequencies_hz: tuple
+
+    def to_json(self) -> dict:
+        """``{"frequency_hz", "bit_depth_m", "magnitude": [[per frequency] per depth], ...}``."""
+        return {
+            "frequency_hz": self.frequency_hz.tolist(),
+            "bit_depth_m": self.bit_depth_m.tolist(),
+            "magnitude": self.magnitude.tolist(),
+            "sensor": self.sensor,
+            "sensor_md_m": self.sensor_md_m.tolist(),
+            "quantity": self.quantity,
+            "unit": self.unit,
+            "motion": self.motion,
+            "force_amplitude": self.force_amplitude,
+            "natural_frequencies_hz": [np.asarray(f).tolist() for f in self.natural_frequencies_hz],
+        }
+
+    def peak_frequencies_hz(self, depth_index: int) -> np.ndarray:
+        """Local maxima of the map at one bit depth [Hz] (interior points only)."""
+        row = self.magnitude[depth_index]
+        inner = (row[1:-1] > row[:-2]) & (row[1:-1] > row[2:])
+        return self.frequency_hz[1:-1][inner]
+
+    def plot(self, ax=None, units: str = "si"):
+        """Intensity map: frequency (x) against bit depth (y, down), log colour scale.
+
+        Natural frequencies, where computed, are drawn as white dots.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+        from matplotlib.colors import LogNorm
+
+        length_unit = _length_unit(units)
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
+        else:
+            fig = ax.figure
+        depth = from_si(self.bit_depth_m, "length", length_unit)
+        mag = np.where(self.magnitude > 0, self.magnitude, np.nan)
+        finite = mag[np.isfinite(mag)]
+        norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size else None
+        if depth.size > 1:
+            mesh = ax.pcolormesh(self.frequency_hz, depth, mag, norm=norm, shading="nearest")
+            ax.invert_yaxis()
+        else:
+            ax.semilogy(self.frequency_hz, mag[0])
+            mesh = None
+        if mesh is not None:
+            for d, f in zip(depth, self.natural_frequencies_hz, strict=True):
+                f = np.asarray(f)
+                ax.plot(f, np.full(f.shape, d), ".", color="white", markersize=2)
+            fig.colorbar(mesh, ax=ax, label=f"|{self.quantity}| [{self.unit}]")
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylabel(f"bit depth [{length_unit}]")
+        ax.set_title(f"{self.motion} {self.quantity} at the {self.sensor}")
+        return fig
+
+
+@dataclass(frozen=True, eq=False)
+class FormationSpectraResult:
+    """Response against frequency for several bit–rock stiffnesses (Shor 2016 §4.8.1).
+
+    Attributes
+    ----------
+    frequency_hz : ndarray, shape (nf,)
+        [Hz].
+    bit_depth_m : float
+        [m].
+    stiffness_n_per_m : dict of str to float
+        Bit–rock spring of each formation [N/m].
+    magnitude : dict of str to ndarray (nf,)
+        Response magnitude at the sensor per formation, in :attr:`unit`.
+    sensor, sensor_md_m, quantity, unit, motion, force_amplitude
+        As :class:`SpectraResult` (``sensor_md_m`` a float).
+    """
+
+    frequency_hz: np.ndarray
+    bit_depth_m: float
+    stiffness_n_per_m: dict
+    magnitude: dict
+    sensor: str
+    sensor_md_m: float
+    quantity: str
+    unit: str
+    motion: str
+    force_amplitude: float
+
+    def dominant_frequency_hz(self, label: str, fmin_hz: float = 0.0) -> float:
+        """Frequency of the largest response above ``fmin_hz`` for one formation [Hz]."""
+        keep = self.frequency_hz >= fmin_hz
+        row = self.magnitude[label][keep]
+        return float(self.frequency_hz[keep][int(np.argmax(row))])
+
+    def to_json(self) -> dict:
+        """``{"frequency_hz", "bit_depth_m", "stiffness_n_per_m": {..}, "magnitude": {..}}``."""
+        return {
+            "frequency_hz": self.frequency_hz.tolist(),
+            "bit_depth_m": self.bit_depth_m,
+            "stiffness_n_per_m": dict(self.stiffness_n_per_m),
+            "magnitude": {k: v.tolist() for k, v in self.magnitude.items()},
+            "sensor": self.sensor,
+            "sensor_md_m": self.sensor_md_m,
+            "quantity": self.quantity,
+            "unit": self.unit,
+            "motion": self.motion,
+            "force_amplitude": self.force_amplitude,
+        }
+
+    def plot(self, ax=None, units: str = "si"):
+        """One curve per formation, magnitude (log) against frequency.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+
+        _length_unit(units)
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
+        else:
+            fig = ax.figure
+        for label, mag in self.magnitude.items():
+            k = self.stiffness_n_per_m[label]
+            shown = from_si(k, "stiffness", "lbf/in") if units == "oilfield" else k
+            unit = "lbf/in" if units == "oilfield" else "N/m"
+            ax.semilogy(self.frequency_hz, mag, label=f"{label} ({shown:.3g} {unit})")
+        ax.set_xlabel("frequency [Hz]")
+        ax.set_ylabel(f"|{self.quantity}| [{self.unit}]")
+        ax.set_title(f"{self.motion} {self.quantity} at the {self.sensor}")
+        ax.legend()
+        return fig
+
+
+def _length_unit(units: str) -> str:
+    if units not in ("si", "oilfield"):
+        raise InputError(f"units '{units}' is not one of si, oilfield", where="--units")
+    return "ft" if units == "oilfield" else "m"
+
+
+# ------------------------------------------------------------------------------------------
+# Case entry points
+# ------------------------------------------------------------------------------------------
+
+
+def _bit_source(grid: Grid, force: complex):
+    from drillwave.frequency.solve import Source
+
+    return Source(node=grid.n_elements, amplitude=force, kind="force")
+
+
+def spectra_for_case(
+    case: Case,
+    *,
+    sensor: str | float = "bit",
+    sensor_from_bit_m: float | None = None,
+    bit_depths_m=None,
+    frequency_hz=None,
+    motion: str = "axial",
+    quantity: str = "acceleration",
+    force: complex = 1.0,
+    top: str | None = None,
+    bit: str | None = None,
+    rock_stiffness_n_per_m: float | None = None,
+    natural_frequency_count: int = 0,
+) -> SpectraResult:
+    """Frequency intensity map: response at a sensor against frequency and bit depth.
+
+    Shor (2016) §4.8, Fig. 4.12–4.14: a harmonic force at the bit (the bit–rock excitation)
+    and the steady response at a sensor near the bit, at the surface or anywhere between.
+
+    Parameters
+    ----------
+    case : Case
+    sensor : 'bit', 'surface' or float
+        The sensor: the bit node, the top node, or a fixed MD from the surface [m] (inside the
+        string at every bit depth).
+    sensor_from_bit_m : float, optional
+        Instead of ``sensor``: the sensor is this far above the bit [m] and moves with it (a
+        sensor sub in the BHA).
+    bit_depths_m : array_like, optional
+        Bit depths [m]; default 40 from 30 % of TD to TD (see module notes).
+    frequency_hz : array_like, optional
+        Frequencies [Hz], > 0; default 0.5–100 Hz in 0.1 Hz steps.
+    motion : {'axial', 'torsional'}
+    quantity : {'acceleration', 'displacement', 'force'}
+        Acceleration ``−ω²U`` [m/s² or rad/s²], displacement [m or rad] or internal force
+        [N or N·m] just below the sensor node (at the bit: the force in the bit–rock spring,
+        zero for a free bit).
+    force : complex
+        Amplitude of the harmonic force [N] (torque [N·m]) at the bit; default 1.
+    top, bit : str, optional
+        Boundary kinds (:func:`drillwave.analysis.setup.top_boundary`, ``bit_boundary``);
+        default the case's.
+    rock_stiffness_n_per_m : float, optional
+        Bit–rock spring [N/m] overriding the case's.
+    natural_frequency_count : int
+        Undamped natural frequencies to compute per depth for the overlay (root finding, one
+        call per depth); 0 (default) computes none.
+
+    Returns
+    -------
+    SpectraResult
+
+    Raises
+    ------
+    InputError
+        Sensor outside the string (``--sensor-md``, ``--sensor-from-bit``), frequencies ≤ 0
+        (``--frequency``), bit depths outside the well path (``--depths``), unknown motion
+        or quantity.
+    """
+    from drillwave.frequency.solve import natural_frequencies, solve
+    from drillwave.string.builder import build_grid, well_survey
+
+    motion = _check_motion(motion)
+    quantity = _check_quantity(quantity)
+    amplitude = _check_force(force)
+    f = default_frequencies_hz() if frequency_hz is None else check_frequencies(frequency_hz)
+    if natural_frequency_count < 0:
+        raise InputError("the mode count must be >= 0", file=_CLI, where="--count")
+    survey = well_survey(case)
+    depths = check_bit_depths(case, bit_depths_m, survey)
+    mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, depths)
+    top_b = setup.top_boundary(case, motion, top)
+    bit_b = setup.bit_boundary(case, motion, bit, rock_stiffness_n_per_m)
+
+    rows = np.empty((depths.size, f.size))
+    sensor_md = np.empty(depths.size)
+    modes: list[np.ndarray] = []
+    for i, depth in enumerate(depths):
+        grid = build_grid(case, float(depth), survey=survey)
+        node = sensor_node(grid, mode, value)
+        response = solve(
+            grid,
+            f,
+            motion=motion,
+            top=top_b,
+            bit=bit_b,
+            sources=(_bit_source(grid, amplitude),),
+            damping_per_length=case_damping(case, grid, motion, f),
+        )
+        rows[i] = np.abs(
+            sensor_quantity(response.displacement[node], response.force[node], f, quantity)
+        )
+        sensor_md[i] = grid.node_md_m[node]
+        if natural_frequency_count:
+            modes.append(
+                np.asarray(
+                    natural_frequencies(
+                        grid,
+                        motion=motion,
+                        top=top_b,
+                        bit=bit_b,
+                        count=natural_frequency_count,
+                        fmax_hz=float(f.max()),
+                    )
+                )
+            )
+        else:
+            modes.append(np.empty(0))
+    return SpectraResult(
+        frequency_hz=f,
+        bit_depth_m=depths,
+        magnitude=rows,
+        sensor=label,
+        sensor_md_m=sensor_md,
+        quantity=quantity,
+        unit=_UNITS[(motion, quantity)],
+        motion=motion,
+        force_amplitude=float(abs(amplitude)),
+        natural_frequencies_hz=tuple(modes),
+    )
+
+
+def default_formation_stiffnesses(case: Case) -> dict[str, float]:
+    """Soft / medium / hard bit–rock springs [N/m]: :data:`FORMATION_SCALES` times the case's
+    bit stiffness, or times Shor (2016) Table 4.2's 2.85e6 lbf/in when the bit has none."""
+    base = setup.bit_rock_stiffness(case) or SHOR_BIT_STIFFNESS_N_PER_M
+    return {name: scale * base for name, scale in FORMATION_SCALES.items()}
+
+
+def formation_spectra_for_case(
+    case: Case,
+    *,
+    stiffnesses_n_per_m: Mapping[str, float] | None = None,
+    bit_depth_m: float | None = None,
+    sensor: str | float = "bit",
+    sensor_from_bit_m: float | None = None,
+    frequency_hz=None,
+    quantity: str = "acceleration",
+    force: complex = 1.0,
+    top: str | None = None,
+) -> FormationSpectraResult:
+    """Axial response against frequency for several formations (bit–rock springs).
+
+    Shor (2016) §4.8.1, Fig. 4.12: the bit–rock spring characterises the formation; a stiffer
+    rock raises the BHA / bit resonances, which a sensor near the bit sees shift at formation
+    tops. One engine call per formation, all frequencies at once.
+
+    Parameters
+    ----------
+    case : Case
+    stiffnesses_n_per_m : mapping of str to float, optional
+        Formation name → bit–rock spring [N/m], > 0; default
+        :func:`default_formation_stiffnesses`.
+    bit_depth_m : float, optional
+        [m]; default the case's.
+    sensor, sensor_from_bit_m, frequency_hz, quantity, force, top
+        As :func:`spectra_for_case` (axial motion).
+
+    Returns
+    -------
+    FormationSpectraResult
+    """
+    from drillwave.frequency.boundaries import rock_boundary
+    from drillwave.frequency.solve import solve
+    from drillwave.string.builder import build_grid, well_survey
+
+    quantity = _check_quantity(quantity)
+    amplitude = _check_force(force)
+    f = default_frequencies_hz() if frequency_hz is None else check_frequencies(frequency_hz)
+    springs = (
+        default_formation_stiffnesses(case)
+        if stiffnesses_n_per_m is None
+        else dict(stiffnesses_n_per_m)
+    )
+    if not springs:
+        raise InputError("give at least one formation stiffness", file=_CLI, where="--stiffness")
+    for name, k in springs.items():
+        if not np.isfinite(k) or k <= 0:
+            raise InputError(
+                f"the bit-rock stiffness of '{name}' must be finite and > 0 N/m, got {k}",
+                file=_CLI,
+                where="--stiffness",
+            )
+    survey = well_survey(case)
+    depth = float(
+        check_bit_depths(case, case.bit_depth_m if bit_depth_m is None else bit_depth_m, survey)[0]
+    )
+    mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, np.array([depth]))
+    grid = build_grid(case, depth, survey=survey)
+    node = sensor_node(grid, mode, value)
+    top_b = setup.top_boundary(case, "axial", top)
+    damping = case_damping(case, grid, "axial", f)
+    magnitude = {}
+    for name, k in springs.items():
+        response = solve(
+            grid,
+            f,
+            motion="axial",
+            top=top_b,
+            bit=rock_boundary(float(k)),
+            sources=(_bit_source(grid, amplitude),),
+            damping_per_length=damping,
+        )
+        magnitude[name] = np.abs(
+            sensor_quantity(response.displacement[node], response.force[node], f, quantity)
+        )
+    return FormationSpectraResult(
+        frequency_hz=f,
+        bit_depth_m=depth,
+        stiffness_n_per_m={k: float(v) for k, v in springs.items()},
+        magnitude=magnitude,
+        sensor=label,
+        sensor_md_m=float(grid.node_md_m[node]),
+        quantity=quantity,
+        unit=_UNITS[("axial", quantity)],
+        motion="axial",
+        force_amplitude=float(abs(amplitude)),
+    )
+
+
+__all__ = [
+    "FormationSpectraResult",
+    "SpectraResult",
+    "default_formation_stiffnesses",
+    "default_frequencies_hz",
+    "formation_spectra_for_case",
+    "sensor_quantity",
+    "spectra_for_case",
+    "uniform_rod_bit_displacement",
+]

@@ -1,0 +1,87 @@
+"""Figure of the bit-bounce phase diagram (Shor 2016 Fig. 4.7–4.8)."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drillwave.errors import InputError
+from drillwave.units import display_units, from_si
+
+_DAMPING_UNIT = {"si": "N·s/m²", "oilfield": "lbf·s/ft²"}
+_DAMPING_UNIT_NAME = {"si": "N*s/m^2", "oilfield": "lbf*s/ft^2"}
+
+
+def _check_units(units: str) -> None:
+    if units not in ("si", "oilfield"):
+        raise InputError(f"units '{units}' is not one of si, oilfield", where="units")
+
+
+def curve_labels(result, units: str = "si") -> list[str]:
+    """Legend labels of a :class:`~drillwave.analysis.bounce.BounceResult` in a unit system."""
+    _check_units(units)
+    length_unit = display_units(units)["length"]
+    labels = []
+    for i in range(len(result.labels)):
+        c = from_si(
+            float(result.damping_levels_n_s_per_m2[i]),
+            "damping_per_length",
+            _DAMPING_UNIT_NAME[units],
+        )
+        damping = f"C = {c:.3g} {_DAMPING_UNIT[units]}"
+        if result.collar_below_shock_sub_m is None:
+            labels.append(damping)
+            continue
+        length = from_si(float(result.collar_below_shock_sub_m[i]), "length", length_unit)
+        collar = f"{length:.4g} {length_unit} collar below shock sub"
+        several = np.unique(result.damping_levels_n_s_per_m2).size > 1
+        labels.append(f"{damping}, {collar}" if several else collar)
+    return labels
+
+
+def plot_bounce(result, ax=None, units: str = "si"):
+    """Phase of the bit dynamic stiffness against surface RPM, one line per curve.
+
+    The threshold is drawn as a dashed line and the unsafe windows (the union over the curves)
+    are shaded.
+
+    Parameters
+    ----------
+    result : drillwave.analysis.bounce.BounceResult
+    ax : matplotlib Axes, optional
+    units : {'si', 'oilfield'}
+        Units of the legend (damping per length, collar length); RPM and degrees either way.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    labels = curve_labels(result, units)
+    if ax is None:
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(9, 5), constrained_layout=True)
+    else:
+        fig = ax.figure
+    for lo, hi in result.unsafe_rpm:
+        ax.axvspan(lo, hi, color="tab:red", alpha=0.12, lw=0)
+    for row, label in zip(result.phase_deg, labels, strict=True):
+        ax.plot(result.rpm, row, lw=1.3, label=label)
+    ax.axhline(
+        result.threshold_deg,
+        color="k",
+        ls="--",
+        lw=0.9,
+        label=f"threshold {result.threshold_deg:g}°",
+    )
+    ax.set_xlim(result.rpm[0], result.rpm[-1])
+    ax.set_ylim(0.0, 180.0)
+    ax.set_yticks(np.arange(0, 181, 30))
+    ax.set_xlabel("surface rotary speed [rpm]")
+    ax.set_ylabel("phase of bit dynamic stiffness [deg]")
+    ax.grid(True, alpha=0.3)
+    ax.legend(loc="best", fontsize="small")
+    title = "Bit bounce phase diagram"
+    if result.case_name:
+        title += f" — {result.case_name}"
+    ax.set_title(title + f" ({result.lobes} lobes; shaded: phase > threshold)")
+    return fig
