@@ -11,10 +11,10 @@ import yaml
 from drillwave.analysis import setup
 from drillwave.analysis.aot import aot_response_for_case
 from drillwave.analysis.coulomb import (
-    case_normal_force,
     element_amplitude,
     self_consistent_response,
 )
+from drillwave.analysis.setup import normal_force_for_damping
 from drillwave.case import case_from_mapping, load_case
 from drillwave.errors import InputError
 from drillwave.frequency.solve import Source, solve
@@ -31,7 +31,7 @@ def setup_case(case):
     grid = build_grid(case)
     index, comp = setup.aot_components(case)[0]
     source = Source(setup.aot_node(grid, index), setup.aot_force_n(case, comp))
-    return grid, source, case_normal_force(case, grid)
+    return grid, source, normal_force_for_damping(case, grid)
 
 
 def test_iteration_converges_to_its_fixed_point(case, setup_case):
@@ -100,7 +100,7 @@ def test_vertical_hole_self_consistent_equals_fixed():
     }
     vertical = case_from_mapping(data)
     grid = build_grid(vertical)
-    normal = case_normal_force(vertical, grid)
+    normal = normal_force_for_damping(vertical, grid)
     assert np.max(np.abs(normal)) < 1e-6 * grid.mass_per_length_kg_m.sum()
     index, comp = setup.aot_components(vertical)[0]
     source = Source(setup.aot_node(grid, index), setup.aot_force_n(vertical, comp))

@@ -45,7 +45,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.analysis import setup
-from drillwave.analysis.coulomb import case_normal_force, self_consistent_response
+from drillwave.analysis.coulomb import self_consistent_response
 from drillwave.case import Case
 from drillwave.errors import InputError
 from drillwave.frequency.elements import LineParameters, line_parameters
@@ -432,7 +432,7 @@ def aot_response_for_case(case: Case, *, bit_depth_m: float | None = None) -> Ao
     """
     tools = _tools(case)
     grid = _build(case, bit_depth_m)
-    normal = case_normal_force(case, grid)
+    normal = setup.normal_force_for_damping(case, grid)
     mu_s = _friction(case, grid, static=True)
     top = setup.top_boundary(case, "axial")
     bit = setup.bit_boundary(case, "axial")
@@ -788,7 +788,7 @@ def aot_placement_for_case(
 
 def _placement_one_depth(case: Case, grid: Grid, tool: _Tool, distances: np.ndarray, move: str):
     """Dynamic fraction at each distance for one grid, and the node distances used."""
-    normal = case_normal_force(case, grid)
+    normal = setup.normal_force_for_damping(case, grid)
     mu_s = _friction(case, grid, static=True)
     f = [tool.frequency_hz]
     damping = setup.damping_for(case, grid, "axial", f, normal_force_n=normal)

@@ -35,10 +35,8 @@ from drillwave.analysis import setup
 from drillwave.analysis.spectra import (
     _length_unit,
     case_damping,
-    case_normal_force_n,
     check_bit_depths,
     check_frequencies,
-    compact_damping,
 )
 from drillwave.case import Case
 from drillwave.errors import InputError
@@ -312,7 +310,7 @@ def _coulomb_per_length(case: Case, grid: Grid, omega: float) -> np.ndarray:
     """Coulomb-equivalent axial damping at scale 1 per element [N·s/m²] (eq. 4.5)."""
     from drillwave.mechanics.damping import coulomb_equivalent_axial
 
-    normal = case_normal_force_n(case, grid)
+    normal = setup.normal_force_for_damping(case, grid)
     friction = setup.friction_per_element(case, grid)
     return coulomb_equivalent_axial(
         normal / grid.length_m, friction, np.array([omega]), case.damping.axial_amplitude
@@ -452,7 +450,7 @@ def attenuation_for_case(
             top=top_b,
             bit=bit_b,
             sources=sources,
-            damping_per_length=compact_damping(damping),
+            damping_per_length=(damping),
         )
         nu = grid.node_at(grid.bit_depth_m - upper)
         nl = grid.node_at(grid.bit_depth_m - lower)

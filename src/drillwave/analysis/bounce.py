@@ -163,20 +163,6 @@ def union_of_intervals(intervals: Sequence[Sequence[float]]) -> list[list[float]
     return merged
 
 
-def compact_damping(damping_per_length):
-    """Damping per length in its most compact broadcastable form.
-
-    ``(n, nf)`` arrays that do not change with frequency become ``(n, 1)`` (and a scalar when
-    they are uniform), so that the engine can share identical elements cheaply.
-    """
-    d = np.asarray(damping_per_length, dtype=float)
-    if d.ndim == 2 and d.shape[1] > 1 and np.all(d == d[:, :1]):
-        d = d[:, :1]
-    if d.ndim >= 1 and d.size and np.all(d == d.flat[0]):
-        return float(d.flat[0])
-    return d
-
-
 def bit_dynamic_stiffness(
     params,
     frequency_hz,
@@ -215,7 +201,7 @@ def bit_dynamic_stiffness(
         np.asarray(frequency_hz, dtype=float),
         motion="axial",
         top=top,
-        damping_per_length=compact_damping(damping_per_length),
+        damping_per_length=(damping_per_length),
         at="bit",
     )
     return series_rock_spring(z, rock_stiffness_n_per_m)
@@ -619,7 +605,7 @@ def bounce_for_case(
         params = line_parameters(grid, "axial")
         k_rock = bit_rock_stiffness(variant) if rock_spring else None
         # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
-        other = compact_damping(damping_for(variant, grid, "axial", frequency, constant=0.0))
+        other = damping_for(variant, grid, "axial", frequency, constant=0.0)
         for level in level_values:
             damping = other + float(level)
             zs.append(

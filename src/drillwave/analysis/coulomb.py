@@ -35,6 +35,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from drillwave.analysis import setup
 from drillwave.case import Case
 from drillwave.errors import InputError
 from drillwave.string.grid import Grid
@@ -127,7 +128,6 @@ def self_consistent_response(
         A frequency ≤ 0 (``frequency_hz``), bad ``tol``/``max_iterations``/
         ``amplitude_floor_m``, no sources.
     """
-    from drillwave.analysis import setup
     from drillwave.frequency.solve import solve
 
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
@@ -147,7 +147,7 @@ def self_consistent_response(
     n, nf = grid.n_elements, f.size
     coulomb = bool(case.damping.coulomb)
     if coulomb and normal_force_n is None:
-        normal_force_n = case_normal_force(case, grid)
+        normal_force_n = setup.normal_force_for_damping(case, grid)
 
     def run(amplitude):
         damping = setup.damping_for(
@@ -191,29 +191,3 @@ def self_consistent_response(
         resid_prev = residual
         x = np.maximum(x ** (1.0 - beta) * computed**beta, floor)
     return response, max_iterations, False
-
-
-def case_normal_force(case: Case, grid: Grid) -> np.ndarray:
-    """Element normal force [N] of the case's operating mode by soft-string torque and drag.
-
-    The same numbers as :func:`~drillwave.mechanics.torque_drag.torque_drag_for_case` (mud
-    density, kinetic friction, WOB, bit torque), computing the operating mode only.
-    """
-    from drillwave.analysis.setup import operating_mode
-    from drillwave.mechanics.torque_drag import torque_drag
-
-    friction = case.require_friction()
-    mode = operating_mode(case)
-    try:
-        result = torque_drag(
-            grid,
-            mud_density_kg_m3=case.fluid.density,
-            friction_cased=friction.cased,
-            friction_open_hole=friction.open_hole,
-            wob_n=case.operation.wob,
-            bit_torque_nm=case.operation.bit_torque,
-            modes=(mode,),
-        )
-    except InputError as exc:
-        raise exc.located(file=case.source) from None
-    return np.asarray(result.normal_force_n[mode], dtype=float)

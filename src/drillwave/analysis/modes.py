@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis import setup
 from drillwave.case import Case
 from drillwave.errors import InputError
 
@@ -34,22 +35,6 @@ _MAX_COARSE = 50_000
 """Most samples of the damped-peak scan [-]."""
 _CHUNK = 4096
 """Frequencies per engine call in the damped-peak scan [-] (bounds memory)."""
-
-
-def resolved_top_kind(case: Case, motion: str, kind: str | None) -> str:
-    """The top boundary kind used for ``kind=None`` (mirrors ``setup.top_boundary``)."""
-    if kind is not None:
-        return kind
-    return "rig" if (motion == "axial" and case.rig is not None) else "fixed"
-
-
-def resolved_bit_kind(case: Case, motion: str, kind: str | None) -> str:
-    """The bit boundary kind used for ``kind=None`` (mirrors ``setup.bit_boundary``)."""
-    from drillwave.analysis.setup import bit_rock_stiffness
-
-    if kind is not None:
-        return kind
-    return "rock" if (motion == "axial" and bit_rock_stiffness(case) is not None) else "free"
 
 
 def driving_node(top_kind: str, bit_kind: str, first_shape: np.ndarray) -> int:
@@ -214,7 +199,6 @@ def modes_for_case(
         An unknown motion or boundary kind, ``count < 1``, a rig boundary without a rig
         section or for torsion, a rock boundary without a bit–rock spring.
     """
-    from drillwave.analysis.bounce import compact_damping
     from drillwave.analysis.setup import bit_boundary, damping_for, top_boundary
     from drillwave.frequency.elements import line_parameters
     from drillwave.frequency.solve import (
@@ -234,8 +218,8 @@ def modes_for_case(
             f"count must be a whole number >= 1, got {count!r}", file=_OPTION, where="--count"
         )
     count = int(count)
-    top_kind = resolved_top_kind(case, motion, top)
-    bit_kind = resolved_bit_kind(case, motion, bit)
+    top_kind = setup.resolved_top_kind(case, motion, top)
+    bit_kind = setup.resolved_bit_kind(case, motion, bit)
     top_b = top_boundary(case, motion, top_kind)
     bit_b = bit_boundary(case, motion, bit_kind)
     grid = build_grid(case, bit_depth_m)
@@ -270,7 +254,7 @@ def modes_for_case(
                 motion=motion,
                 top=top_b,
                 bit=bit_b,
-                damping_per_length=compact_damping(damping_for(case, grid, motion, part)),
+                damping_per_length=(damping_for(case, grid, motion, part)),
             )
         return out
 

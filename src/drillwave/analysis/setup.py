@@ -22,6 +22,27 @@ DEFAULT_DERRICK_LINE_LENGTH_M = 30.48
 """Line length between crown and travelling block when the rig gives none [m] (100 ft)."""
 
 
+def resolved_top_kind(case: Case, motion: str, kind: str | None = None) -> str:
+    """The top boundary kind for ``kind=None``: ``rig`` for axial motion with a rig, else
+    ``fixed``; a given kind is returned as it is."""
+    if kind is not None:
+        return kind
+    return "rig" if (motion == "axial" and case.rig is not None) else "fixed"
+
+
+def resolved_bit_kind(
+    case: Case, motion: str, kind: str | None = None, rock_stiffness_n_per_m: float | None = None
+) -> str:
+    """The bit boundary kind for ``kind=None``: ``rock`` for axial motion when the bit has a
+    bit–rock spring, else ``free``; a given kind is returned as it is."""
+    if kind is not None:
+        return kind
+    stiffness = (
+        rock_stiffness_n_per_m if rock_stiffness_n_per_m is not None else bit_rock_stiffness(case)
+    )
+    return "rock" if (motion == "axial" and stiffness is not None) else "free"
+
+
 def top_boundary(case: Case, motion: str, kind: str | None = None):
     """The top boundary for ``motion``.
 
@@ -31,8 +52,7 @@ def top_boundary(case: Case, motion: str, kind: str | None = None):
     """
     from drillwave.frequency.boundaries import Boundary, rig_boundary
 
-    if kind is None:
-        kind = "rig" if (motion == "axial" and case.rig is not None) else "fixed"
+    kind = resolved_top_kind(case, motion, kind)
     if kind not in TOP_KINDS:
         raise InputError(
             f"top boundary '{kind}' is not one of {', '.join(TOP_KINDS)}",
@@ -85,8 +105,7 @@ def bit_boundary(
     stiffness = (
         rock_stiffness_n_per_m if rock_stiffness_n_per_m is not None else (bit_rock_stiffness(case))
     )
-    if kind is None:
-        kind = "rock" if (motion == "axial" and stiffness is not None) else "free"
+    kind = resolved_bit_kind(case, motion, kind, stiffness)
     if kind not in BIT_KINDS:
         raise InputError(
             f"bit boundary '{kind}' is not one of {', '.join(BIT_KINDS)}",
@@ -158,14 +177,28 @@ def needs_normal_force(case: Case) -> bool:
 
 
 def normal_force_for_damping(case: Case, grid: Grid) -> np.ndarray:
-    """Per-element normal force [N] for Coulomb damping, from torque & drag.
+    """Per-element wall normal force [N] at the case's operating mode, by torque & drag.
 
-    Uses the case's operating mode (``rotating`` unless ``operation.mode`` says otherwise).
+    The same numbers as :func:`~drillwave.mechanics.torque_drag.torque_drag_for_case` (mud
+    density, kinetic friction, WOB and bit torque), computing the operating mode only.
     """
-    from drillwave.mechanics.torque_drag import torque_drag_for_case
+    from drillwave.mechanics.torque_drag import torque_drag
 
-    result = torque_drag_for_case(case, grid)
-    return result.normal_force_n[operating_mode(case)]
+    friction = case.require_friction()
+    mode = operating_mode(case)
+    try:
+        result = torque_drag(
+            grid,
+            mud_density_kg_m3=case.fluid.density,
+            friction_cased=friction.cased,
+            friction_open_hole=friction.open_hole,
+            wob_n=case.operation.wob,
+            bit_torque_nm=case.operation.bit_torque,
+            modes=(mode,),
+        )
+    except InputError as exc:
+        raise exc.located(file=case.source) from None
+    return np.asarray(result.normal_force_n[mode], dtype=float)
 
 
 def operating_mode(case: Case) -> str:

@@ -219,57 +219,10 @@ def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--depths") 
     return depths
 
 
-def case_normal_force_n(case: Case, grid: Grid) -> np.ndarray:
-    """Per-element wall normal force [N] at the case's operating mode (for Coulomb damping)."""
-    try:
-        from drillwave.mechanics.torque_drag import torque_drag_for_case  # noqa: F401
-    except ImportError:
-        pass
-    else:
-        return setup.normal_force_for_damping(case, grid)
-    from drillwave.mechanics.torque_drag import ON_BOTTOM_MODES, torque_drag
-
-    mode = setup.operating_mode(case)
-    friction = case.require_friction()
-    result = torque_drag(
-        grid,
-        mud_density_kg_m3=case.fluid.density,
-        friction_cased=friction.cased,
-        friction_open_hole=friction.open_hole,
-        wob_n=case.operation.wob if mode in ON_BOTTOM_MODES else 0.0,
-        bit_torque_nm=case.operation.bit_torque if mode == "rotating_on_bottom" else 0.0,
-        modes=(mode,),
-    )
-    return np.asarray(result.normal_force_n[mode], dtype=float)
-
-
 def case_damping(case: Case, grid: Grid, motion: str, frequency_hz) -> np.ndarray:
     """The case's damping per length ``(n, nf)`` for one grid (normal force from T&D)."""
-    normal = case_normal_force_n(case, grid) if setup.needs_normal_force(case) else None
-    return compact_damping(
-        setup.damping_for(case, grid, motion, frequency_hz, normal_force_n=normal)
-    )
-
-
-def compact_damping(damping) -> np.ndarray:
-    """The same damping ``(n, nf)`` in its smallest broadcastable shape.
-
-    ``(1, 1)`` when uniform, ``(n, 1)`` when independent of frequency, ``(1, nf)`` when the
-    same for every element; the engine shares the work of identical elements and detects
-    these shapes cheaply.
-    """
-    c = np.asarray(damping, dtype=float)
-    if c.ndim != 2 or c.size == 0:
-        return c
-    same_frequency = bool(np.all(c == c[:, :1]))
-    same_element = bool(np.all(c == c[:1, :]))
-    if same_frequency and same_element:
-        return c[:1, :1].copy()
-    if same_frequency:
-        return c[:, :1].copy()
-    if same_element:
-        return c[:1, :].copy()
-    return c
+    normal = setup.normal_force_for_damping(case, grid) if setup.needs_normal_force(case) else None
+    return setup.damping_for(case, grid, motion, frequency_hz, normal_force_n=normal)
 
 
 def _check_motion(motion: str) -> str:

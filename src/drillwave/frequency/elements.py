@@ -252,7 +252,11 @@ def check_frequency(frequency_hz) -> np.ndarray:
 
 
 def damping_array(damping_per_length, n: int, nf: int) -> np.ndarray:
-    """Validate viscous damping per length and broadcast it to shape (n, nf) (a view)."""
+    """Validate viscous damping per length and broadcast it to shape (n, nf) (a view).
+
+    The view has zero strides along frequency (or elements) where the values do not change
+    along that axis.
+    """
     c = np.asarray(damping_per_length, dtype=float)
     if c.ndim == 1 and c.size == n and n != nf:
         c = c[:, None]
@@ -270,6 +274,12 @@ def damping_array(damping_per_length, n: int, nf: int) -> np.ndarray:
         raise InputError(
             "damping_per_length must be finite and >= 0", file=_WHERE, where="damping_per_length"
         )
+    # The most compact view: damping that does not change with frequency (or along the
+    # string) is shared, so identical elements share their matrices cheaply.
+    if nf > 1 and c.strides[1] != 0 and np.all(c == c[:, :1]):
+        c = np.broadcast_to(c[:, :1], (n, nf))
+    if n > 1 and c.strides[0] != 0 and np.all(c == c[:1, :]):
+        c = np.broadcast_to(c[:1, :], (n, nf))
     return c
 
 
