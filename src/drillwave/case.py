@@ -363,8 +363,17 @@ class Case(_Model):
     @classmethod
     def _string_rules(cls, string: list[Component]) -> list[Component]:
         bits = [i for i, c in enumerate(string) if c.kind == "bit"]
-        if bits and bits != [len(string) - 1]:
-            raise ValueError("the bit must be the last component of string, and only one")
+        if len(bits) > 1:
+            raise ValueError(
+                f"string has {len(bits)} bits; the bit must be the last component "
+                "of string, and only one"
+            )
+        if bits and bits[0] != len(string) - 1:
+            below = bits[0] + 1
+            raise ValueError(
+                f"string[{below}] ({string[below].kind}) is below the bit; the bit "
+                "must be the last component of string, and only one"
+            )
         return string
 
     @property

@@ -57,8 +57,9 @@ from drillwave.string.grid import GRAVITY, Grid
 PLACEMENT_DEPTHS = 20
 """Default number of bit depths of the placement map."""
 
-PLACEMENT_DISTANCES = 20
-"""Default number of AOT-to-bit distances of the placement map."""
+PLACEMENT_DISTANCES = 60
+"""Default number of AOT-to-bit distances of the placement map: fine enough to resolve the
+standing-wave pattern (half a wavelength is about 160 m at 16 Hz, and 1500 m / 60 = 25 m)."""
 
 PLACEMENT_MAX_DISTANCE_M = 1500.0
 """Default largest AOT-to-bit distance of the placement map [m]."""

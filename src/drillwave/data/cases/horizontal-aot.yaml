@@ -23,7 +23,7 @@ string:
   - {kind: bit, name: PDC, od: 8.5 in, axial_stiffness: 1.0e6 lbf/in}
 material: {youngs_modulus: 207 GPa, shear_modulus: 79.3 GPa, density: 7850 kg/m3, loss_factor: 0.04}
 fluid: {density: 10 ppg, viscosity: 20 cP}
-friction: {cased: 0.2, open_hole: 0.3, static_cased: 0.3, static_open_hole: 0.4}
+friction: {cased: 0.2, open_hole: 0.3, static_cased: 0.25, static_open_hole: 0.35}
 operation: {bit_depth: 10300 ft, rpm: 0, wob: 10 klbf, flow_rate: 500 gpm, mode: sliding}
 rig: {surface_mass: 35000 lb, lines: 10, line_diameter: 1.375 in}
 damping: {coulomb: true, axial_amplitude: 0.5 in, mud: true}
