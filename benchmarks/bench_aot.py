@@ -16,7 +16,7 @@ import numpy as np
 from benchmarks.harness import Benchmark
 from drillwave.analysis import setup
 from drillwave.analysis.aot import aot_placement_for_case, dynamic_fraction, dynamic_friction
-from drillwave.analysis.coulomb import case_normal_force
+from drillwave.analysis.setup import normal_force_for_damping
 from drillwave.case import load_case
 from drillwave.frequency.solve import Source, solve
 from drillwave.string.builder import build_grid
@@ -41,7 +41,7 @@ def _map(case, depths, distances):
 
 def _baseline_one_depth(case, depth, distances):
     grid = build_grid(case, depth)
-    normal = case_normal_force(case, grid)
+    normal = normal_force_for_damping(case, grid)
     mu_s = setup.friction_per_element(case, grid, static=True)
     index, comp = setup.aot_components(case)[0]
     force = setup.aot_force_n(case, comp)
