@@ -159,3 +159,26 @@ def test_embedded_horizontal_case_reaches_the_lateral():
     grid = build_grid(c)
     assert math.degrees(grid.inclination_rad[-1]) == pytest.approx(90.0, abs=1e-6)
     assert grid.bit_depth_m == pytest.approx(10300 * FT)
+
+
+def test_lumped_items_at_their_nodes():
+    # A concentrated mass and inertia at a component's lower end, the AOT source at the AOT's
+    # lower end (above its shock sub) and the bit-rock spring at the bit node.
+    c = load_case("horizontal-aot")
+    data = c.model_dump(exclude={"source", "base_dir"})
+    data["string"][5]["lumped_mass"] = 500.0  # MWD, SI value in kg passed as a bare number
+    data["units"] = "si"
+    data["string"][5]["lumped_inertia"] = 2.0
+    si = case_from_mapping(data, source="lumped.yaml")
+    grid = build_grid(si)
+    by_kind = {item.kind: item for item in grid.lumped}
+    mwd = grid.components[5]
+    assert by_kind["mass"].node == mwd.last_element
+    assert grid.node_md_m[by_kind["mass"].node] == pytest.approx(mwd.md_bottom_m)
+    assert by_kind["mass"].mass_kg == 500.0 and by_kind["mass"].inertia_kg_m2 == 2.0
+    aot, shock = grid.components[2], grid.components[3]
+    assert by_kind["aot_source"].node == aot.last_element == shock.first_element
+    assert by_kind["bit_rock_spring"].node == grid.n_elements
+    assert by_kind["bit_rock_spring"].axial_stiffness_n_per_m == pytest.approx(
+        1.0e6 * 4.4482216152605 / IN
+    )

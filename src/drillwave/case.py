@@ -184,6 +184,14 @@ class Component(_Model):
     )
     torsional_stiffness: TorsionalStiffness | None = Field(default=None, gt=0)
     axial_damping: Damping | None = Field(default=None, ge=0, description="[N·s/m]")
+    lumped_mass: Mass | None = Field(
+        default=None, gt=0, description="Concentrated mass at the component's lower end [kg]"
+    )
+    lumped_inertia: Inertia | None = Field(
+        default=None,
+        gt=0,
+        description="Concentrated rotary inertia at the component's lower end [kg·m²]",
+    )
     lobes: int | None = Field(default=None, ge=1, description="Bit lobes (3 for a tricone)")
     rev_per_gal: RevPerVolume | None = Field(
         default=None, gt=0, description="Motor speed per flow [rad/m³] (input in rev/gal)"

@@ -336,6 +336,9 @@ def aot_components(case: Case) -> list[tuple[int, Component]]:
 
 
 def aot_node(grid: Grid, component_index: int) -> int:
-    """The node where an AOT's force acts: the bottom of the AOT (above the shock sub below)."""
-    placed = grid.components[component_index]
-    return placed.last_element
+    """The node where an AOT's force acts: the AOT's lower end, above the shock sub it drives
+    (the grid's ``aot_source`` lumped item)."""
+    for item in grid.lumped_of("aot_source"):
+        if item.component_index == component_index:
+            return item.node
+    raise InputError(f"string[{component_index}] is not an aot", where=f"string[{component_index}]")

@@ -29,7 +29,7 @@ import numpy as np
 
 from drillwave.case import Case, Component, resolve_path
 from drillwave.errors import InputError
-from drillwave.string.grid import Grid, PlacedComponent
+from drillwave.string.grid import Grid, LumpedItem, PlacedComponent
 from drillwave.units import to_si
 
 
@@ -363,6 +363,7 @@ def build_grid(
     hole = np.where(cased, casing_id, case.well.hole_diameter)
     od = np.asarray(cols["od"])
     id_ = np.asarray(cols["id"])
+    lumped = _lumped_items(case, placed)
     return Grid(
         bit_depth_m=depth,
         node_md_m=node_md,
@@ -390,7 +391,42 @@ def build_grid(
         hole_diameter_m=hole,
         component_index=np.asarray(cols["comp"], dtype=int),
         components=tuple(placed),
+        lumped=lumped,
     )
+
+
+def _lumped_items(case: Case, placed: list[PlacedComponent]) -> tuple[LumpedItem, ...]:
+    """Concentrated masses, AOT sources and the bit–rock spring at their nodes.
+
+    A component's concentrated mass and its AOT force act at its lower end (the node
+    ``last_element``); the bit–rock spring at the bit node.
+    """
+    items: list[LumpedItem] = []
+    n_nodes = placed[-1].last_element + 1 if placed else 1
+    for component, where in zip(case.string, placed, strict=True):
+        node = min(where.last_element, n_nodes - 1)
+        if component.lumped_mass is not None or component.lumped_inertia is not None:
+            items.append(
+                LumpedItem(
+                    node=node,
+                    kind="mass",
+                    component_index=where.index,
+                    mass_kg=component.lumped_mass or 0.0,
+                    inertia_kg_m2=component.lumped_inertia or 0.0,
+                )
+            )
+        if component.kind == "aot":
+            items.append(LumpedItem(node=node, kind="aot_source", component_index=where.index))
+        if component.kind == "bit" and component.axial_stiffness is not None:
+            items.append(
+                LumpedItem(
+                    node=node,
+                    kind="bit_rock_spring",
+                    component_index=where.index,
+                    axial_stiffness_n_per_m=component.axial_stiffness,
+                )
+            )
+    return tuple(items)
 
 
 def grids_for_depths(case: Case, bit_depths_m, **options) -> list[Grid]:

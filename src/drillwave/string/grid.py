@@ -49,6 +49,37 @@ class PlacedComponent:
         return self.md_bottom_m - self.md_top_m
 
 
+@dataclass(frozen=True)
+class LumpedItem:
+    """Something that acts at one node rather than along an element.
+
+    Attributes
+    ----------
+    node : int
+        Node index (0 = surface, n = bit).
+    kind : str
+        ``mass`` (a concentrated mass and/or rotary inertia of a component, at its lower end),
+        ``aot_source`` (the force of an axial oscillation tool, at its lower end, above the
+        shock sub it drives) or ``bit_rock_spring`` (the bit's axial spring on the rock, at
+        the bit node).
+    component_index : int
+        Index into :attr:`Grid.components` of the component it belongs to.
+    mass_kg : float
+        Concentrated mass [kg] (``mass`` items).
+    inertia_kg_m2 : float
+        Concentrated rotary inertia [kg·m²] (``mass`` items).
+    axial_stiffness_n_per_m : float
+        Spring to ground [N/m] (``bit_rock_spring`` items).
+    """
+
+    node: int
+    kind: str
+    component_index: int
+    mass_kg: float = 0.0
+    inertia_kg_m2: float = 0.0
+    axial_stiffness_n_per_m: float = 0.0
+
+
 @dataclass(frozen=True, eq=False)
 class Grid:
     """The discretised drillstring for one bit depth.
@@ -102,6 +133,11 @@ class Grid:
         Index into :attr:`components` of the component each element belongs to.
     components : tuple of PlacedComponent
         The string's components, as placed for this bit depth (top first).
+    lumped : tuple of LumpedItem
+        Items acting at nodes: concentrated masses and inertias, AOT sources, the bit–rock
+        spring. Concentrated masses and inertias are part of the string for every solver
+        (:func:`drillwave.frequency.elements.line_parameters` carries them); sources and the
+        rock spring are applied by the analyses that use them.
     """
 
     bit_depth_m: float
@@ -130,6 +166,7 @@ class Grid:
     hole_diameter_m: np.ndarray
     component_index: np.ndarray
     components: tuple[PlacedComponent, ...] = field(default_factory=tuple)
+    lumped: tuple[LumpedItem, ...] = field(default_factory=tuple)
 
     @property
     def n_elements(self) -> int:
@@ -165,6 +202,10 @@ class Grid:
         """Indices of the elements that belong to components of ``kind``."""
         indices = [i for i, c in enumerate(self.components) if c.kind == kind]
         return np.flatnonzero(np.isin(self.component_index, indices))
+
+    def lumped_of(self, kind: str) -> tuple[LumpedItem, ...]:
+        """The lumped items of one kind (``mass``, ``aot_source``, ``bit_rock_spring``)."""
+        return tuple(item for item in self.lumped if item.kind == kind)
 
     def node_at(self, md_m: float) -> int:
         """Index of the node nearest to ``md_m`` [m]."""
