@@ -161,6 +161,19 @@ def _cmd_torque_drag(args) -> None:
             lines.append(f"  hookload {mode:20s} {from_si(value, 'force', f):10.2f} {f}")
         torque = from_si(result.surface_torque_nm, "torque", t)
         lines.append(f"  surface torque             {torque:10.1f} {t}")
+        buckling = result.buckling
+        for mode in buckling.sinusoidal:
+            for label, flags in (
+                ("helical", buckling.helical[mode]),
+                ("sinusoidal", buckling.sinusoidal[mode]),
+            ):
+                if flags.any():
+                    md = from_si(buckling.element_md_m[flags], "length", units["length"])
+                    lines.append(
+                        f"  {label} buckling while {mode}: {flags.sum()} elements between "
+                        f"{md.min():.0f} and {md.max():.0f} {units['length']}"
+                    )
+                    break
         return "\n".join(lines)
 
     _emit(args, result.to_json(), human)
@@ -215,6 +228,13 @@ def _cmd_check(args) -> None:
             f"max inclination {payload['max_inclination_deg']:.1f} deg; air weight "
             f"{from_si(air_weight, 'force', units['force']):.1f} {units['force']}",
         ]
+        change = grid.components[0].length_m - case.string[0].length
+        if abs(change) > 1e-6:
+            verb = "lengthened" if change > 0 else "shortened"
+            out.append(
+                f"  top drill pipe {verb} by {conv(abs(change)):.1f} {length} to reach the "
+                "bit depth"
+            )
         for c in components:
             out.append(
                 f"  {c['kind']:11s} {c['name'][:22]:22s} {conv(c['length_m']):9.1f} {length}"
