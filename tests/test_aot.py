@@ -17,7 +17,7 @@ from hypothesis import strategies as st
 
 matplotlib.use("Agg")
 
-from drillwave.analysis import setup  # noqa: E402
+from drillwave.analysis import aot, setup  # noqa: E402
 from drillwave.analysis.aot import (  # noqa: E402
     aot_benefit_for_case,
     aot_placement_for_case,
@@ -30,9 +30,14 @@ from drillwave.analysis.aot import (  # noqa: E402
 from drillwave.case import case_from_mapping, load_case  # noqa: E402
 from drillwave.errors import InputError  # noqa: E402
 from drillwave.frequency.boundaries import Boundary  # noqa: E402
-from drillwave.frequency.elements import LineParameters  # noqa: E402
-from drillwave.frequency.greens import greens_function, node_stiffness  # noqa: E402
-from drillwave.frequency.solve import LumpedLoad, Source, solve  # noqa: E402
+from drillwave.frequency.elements import LineParameters, line_parameters  # noqa: E402
+from drillwave.frequency.greens import greens_function  # noqa: E402
+from drillwave.frequency.solve import (  # noqa: E402
+    LumpedLoad,
+    Source,
+    node_dynamic_stiffness,
+    solve,
+)
 from drillwave.mechanics.torque_drag import torque_drag  # noqa: E402
 from drillwave.string.builder import build_grid  # noqa: E402
 from drillwave.units import convert  # noqa: E402
@@ -151,13 +156,75 @@ def test_greens_function_on_case_grid_matches_engine(case):
     top, bit = setup.top_boundary(case, "axial"), setup.bit_boundary(case, "axial")
     nodes = [10, 200, setup.aot_node(grid, 2)]
     g = greens_function(grid, f, nodes, top=top, bit=bit, damping_per_length=damping)
-    ns = node_stiffness(grid, f, top=top, bit=bit, damping_per_length=damping)
+    ns = node_dynamic_stiffness(
+        grid, f, motion="axial", top=top, bit=bit, damping_per_length=damping
+    )
     for col, j in enumerate(nodes):
         r = solve(grid, f, top=top, bit=bit, sources=[Source(j, 1.0)], damping_per_length=damping)
         scale = np.abs(r.displacement).max()
         assert np.abs(g.displacement[:, col] - r.displacement).max() <= 1e-9 * scale
         # driving point: U_j = 1 / (S_up + q + S_low), the same number
         assert abs(1 / ns.driving_point_stiffness(j)[0] - r.displacement[j, 0]) <= 1e-9 * scale
+
+
+def test_greens_function_high_frequency_undamped_vertical_section():
+    # Source: engine.solve (stable to 500 Hz on a 12 km string, tests/test_frequency_stability.py)
+    # and Maxwell–Betti reciprocity G[i, j] = G[j, i]. The horizontal-aot case with the
+    # material's default loss factor (0) and Coulomb damping only (no mud): the elements of the
+    # vertical section carry no damping at all. At ω L / c = π, 2π of the joint elements (~270
+    # and ~539 Hz) each of them sits at its own clamped-clamped resonance, where the former
+    # end-stiffness recursion (a = Z_c coth γL, b = −Z_c / sinh γL) was singular and lost every
+    # digit (1e-3 relative errors); 300 and 500 Hz in between. Tolerance 1e-9 of the field's
+    # maximum as in the tests above (observed ~1e-14).
+    mapping = _mapping()
+    del mapping["material"]["loss_factor"]
+    mapping["damping"]["mud"] = False
+    case = case_from_mapping(mapping)
+    grid = build_grid(case)
+    p = line_parameters(grid, "axial")
+    joint = int(np.argmax(np.bincount(np.unique(p.length_m, return_inverse=True)[1])))
+    e = int(np.flatnonzero(p.length_m == np.unique(p.length_m)[joint])[0])
+    f1 = p.wave_speed_m_s[e] / (2 * p.length_m[e])
+    f = np.array([f1, 300.0, 500.0, 2 * f1])
+    assert 250.0 < f1 < 300.0
+    normal = setup.normal_force_for_damping(case, grid)
+    damping = setup.damping_for(case, grid, "axial", f, normal_force_n=normal)
+    undamped = (damping[:, 0] == 0) & (p.loss_factor == 0)
+    assert undamped[e] and undamped.mean() > 0.3
+    top, bit = setup.top_boundary(case, "axial"), setup.bit_boundary(case, "axial")
+    nodes = [10, 120, 200, setup.aot_node(grid, 2)]
+    g = greens_function(p, f, nodes, top=top, bit=bit, damping_per_length=damping)
+    for col, j in enumerate(nodes):
+        r = solve(p, f, top=top, bit=bit, sources=[Source(j, 1.0)], damping_per_length=damping)
+        for ours, theirs in ((g.displacement[:, col], r.displacement), (g.force[:, col], r.force)):
+            scale = np.abs(theirs).max(axis=0)
+            assert np.all(np.abs(ours - theirs).max(axis=0) <= 1e-9 * scale)
+        assert np.allclose(g.force_above[:, col], r.force_above, rtol=0, atol=1e-9 * scale.max())
+    for a, i in enumerate(nodes):
+        for b, j in enumerate(nodes):
+            gij, gji = g.displacement[i, b], g.displacement[j, a]
+            assert np.all(np.abs(gij - gji) <= 1e-9 * np.abs(g.displacement[:, b]).max(axis=0))
+    # the moving spring at the same frequencies (the shock sub turned into a beam, as the
+    # placement map does): engine.solve with the spring in place below the source node
+    k_spring = 3.5e6
+    base = LineParameters(
+        p.length_m, p.stiffness, p.inertia_per_length, p.loss_factor, np.zeros(p.n_elements)
+    )
+    nodes = [150, setup.aot_node(grid, 2)]
+    gm = greens_function(
+        base, f, nodes, top=top, bit=bit, damping_per_length=damping, moving_spring=k_spring
+    )
+    for col, j in enumerate(nodes):
+        spring = np.zeros(p.n_elements)
+        spring[j] = k_spring
+        moved = LineParameters(p.length_m, p.stiffness, p.inertia_per_length, p.loss_factor, spring)
+        r = solve(moved, f, top=top, bit=bit, sources=[Source(j, 1.0)], damping_per_length=damping)
+        for ours, theirs in (
+            (gm.displacement[:, col], r.displacement),
+            (gm.force[:, col], r.force),
+        ):
+            scale = np.abs(theirs).max(axis=0)
+            assert np.all(np.abs(ours - theirs).max(axis=0) <= 1e-9 * scale)
 
 
 def test_greens_function_refuses_bad_nodes():
@@ -269,7 +336,8 @@ def test_placement_home_position_equals_response(case):
 
 def test_placement_default_grid(case):
     p = aot_placement_for_case(case)
-    assert p.dynamic_fraction.shape == (20, 20)
+    assert p.dynamic_fraction.shape == (aot.PLACEMENT_DEPTHS, aot.PLACEMENT_DISTANCES)
+    assert min(p.dynamic_fraction.shape) >= 20  # the issue asks for at least 20 x 20
     assert p.move == "with_shock_sub"
     # defaults: depths from the first survey point at >= 80 deg (80 deg is reached at
     # 4400 + 800 ft, 90 deg at 5300 ft) to TD (10300 ft); distances from the BHA up

@@ -21,6 +21,7 @@ from drillwave.frequency.solve import (
     Source,
     driving_point_mobility,
     end_dynamic_stiffness,
+    node_dynamic_stiffness,
     solve,
     transfer_mobility,
 )
@@ -474,3 +475,84 @@ def test_bad_input():
         solve(p, [1.0], loads=[LumpedLoad(2, mass=-1.0)], **kw)
     with pytest.raises(InputError, match="Boundary"):
         solve(p, [1.0], top="fixed", bit=Boundary.free())
+
+
+# --- node_dynamic_stiffness: both sweeps at every node ------------------------------------------
+
+
+def test_node_dynamic_stiffness_uniform_closed_form():
+    # Uniform damped bar, clamped top, free bit. Closed form (Shor 2016 eq. 3.54 solved for
+    # F/U): the part above a node at depth x is a bar clamped at its far end, F/U = k*γ coth(γx);
+    # the part below is a bar free at its far end, −F/U = k*γ tanh(γ(ℓ − x)). Exact elements,
+    # so rounding only: 1e-10. 300 Hz puts ~1.5 wavelengths in each 48 m element.
+    p = uniform(n=25, loss=0.03)
+    f = np.array([0.05, 1.0, 13.0, 70.0, 300.0])
+    omega = 2 * np.pi * f
+    k = p.stiffness[0] * (1 + 0.03j)
+    gamma = np.sqrt(-(omega**2) * p.inertia_per_length[0] / k)
+    x = p.node_md_m[:, None]
+    ns = node_dynamic_stiffness(p, f, motion="axial", top=Boundary.fixed(), bit=Boundary.free())
+    above = k * gamma / np.tanh(gamma * x[1:])
+    below = k * gamma * np.tanh(gamma * (1200.0 - x[:-1]))
+    assert np.allclose(ns.upper[1:], above, rtol=1e-10, atol=0)
+    assert np.allclose(ns.lower[:-1], below, rtol=1e-10, atol=0)
+    # the ends: a clamped top is infinitely stiff, a free bit has no stiffness; no NaN
+    assert np.all(np.isinf(ns.upper[0])) and np.all(ns.lower[-1] == 0)
+    assert np.all(ns.driving_point_receptance(0) == 0)
+    assert np.all(np.isinf(ns.driving_point_stiffness(0)))
+    assert np.all(ns.node_load == 0) and ns.n_elements == 25
+
+
+def test_node_dynamic_stiffness_agrees_with_engine_solvers():
+    # Agreement with the engine's own solvers on a damped multi-section string with a shock-sub
+    # spring, lumped loads and rig/rock boundaries: driving point (driving_point_mobility), both
+    # end stiffnesses (end_dynamic_stiffness, downward or upward sweep only), and the field of a
+    # unit force rebuilt from the per-element log ratios against solve(). Rounding only: 1e-10.
+    p = multi_section()
+    f = np.linspace(0.3, 400.0, 37)
+    kw = damped_kwargs()
+    ns = node_dynamic_stiffness(p, f, **kw)
+    omega = 2 * np.pi * f
+    n = p.n_elements
+    for j in (0, 6, 19, 20, n):
+        rec = ns.driving_point_receptance(j)
+        assert np.allclose(1j * omega * rec, driving_point_mobility(p, f, j, **kw), rtol=1e-10)
+        total = ns.upper[j] + ns.node_load[j] + ns.lower[j]
+        assert np.allclose(ns.driving_point_stiffness(j), total, rtol=1e-10)
+        assert np.allclose(rec * total, 1.0, rtol=1e-10)
+    z_bit = end_dynamic_stiffness(
+        p, f, motion="axial", top=kw["top"], loads=kw["loads"], damping_per_length=30.0
+    )
+    z_top = end_dynamic_stiffness(
+        p, f, motion="axial", at="top", bit=kw["bit"], loads=kw["loads"], damping_per_length=30.0
+    )
+    assert np.allclose(ns.upper[n] + ns.node_load[n], z_bit, rtol=1e-10)
+    assert np.allclose(ns.lower[0] + ns.node_load[0], z_top, rtol=1e-10)
+    assert np.allclose(ns.lower[n], kw["bit"].dynamic_stiffness(omega), rtol=1e-12)
+    assert np.allclose(ns.upper[0], kw["top"].dynamic_stiffness(omega), rtol=1e-12)
+    # unit force at node j: U_i = λ_i t_i above, μ_i b_i below, by the log ratios
+    j = 14
+    d = ns.determinant(j)
+    lam = ns.lower_u[j] / (ns.kref * d)
+    mu = ns.upper_u[j] / (ns.kref * d)
+    u = np.empty((n + 1, f.size), dtype=complex)
+    up = np.cumsum(ns.upper_log_ratio[:j][::-1], axis=0)[::-1]  # Σ_{e=i}^{j-1}
+    u[:j] = lam * np.exp(up) * ns.upper_u[:j]
+    low = np.concatenate([np.zeros((1, f.size)), np.cumsum(ns.lower_log_ratio[j:], axis=0)])
+    u[j:] = mu * np.exp(low) * ns.lower_u[j:]
+    r = solve(p, f, sources=[Source(j, 1.0)], **kw)
+    scale = np.abs(r.displacement).max(axis=0)
+    assert np.all(np.abs(u - r.displacement).max(axis=0) <= 1e-10 * scale)
+
+
+def test_node_dynamic_stiffness_bad_input():
+    p = uniform(n=5)
+    ns = node_dynamic_stiffness(p, [1.0], motion="axial", top=Boundary.fixed(), bit=Boundary.free())
+    with pytest.raises(InputError, match="node"):
+        ns.driving_point_stiffness(6)
+    with pytest.raises(InputError, match="Boundary"):
+        node_dynamic_stiffness(p, [1.0], motion="axial", top="fixed", bit=Boundary.free())
+    with pytest.raises(InputError, match="motion"):
+        node_dynamic_stiffness(
+            p, [1.0], motion="lateral", top=Boundary.fixed(), bit=Boundary.free()
+        )

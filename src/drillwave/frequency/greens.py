@@ -1,51 +1,34 @@
 """Batched point-force responses: the Green's function of the string for many source nodes.
 
 The AOT placement map (Shor 2016 §4.5, Fig. 4.4 / 4.23) moves one force source over dozens of
-nodes at one frequency. Every source position shares the same end-stiffness sweeps: the dynamic
-stiffness of the part of the string above each node and of the part below it. This module
-computes those once per frequency and then the response to a unit force at every candidate node
-in one pass (a Green's-function matrix ``G[k, j] = U_k / P_j``).
+nodes at one frequency. Every source position shares the same two sweeps of the stable chain
+engine (:func:`drillwave.frequency.solve.node_dynamic_stiffness`): the state direction of the
+part of the string above each node and of the part below it, with the bounded per-element
+ratios that carry a nodal amplitude to the other nodes. They are computed once, and the
+response to a unit force at every candidate node follows in one vectorised pass (a
+Green's-function matrix ``G[k, j] = U_k / P_j``). There is no second implementation of the
+sweeps here: the engine's projective Möbius sweeps have no element-length or frequency limit
+(a beam element at its own clamped–clamped resonance ``ωL/c = kπ`` is an ordinary step).
 
-Model (the same line as :mod:`drillwave.frequency.elements` and :func:`~.solve.solve`)
---------------------------------------------------------------------------------------
-Element ``e`` joins nodes ``e`` (top) and ``e + 1`` (bottom). Its end forces are
-``[f_t, f_b] = [[a, b], [b, a]] [U_t, U_b]`` (forces on the element, positive towards the bit):
-
-- a beam (Shor 2016 eq. 3.54 / 4.1 solved for the end forces): ``a = Z_c coth(γL)``,
-  ``b = −Z_c / sinh(γL)``, ``Z_c = k* γ``, ``k* = k (1 + iη)``, γ from
-  :func:`~drillwave.frequency.elements.propagation_constant` (viscous damping per length
-  included). Written with ``e^{−γL}`` only (``coth = (1 + e^{−2γL}) / (1 − e^{−2γL})``), so it
-  never overflows;
-- a spring (shock sub, Shor 2016 eq. 3.63 / 4.4): ``a = k_s*``, ``b = −k_s*``, with the element's
-  mass and damping lumped half to each of its nodes, as the engine does.
-
-Each node carries a lumped dynamic stiffness ``q = k + iωc − mω²`` (lumped loads and the spring
-halves). The internal force is ``F = k* U'`` (tension positive): ``F_top = −(a U_t + b U_b)``,
-``F_bot = b U_t + a U_b``.
-
-Sweeps (Möbius recursion of a dynamic stiffness)
------------------------------------------------
-``S_up[j]`` is the dynamic stiffness of everything strictly above node ``j`` (the top boundary,
-elements ``0..j−1`` and the loads of nodes ``< j``), ``S_low[j]`` of everything strictly below.
-From the top, ``D = S_up[e] + q_e + a_e``, ``r_up[e] = −b_e / D`` (``U_e = r_up[e] U_{e+1}``)
-and ``S_up[e+1] = a_e + b_e r_up[e]`` (= ``a − b²/D``, a Möbius map of ``S_up[e]``); the sweep
-from the bit is the mirror image. A fixed end starts the sweep with ``r = 0``. A unit force at
-node ``j`` gives ``U_j = 1 / (S_up[j] + q_j + S_low[j])`` and the other nodes by the bounded
-ratios (``|r| < 1`` wherever the line is damped), so there are no growing exponentials.
+Field of a unit force at node ``j`` (Shor 2016 §4.4.3, eq. 3.36: displacement continuous,
+``F_above − F_below = P``): with the normalised states ``t_i`` (upper) and ``b_i`` (lower) and
+``D_j = t_F b_U − t_U b_F`` at ``j``: ``w_i = λ_i t_i`` for ``i ≤ j`` and ``w_i = μ_i b_i`` for
+``i ≥ j``, ``λ_j = b_U / (K_ref D_j)``, ``μ_j = t_U / (K_ref D_j)``, and outwards from the source
+``λ_i = λ_{i+1} exp(upper_log_ratio[i])``, ``μ_{i+1} = μ_i exp(lower_log_ratio[i])`` — the
+engine's bounded per-element ratios, multiplied from the source node out as in
+:func:`~drillwave.frequency.solve.solve`.
 
 Moving a spring with the source
 -------------------------------
 An AOT sits on a shock sub (Shor 2016 Fig. 4.2). With ``moving_spring`` the element just below
-each candidate node is replaced, for that candidate only, by a spring of the given stiffness (its
-own mass and damping lumped half to its nodes, as for a spring element). The sweeps stay valid:
-the part above the node and the part below the replaced element are unchanged, and the replaced
-element enters as one more Möbius step. The line passed in should then carry no spring at the
-tool's home position (the caller turns the original shock sub into a beam).
-
-Validity: the stiffness form ``a = Z_c coth(γL)`` is singular when an undamped element is at its
-own clamped–clamped resonance (``ωL/c = π``), i.e. for elements longer than half a wavelength;
-with joint-length elements this is above ~250 Hz. The engine's projective sweeps have no such
-limit; use them for high-frequency spectra.
+each candidate node ``j`` is replaced, for that candidate only, by a massless spring of the given
+stiffness, the element's own mass and damping lumped half to each of its nodes (as the engine
+does for a spring element, Shor 2016 eq. 3.63, 3.69). The sweeps stay valid: the upper state at
+``j`` only gains the half lump at ``j``; the lower state at ``j + 1`` (which does not include the
+node's load) is unchanged, and the spring enters as one more step of the upward sweep
+(``U_j = U_{j+1} − F/k_s``, ``F`` continuous), with no rescaling across it. The line passed in
+should then carry no spring at the tool's home position (the caller turns the original shock sub
+into a beam).
 """
 
 from __future__ import annotations
@@ -58,232 +41,12 @@ import numpy as np
 
 from drillwave.errors import InputError
 from drillwave.frequency.boundaries import Boundary
-from drillwave.frequency.elements import (
-    LineParameters,
-    as_line_parameters,
-    check_frequency,
-    damping_array,
-    propagation_constant,
-)
+from drillwave.frequency.elements import as_line_parameters, damping_array
+from drillwave.frequency.solve import NodeStiffness, Response, node_dynamic_stiffness
 
 _WHERE = "<argument>"
 
-
-@dataclass(frozen=True, eq=False)
-class NodeStiffness:
-    """Per-node dynamic stiffnesses of the parts above and below each node.
-
-    Attributes
-    ----------
-    frequency_hz : ndarray (nf,)
-        [Hz].
-    element_a, element_b : ndarray (n, nf) complex
-        End-stiffness coefficients of each element [N/m] (see module docstring).
-    node_load : ndarray (n+1, nf) complex
-        Lumped dynamic stiffness at each node [N/m] (loads and spring-element halves).
-    upper : ndarray (n+1, nf) complex
-        ``S_up``: dynamic stiffness of everything above each node [N/m] (``upper[0]`` is the
-        top boundary's; undefined (0) for a fixed top).
-    lower : ndarray (n+1, nf) complex
-        ``S_low``: dynamic stiffness of everything below each node [N/m] (``lower[n]`` the
-        bit boundary's; 0 for a fixed bit).
-    ratio_up : ndarray (n, nf) complex
-        ``U_e / U_{e+1}`` for a load below node ``e + 1``.
-    ratio_down : ndarray (n, nf) complex
-        ``U_{e+1} / U_e`` for a load above node ``e``.
-    top_fixed, bit_fixed : bool
-        Whether the ends are clamped.
-    element_kappa_half : ndarray (n, nf) complex
-        Half of each element's own ``L (iωc − ω² ρA)`` [N/m]: what an element contributes to
-        each of its nodes when it is turned into a (massless) spring.
-    """
-
-    frequency_hz: np.ndarray
-    element_a: np.ndarray
-    element_b: np.ndarray
-    node_load: np.ndarray
-    upper: np.ndarray
-    lower: np.ndarray
-    ratio_up: np.ndarray
-    ratio_down: np.ndarray
-    top_fixed: bool
-    bit_fixed: bool
-    element_kappa_half: np.ndarray
-
-    def driving_point_stiffness(self, node: int) -> np.ndarray:
-        """``S_up + q + S_low`` at ``node`` [N/m], shape (nf,) (``P / U`` of a force there)."""
-        return self.upper[node] + self.node_load[node] + self.lower[node]
-
-
-@numba.njit(cache=True)
-def _sweep_down(a, b, q, ktop, top_fixed):  # pragma: no cover - compiled
-    n, nf = a.shape
-    sup = np.zeros((n + 1, nf), dtype=np.complex128)
-    rup = np.zeros((n, nf), dtype=np.complex128)
-    for f in range(nf):
-        sup[0, f] = 0.0 if top_fixed else ktop[f]
-    for e in range(n):
-        for f in range(nf):
-            if e == 0 and top_fixed:
-                rup[0, f] = 0.0
-                sup[1, f] = a[0, f]
-            else:
-                r = -b[e, f] / (sup[e, f] + q[e, f] + a[e, f])
-                rup[e, f] = r
-                sup[e + 1, f] = a[e, f] + b[e, f] * r
-    return sup, rup
-
-
-@numba.njit(cache=True)
-def _sweep_up(a, b, q, kbit, bit_fixed):  # pragma: no cover - compiled
-    n, nf = a.shape
-    slow = np.zeros((n + 1, nf), dtype=np.complex128)
-    rlow = np.zeros((n, nf), dtype=np.complex128)
-    for f in range(nf):
-        slow[n, f] = 0.0 if bit_fixed else kbit[f]
-    for e in range(n - 1, -1, -1):
-        for f in range(nf):
-            if e == n - 1 and bit_fixed:
-                rlow[e, f] = 0.0
-                slow[e, f] = a[e, f]
-            else:
-                r = -b[e, f] / (slow[e + 1, f] + q[e + 1, f] + a[e, f])
-                rlow[e, f] = r
-                slow[e, f] = a[e, f] + b[e, f] * r
-    return slow, rlow
-
-
-@numba.njit(cache=True)
-def _unit_fields(sup, slow, rup, rlow, q, nodes, bit_fixed, ks, kh, use_spring):
-    # pragma: no cover - compiled
-    n = rup.shape[0]
-    nf = rup.shape[1]
-    m = nodes.size
-    u = np.zeros((n + 1, m, nf), dtype=np.complex128)
-    for c in range(m):
-        j = nodes[c]
-        for f in range(nf):
-            r = 0.0 + 0.0j
-            if use_spring:
-                if j + 1 == n and bit_fixed:
-                    s_low = ks[f]
-                    r = 0.0 + 0.0j
-                else:
-                    r = ks[f] / (slow[j + 1, f] + q[j + 1, f] + kh[j, f] + ks[f])
-                    s_low = ks[f] - ks[f] * r
-                d = sup[j, f] + q[j, f] + kh[j, f] + s_low
-            else:
-                d = sup[j, f] + q[j, f] + slow[j, f]
-            uj = 1.0 / d
-            u[j, c, f] = uj
-            v = uj
-            for k in range(j - 1, -1, -1):
-                v = rup[k, f] * v
-                u[k, c, f] = v
-            v = uj
-            start = j
-            if use_spring:
-                v = r * uj
-                u[j + 1, c, f] = v
-                start = j + 1
-            for k in range(start, n):
-                v = rlow[k, f] * v
-                u[k + 1, c, f] = v
-    return u
-
-
-def _check_boundary(b, name: str) -> Boundary:
-    if not isinstance(b, Boundary):
-        raise InputError(
-            f"{name} must be a Boundary (Boundary.fixed(), .free(), .spring_mass_damper(...))",
-            file=_WHERE,
-            where=name,
-        )
-    return b
-
-
-def _boundary_stiffness(b: Boundary, omega: np.ndarray) -> tuple[np.ndarray, bool]:
-    if b.kind == "fixed":
-        return np.zeros(omega.shape, dtype=complex), True
-    if b.kind == "free":
-        return np.zeros(omega.shape, dtype=complex), False
-    return np.asarray(b.dynamic_stiffness(omega), dtype=complex), False
-
-
-def element_end_stiffness(p: LineParameters, omega: np.ndarray, damping: np.ndarray):
-    """End-stiffness coefficients ``a, b`` (n, nf) and half-element lumps (n, nf) [N/m].
-
-    Beam: ``a = Z_c coth γL``, ``b = −Z_c csch γL`` (Shor 2016 eq. 4.1 solved for the end
-    forces); spring: ``a = −b = k_s (1 + iη)`` with half of ``L (iωc − ω²ρA)`` at each node.
-    """
-    nf = omega.size
-    gamma, zc = propagation_constant(p, omega, damping)
-    gl = gamma * p.length_m[:, None]
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        e1 = np.exp(-gl)
-        one_minus = -np.expm1(-2.0 * gl)
-        a = zc * (1.0 + e1 * e1) / one_minus
-        b = -zc * 2.0 * e1 / one_minus
-    half = (
-        0.5
-        * p.length_m[:, None]
-        * (1j * omega[None, :] * damping - omega[None, :] ** 2 * p.inertia_per_length[:, None])
-    )
-    spring = p.is_spring
-    if np.any(spring):
-        ks = (p.spring * (1.0 + 1j * p.loss_factor))[spring, None]
-        a[spring] = np.broadcast_to(ks, (int(spring.sum()), nf))
-        b[spring] = -np.broadcast_to(ks, (int(spring.sum()), nf))
-    return a, b, half
-
-
-def node_stiffness(
-    params,
-    frequency_hz,
-    *,
-    motion: str = "axial",
-    top: Boundary,
-    bit: Boundary,
-    loads: Sequence = (),
-    damping_per_length=0.0,
-) -> NodeStiffness:
-    """Upper and lower dynamic stiffness at every node, by the Möbius recursion.
-
-    Parameters
-    ----------
-    params : LineParameters or Grid
-    frequency_hz : array_like (nf,)
-        [Hz], > 0.
-    motion : {'axial', 'torsional'}
-    top, bit : Boundary
-    loads : sequence of LumpedLoad
-    damping_per_length : float or array broadcastable to (n, nf)
-        [N·s/m²] or [N·m·s/m].
-
-    Returns
-    -------
-    NodeStiffness
-    """
-    from drillwave.frequency.solve import load_kappa
-
-    p = as_line_parameters(params, motion)
-    f = check_frequency(frequency_hz)
-    omega = 2 * np.pi * f
-    n, nf = p.n_elements, f.size
-    c = np.ascontiguousarray(damping_array(damping_per_length, n, nf))
-    a, b, half = element_end_stiffness(p, omega, c)
-    q = load_kappa(tuple(loads), n, omega, np.ones(nf))
-    spring = np.flatnonzero(p.is_spring)
-    if spring.size:
-        np.add.at(q, spring, half[spring])
-        np.add.at(q, spring + 1, half[spring])
-    ktop, top_fixed = _boundary_stiffness(_check_boundary(top, "top"), omega)
-    kbit, bit_fixed = _boundary_stiffness(_check_boundary(bit, "bit"), omega)
-    a = np.ascontiguousarray(a)
-    b = np.ascontiguousarray(b)
-    sup, rup = _sweep_down(a, b, q, ktop, top_fixed)
-    slow, rlow = _sweep_up(a, b, q, kbit, bit_fixed)
-    return NodeStiffness(f, a, b, q, sup, slow, rup, rlow, top_fixed, bit_fixed, half)
+__all__ = ["GreensFunction", "NodeStiffness", "greens_function"]
 
 
 @dataclass(frozen=True, eq=False)
@@ -307,6 +70,9 @@ class GreensFunction:
         the :class:`~drillwave.frequency.solve.Response` convention.
     spring_moved : bool
         Whether the element below each source node was replaced by ``moving_spring``.
+    force_above : ndarray (n+1, m, nf) complex
+        Internal force just above each node (at node 0: in the top attachment) per unit force;
+        ``force_above[1:] == element_force_bottom``.
     """
 
     frequency_hz: np.ndarray
@@ -317,15 +83,14 @@ class GreensFunction:
     element_force_bottom: np.ndarray
     force: np.ndarray
     spring_moved: bool
+    force_above: np.ndarray
 
     def element_force_amplitude(self) -> np.ndarray:
         """Mean of ``|F|`` at the two ends of each element per unit force, (n, m, nf)."""
         return 0.5 * (np.abs(self.element_force_top) + np.abs(self.element_force_bottom))
 
-    def response(self, column: int, amplitude=1.0, motion: str = "axial"):
+    def response(self, column: int, amplitude=1.0, motion: str = "axial") -> Response:
         """The :class:`~drillwave.frequency.solve.Response` of source ``column`` × amplitude."""
-        from drillwave.frequency.solve import Response
-
         amp = np.asarray(amplitude, dtype=complex)
         return Response(
             self.frequency_hz,
@@ -333,7 +98,55 @@ class GreensFunction:
             self.displacement[:, column, :] * amp,
             self.force[:, column, :] * amp,
             motion,
+            self.force_above[:, column, :] * amp,
         )
+
+
+def _element_half_lump(p, omega: np.ndarray, damping_per_length) -> np.ndarray:
+    """Half of each element's own ``L (iωc − ω² ρA)`` [N/m], (n, nf): what the element lumps to
+    each of its nodes when it is a (massless) spring, the engine's rule for spring elements
+    (:func:`~drillwave.frequency.elements.scaled_chain`, Shor 2016 eq. 3.69)."""
+    c = damping_array(damping_per_length, p.n_elements, omega.size)
+    return (
+        0.5
+        * p.length_m[:, None]
+        * (1j * omega[None, :] * c - omega[None, :] ** 2 * p.inertia_per_length[:, None])
+    )
+
+
+@numba.njit(cache=True)
+def _unit_fields(
+    rup, rlow, tu, tf, bu, bf, nodes, start, lam_up, lam_low, kref
+):  # pragma: no cover
+    """Fields of the unit forces, ``(U, F_below)`` of shape (n+1, m, nf) (compiled).
+
+    Column ``c``: nodes ``i < nodes[c]`` take ``λ_i t_i`` with ``λ_i = λ_{i+1} rup[i]``
+    from ``λ = lam_up[c]`` at the source node; nodes ``i ≥ start[c]`` take ``μ_i b_i`` with
+    ``μ_{i+1} = μ_i rlow[i]`` from ``μ = lam_low[c]`` at ``start[c]``. The products run
+    outwards from the source (the engine's per-element ratios; values below the float range
+    underflow to 0, i.e. below 1e-308 of the source node's amplitude).
+    """
+    n1, nf = tu.shape
+    m = nodes.size
+    u = np.zeros((n1, m, nf), dtype=np.complex128)
+    fb = np.zeros((n1, m, nf), dtype=np.complex128)
+    for c in range(m):
+        j = nodes[c]
+        s = start[c]
+        for f in range(nf):
+            v = lam_up[c, f]
+            for i in range(j - 1, -1, -1):
+                v = v * rup[i, f]
+                u[i, c, f] = v * tu[i, f]
+                fb[i, c, f] = v * tf[i, f] * kref[f]
+            v = lam_low[c, f]
+            u[s, c, f] = v * bu[s, f]
+            fb[s, c, f] = v * bf[s, f] * kref[f]
+            for i in range(s, n1 - 1):
+                v = v * rlow[i, f]
+                u[i + 1, c, f] = v * bu[i + 1, f]
+                fb[i + 1, c, f] = v * bf[i + 1, f] * kref[f]
+    return u, fb
 
 
 def greens_function(
@@ -352,9 +165,10 @@ def greens_function(
 ) -> GreensFunction:
     """Unit-force responses at every node for a unit force at each of ``source_nodes``.
 
-    One pair of sweeps per frequency (:func:`node_stiffness`) serves every source node; the
-    fields follow by bounded ratios. Agrees with :func:`~drillwave.frequency.solve.solve`
-    for each single source (tests).
+    One pair of sweeps (:func:`~drillwave.frequency.solve.node_dynamic_stiffness`) serves
+    every source node; the fields follow by the engine's bounded per-element ratios (module
+    docstring). Agrees with :func:`~drillwave.frequency.solve.solve` for each single source
+    (tests).
 
     Parameters
     ----------
@@ -368,7 +182,9 @@ def greens_function(
     moving_spring_loss_factor : float
         η of the moving spring [-].
     stiffness : NodeStiffness, optional
-        Precomputed sweeps of the same line and inputs (saves the sweeps).
+        Precomputed sweeps of the same line and inputs (saves the sweeps); ``frequency_hz``,
+        ``top``, ``bit`` and ``loads`` are then not used, ``damping_per_length`` only for the
+        moving spring's lumped halves.
 
     Returns
     -------
@@ -376,15 +192,25 @@ def greens_function(
     """
     p = as_line_parameters(params, motion)
     n = p.n_elements
-    ns = stiffness or node_stiffness(
-        p,
-        frequency_hz,
-        motion=motion,
-        top=top,
-        bit=bit,
-        loads=loads,
-        damping_per_length=damping_per_length,
-    )
+    if stiffness is None:
+        ns = node_dynamic_stiffness(
+            p,
+            frequency_hz,
+            motion=motion,
+            top=top,
+            bit=bit,
+            loads=loads,
+            damping_per_length=damping_per_length,
+        )
+    elif isinstance(stiffness, NodeStiffness) and stiffness.n_elements == n:
+        ns = stiffness
+    else:
+        raise InputError(
+            f"stiffness must be the NodeStiffness of this line ({n} elements), from "
+            "drillwave.frequency.solve.node_dynamic_stiffness",
+            file=_WHERE,
+            where="stiffness",
+        )
     nodes = np.asarray(source_nodes)
     if nodes.ndim != 1 or nodes.size == 0 or not np.issubdtype(nodes.dtype, np.integer):
         raise InputError(
@@ -394,59 +220,89 @@ def greens_function(
         )
     use_spring = moving_spring is not None
     hi = n - 1 if use_spring else n
-    lo = 0
-    if np.any(nodes < lo) or np.any(nodes > hi):
+    if np.any(nodes < 0) or np.any(nodes > hi):
         raise InputError(
-            f"source nodes must lie in {lo}..{hi}"
+            f"source nodes must lie in 0..{hi}"
             + (" (a moving spring needs an element below the node)" if use_spring else ""),
             file=_WHERE,
             where="source_nodes",
         )
-    if (ns.top_fixed and np.any(nodes == 0)) or (ns.bit_fixed and np.any(nodes == n)):
+    top_fixed = bool(np.all(ns.upper_u[0] == 0))
+    bit_fixed = bool(np.all(ns.lower_u[n] == 0))
+    if (top_fixed and np.any(nodes == 0)) or (bit_fixed and np.any(nodes == n)):
         raise InputError(
             "a force source on a clamped end does nothing; move it inside the string",
             file=_WHERE,
             where="source_nodes",
         )
-    nf = ns.frequency_hz.size
+    nodes = nodes.astype(np.int64)
+    m, nf = nodes.size, ns.frequency_hz.size
+    cols = np.arange(m)
+    kref = ns.kref
+    tu, tf, bu, bf = ns.upper_u, ns.upper_f, ns.lower_u, ns.lower_f
+    node_load = np.broadcast_to(ns.node_load[:, None, :], (n + 1, m, nf))
+    # states at the source node: the upper one, and the lower one seen from just below it
+    tu_j, tf_j = tu[nodes], tf[nodes]  # (m, nf)
     if use_spring:
         k = float(moving_spring)
+        eta = float(moving_spring_loss_factor)
         if not np.isfinite(k) or k <= 0:
             raise InputError("moving_spring must be > 0 [N/m]", file=_WHERE, where="moving_spring")
-        ks = np.full(nf, k * (1.0 + 1j * float(moving_spring_loss_factor)), dtype=complex)
-        kh = ns.element_kappa_half
+        if not np.isfinite(eta) or eta < 0:
+            raise InputError(
+                "moving_spring_loss_factor must be finite and >= 0",
+                file=_WHERE,
+                where="moving_spring_loss_factor",
+            )
+        omega = 2 * np.pi * ns.frequency_hz
+        half = _element_half_lump(p, omega, damping_per_length)
+        half[p.is_spring] = 0.0  # a spring element's halves are already in node_load
+        kh = half[nodes] / kref  # (m, nf), scaled
+        r = kref / (k * (1.0 + 1j * eta))  # scaled compliance of the spring
+        tf_j = tf_j + kh * tu_j
+        below = nodes + 1
+        q = bf[below] - (ns.node_load[below] / kref + kh) * bu[below]
+        bu_j, bf_j = bu[below] - r * q, q
+        start = below  # the lower field's ratios start below the spring
+        node_load = node_load.copy()
+        node_load[nodes, cols] += kh * kref
+        node_load[below, cols] += kh * kref
     else:
-        ks = np.zeros(nf, dtype=complex)
-        kh = np.zeros((n, nf), dtype=complex)
-    nodes = np.ascontiguousarray(nodes.astype(np.int64))
-    u = _unit_fields(
-        ns.upper,
-        ns.lower,
-        ns.ratio_up,
-        ns.ratio_down,
-        ns.node_load,
+        bu_j, bf_j = bu[nodes], bf[nodes]
+        start = nodes
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = 1.0 / (kref * (tf_j * bu_j - tu_j * bf_j))
+    lam_up = bu_j * scale  # (m, nf)
+    lam_low = tu_j * scale
+    with np.errstate(under="ignore"):
+        ratio_up = np.exp(ns.upper_log_ratio)
+        ratio_low = np.exp(ns.lower_log_ratio)
+    u, fb = _unit_fields(
+        ratio_up,
+        ratio_low,
+        tu,
+        tf,
+        bu,
+        bf,
         nodes,
-        ns.bit_fixed,
-        ks,
-        np.ascontiguousarray(kh),
-        use_spring,
+        np.ascontiguousarray(start, dtype=np.int64),
+        np.ascontiguousarray(lam_up),
+        np.ascontiguousarray(lam_low),
+        np.ascontiguousarray(kref),
     )
-    a = ns.element_a[:, None, :]
-    b = ns.element_b[:, None, :]
-    ftop = -(a * u[:-1] + b * u[1:])
-    fbot = b * u[:-1] + a * u[1:]
-    m = nodes.size
-    cols = np.arange(m)
-    q_bit = np.broadcast_to(ns.node_load[n], (m, nf)).copy()
-    if use_spring:
-        spring_force = ks[None, :] * (u[nodes + 1, cols] - u[nodes, cols])
-        ftop[nodes, cols] = spring_force
-        fbot[nodes, cols] = spring_force
-        at_bit = nodes + 1 == n
-        q_bit[at_bit] += kh[n - 1]
-    force = np.empty((n + 1, m, nf), dtype=complex)
-    force[:n] = ftop
-    force[n] = fbot[n - 1] + q_bit * u[n] - (nodes == n)[:, None]
+    if use_spring:  # the source node's own lower state is the one just above the spring
+        u[nodes, cols] = lam_low * bu_j
+        fb[nodes, cols] = lam_low * bf_j * kref
+    if not (np.all(np.isfinite(u)) and np.all(np.isfinite(fb))):
+        bad = np.flatnonzero(~np.all(np.isfinite(u) & np.isfinite(fb), axis=(0, 1)))
+        raise InputError(
+            f"the response is unbounded at {ns.frequency_hz[bad[0]]:.6g} Hz (an undamped "
+            "resonance); add damping or move the frequency",
+            file=_WHERE,
+            where="frequency_hz",
+        )
+    fa = fb - node_load * u
+    fa[nodes, cols] += 1.0
     md = getattr(params, "node_md_m", None)
     node_md = np.asarray(md, dtype=float) if md is not None else p.node_md_m
-    return GreensFunction(ns.frequency_hz, node_md, nodes, u, ftop, fbot, force, use_spring)
+    return GreensFunction(ns.frequency_hz, node_md, nodes, u, fb[:n], fa[1:], fb, use_spring, fa)

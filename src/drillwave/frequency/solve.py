@@ -17,6 +17,11 @@ damping_per_length=0.0) -> ndarray``  ``V/P`` [m/(N·s)] or [rad/(N·m·s)]
 loads=(), damping_per_length=0.0) -> ndarray``
 ``end_dynamic_stiffness(params, frequency_hz, *, motion, top, loads=(), damping_per_length=0.0,
 at="bit", bit=None) -> ndarray``  the bit impedance ``z_bit`` (Shor 2016 eq. 4.16–4.19)
+``node_dynamic_stiffness(params, frequency_hz, *, motion, top, bit, loads=(),
+damping_per_length=0.0) -> NodeStiffness``
+    Both sweeps at every node: the dynamic stiffness of the part above and of the part below
+    each node, and the bounded per-element ratios that carry a nodal state to the other nodes
+    (what a batch of point sources needs, e.g. :mod:`drillwave.frequency.greens`).
 ``natural_frequencies``, ``peak_frequencies``, ``mode_shapes``
     Re-exported from :mod:`drillwave.frequency.modes`.
 
@@ -367,6 +372,165 @@ def _require_finite(arr: np.ndarray, f: np.ndarray, what: str) -> np.ndarray:
 
 
 # --------------------------------------------------------------------------------------------
+# Per-node sweep data for batches of point sources
+# --------------------------------------------------------------------------------------------
+
+
+def _stiffness_from_state(u: np.ndarray, f: np.ndarray, kref: np.ndarray) -> np.ndarray:
+    """``K_ref f / u`` with ``inf`` where ``u = 0`` (a clamped end: infinitely stiff)."""
+    out = np.full(np.broadcast(u, f).shape, np.inf, dtype=complex)
+    ok = u != 0
+    out[ok] = (np.broadcast_to(kref, u.shape) * f)[ok] / u[ok]
+    return out
+
+
+@dataclass(frozen=True, eq=False)
+class NodeStiffness:
+    """The two sweeps of the stable chain at every node (Shor 2016 §3.2.3, §4.4.3).
+
+    The downward sweep carries the state direction of the part of the string above each node
+    (top boundary, the elements above, the lumped loads of the nodes above and of the node
+    itself), the upward sweep that of the part below (bit boundary, the elements below, the
+    loads of the nodes below). Directions are normalised, ``max(|U|, |F/K_ref|) = 1`` in the
+    l1 sense of each complex component, so they never overflow; the discarded scale factors
+    are kept as per-element log ratios that carry a nodal amplitude to the neighbouring node.
+
+    A unit external force at node ``j`` (positive towards the bit) gives the field
+    ``w_i = λ_i (upper_u_i, upper_f_i)`` for ``i ≤ j`` and ``w_i = μ_i (lower_u_i, lower_f_i)``
+    for ``i ≥ j`` (``U`` and ``F_below / K_ref``), with ``λ_j = lower_u_j / (K_ref D_j)``,
+    ``μ_j = upper_u_j / (K_ref D_j)``, ``D_j`` = :meth:`determinant`, and
+    ``log(λ_e / λ_{e+1}) = upper_log_ratio[e]``, ``log(μ_{e+1} / μ_e) = lower_log_ratio[e]``.
+    Equivalently ``U_j = 1 / (upper_j + node_load_j + lower_j)``.
+
+    Attributes
+    ----------
+    frequency_hz : ndarray (nf,)
+        [Hz].
+    kref : ndarray (nf,)
+        Reference stiffness ``K_ref`` that scales the forces [N/m] or [N·m/rad].
+    node_load : ndarray (n+1, nf) complex
+        Lumped dynamic stiffness ``k + iωc − mω²`` at each node [N/m] or [N·m/rad]: the
+        lumped loads and the halves of the spring elements' own mass and damping.
+    upper_u, upper_f : ndarray (n+1, nf) complex
+        Normalised state ``(U, F_below / K_ref)`` of the upper part at each node (the force
+        just below the node, node load included, no source). ``upper_u[0] = 0`` for a fixed
+        top.
+    lower_u, lower_f : ndarray (n+1, nf) complex
+        Normalised state ``(U, F_below / K_ref)`` of the lower part at each node (node load
+        not included). ``lower_u[n] = 0`` for a fixed bit.
+    upper_log_ratio : ndarray (n, nf) complex
+        ``log(λ_e / λ_{e+1})`` of the upper solution across element ``e`` (``−γL − log ν``:
+        bounded for any element length and frequency).
+    lower_log_ratio : ndarray (n, nf) complex
+        ``log(μ_{e+1} / μ_e)`` of the lower solution across element ``e``.
+    """
+
+    frequency_hz: np.ndarray
+    kref: np.ndarray
+    node_load: np.ndarray
+    upper_u: np.ndarray
+    upper_f: np.ndarray
+    lower_u: np.ndarray
+    lower_f: np.ndarray
+    upper_log_ratio: np.ndarray
+    lower_log_ratio: np.ndarray
+
+    @property
+    def n_elements(self) -> int:
+        """Number of elements ``n``."""
+        return int(self.upper_log_ratio.shape[0])
+
+    @property
+    def upper(self) -> np.ndarray:
+        """Dynamic stiffness ``F_above / U`` of everything above each node, node load excluded
+        [N/m] or [N·m/rad], (n+1, nf); ``upper[0]`` is the top boundary's (``inf`` if fixed)."""
+        return _stiffness_from_state(self.upper_u, self.upper_f, self.kref) - self.node_load
+
+    @property
+    def lower(self) -> np.ndarray:
+        """Dynamic stiffness ``−F_below / U`` of everything below each node [N/m] or
+        [N·m/rad], (n+1, nf); ``lower[n]`` is the bit boundary's (``inf`` if fixed)."""
+        return _stiffness_from_state(self.lower_u, -self.lower_f, self.kref)
+
+    def determinant(self, node: int) -> np.ndarray:
+        """Scaled Wronskian ``D = upper_f lower_u − upper_u lower_f`` at ``node``, (nf,)."""
+        j = _check_node(node, self.n_elements, "node")
+        return self.upper_f[j] * self.lower_u[j] - self.upper_u[j] * self.lower_f[j]
+
+    def driving_point_receptance(self, node: int) -> np.ndarray:
+        """``U / P`` of a force at ``node`` [m/N] or [rad/(N·m)], (nf,) (0 at a clamped end)."""
+        j = _check_node(node, self.n_elements, "node")
+        with np.errstate(divide="ignore", invalid="ignore"):
+            out = self.upper_u[j] * self.lower_u[j] / (self.kref * self.determinant(j))
+        return _require_finite(out, self.frequency_hz, "driving-point receptance")
+
+    def driving_point_stiffness(self, node: int) -> np.ndarray:
+        """``P / U = upper + node_load + lower`` at ``node`` [N/m] or [N·m/rad], (nf,)
+        (``inf`` at a clamped end)."""
+        j = _check_node(node, self.n_elements, "node")
+        return _stiffness_from_state(
+            self.upper_u[j] * self.lower_u[j], self.determinant(j), self.kref
+        )
+
+
+def node_dynamic_stiffness(
+    params,
+    frequency_hz,
+    *,
+    motion: str,
+    top: Boundary,
+    bit: Boundary,
+    loads: Sequence[LumpedLoad] = (),
+    damping_per_length=0.0,
+) -> NodeStiffness:
+    """Both stable sweeps at every node: stiffness above and below, and the bounded ratios.
+
+    The same sweeps as :func:`solve` (Möbius maps of the scaled state direction, element by
+    element, from each boundary; see the module's Method), kept at every node so that the
+    response to a point force at any node, or at many nodes at once, follows without another
+    sweep (:mod:`drillwave.frequency.greens`).
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequency_hz : array_like (nf,)
+        [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    top, bit : Boundary
+    loads : sequence of LumpedLoad
+    damping_per_length : float or array broadcastable to (n, nf)
+        [N·s/m²] or [N·m·s/m].
+
+    Returns
+    -------
+    NodeStiffness
+    """
+    chain = prepare_chain(
+        params,
+        frequency_hz,
+        motion=motion,
+        top=top,
+        bit=bit,
+        loads=loads,
+        damping_per_length=damping_per_length,
+    )
+    tu, tf, nut = chain.down
+    bu, bf, nub = chain.up
+    g = chain.sc.g[chain.sc.index]
+    return NodeStiffness(
+        frequency_hz=chain.frequency_hz,
+        kref=chain.kref,
+        node_load=chain.kref * chain.kappa,
+        upper_u=tu,
+        upper_f=tf,
+        lower_u=bu,
+        lower_f=bf,
+        upper_log_ratio=-(g + np.log(nut[1:])),
+        lower_log_ratio=-(g + np.log(nub[:-1])),
+    )
+
+
+# --------------------------------------------------------------------------------------------
 # Public solvers
 # --------------------------------------------------------------------------------------------
 
@@ -629,12 +793,14 @@ from drillwave.frequency.modes import (  # noqa: E402  (re-export; modes imports
 
 __all__ = [
     "LumpedLoad",
+    "NodeStiffness",
     "Response",
     "Source",
     "driving_point_mobility",
     "end_dynamic_stiffness",
     "mode_shapes",
     "natural_frequencies",
+    "node_dynamic_stiffness",
     "peak_frequencies",
     "solve",
     "transfer_mobility",
