@@ -131,3 +131,46 @@ def test_rig_is_axial_only():
     with pytest.raises(InputError) as err:
         modes_for_case(uniform_case(rig=True), motion="torsional", top="rig")
     assert err.value.where == "--top"
+
+
+def test_concentrated_mass_from_the_case_is_a_tip_mass():
+    # Source: the fixed-free rod with a tip mass M (Rao, Mechanical Vibrations, §8.4):
+    # ζ tan ζ = m_rod / M with ζ = ωL/c, axial with the mass and torsional with the inertia.
+    # The mass enters through the case (lumped_mass / lumped_inertia at the pipe's lower end,
+    # the bit node), the grid's lumped items and the engine's node masses. Tolerance 1e-6
+    # relative: root finding to ~1e-9 and the exact element chain (no discretisation error).
+    from scipy.optimize import brentq
+
+    length, od, id_, rho = 1000.0, 0.127, 0.1086, 7850.0
+    tip_mass, tip_inertia = 5000.0, 20.0
+    case = case_from_mapping(
+        {
+            "units": "si",
+            "well": {"plan": {"type": "vertical", "total_depth": length}, "hole_diameter": 0.2159},
+            "string": [
+                {
+                    "kind": "drill_pipe",
+                    "length": length,
+                    "od": od,
+                    "id": id_,
+                    "lumped_mass": tip_mass,
+                    "lumped_inertia": tip_inertia,
+                }
+            ],
+        }
+    )
+    area = np.pi / 4 * (od**2 - id_**2)
+    polar = np.pi / 32 * (od**4 - id_**4)
+    for motion, modulus, ratio in (
+        ("axial", 207e9, rho * area * length / tip_mass),
+        ("torsional", 79.3e9, rho * polar * length / tip_inertia),
+    ):
+        c = np.sqrt(modulus / rho)
+        roots = []
+        for k in range(3):
+            lo, hi = k * np.pi + 1e-9, k * np.pi + np.pi / 2 - 1e-9
+            roots.append(brentq(lambda z, r=ratio: z * np.tan(z) - r, lo, hi, xtol=1e-14))
+        expected = np.array(roots) * c / (2 * np.pi * length)
+        result = modes_for_case(case, motion=motion, top="fixed", bit="free", count=3)
+        got = np.asarray(result.to_json()["frequencies_hz"])
+        np.testing.assert_allclose(got, expected, rtol=1e-6)

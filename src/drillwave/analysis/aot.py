@@ -802,7 +802,9 @@ def _placement_one_depth(case: Case, grid: Grid, tool: _Tool, distances: np.ndar
         k_spring = float(spring[elements[0]])
         loss = float(p.loss_factor[elements[0]])
         spring[elements] = 0.0
-        p = LineParameters(p.length_m, p.stiffness, p.inertia_per_length, p.loss_factor, spring)
+        p = LineParameters(
+            p.length_m, p.stiffness, p.inertia_per_length, p.loss_factor, spring, p.node_mass
+        )
         kwargs = {"moving_spring": k_spring, "moving_spring_loss_factor": loss}
     md = grid.node_md_m
     target = grid.bit_depth_m - distances

@@ -96,6 +96,9 @@ class LineParameters:
     spring : ndarray, shape (n,)
         > 0: the element is a massless spring of this stiffness [N/m] or [N·m/rad]
         (a shock sub); 0: a distributed beam.
+    node_mass : ndarray, shape (n+1,), optional
+        Concentrated mass [kg] (axial) or rotary inertia [kg·m²] (torsional) at each node,
+        part of the string (the grid's ``mass`` lumped items); default none.
     """
 
     length_m: np.ndarray
@@ -103,6 +106,7 @@ class LineParameters:
     inertia_per_length: np.ndarray
     loss_factor: np.ndarray
     spring: np.ndarray
+    node_mass: np.ndarray | None = None
 
     def __post_init__(self):
         length = _as_array(self.length_m, "length_m")
@@ -138,12 +142,20 @@ class LineParameters:
                 file=_WHERE,
                 where="inertia_per_length",
             )
+        node_mass = (
+            np.zeros(n + 1)
+            if self.node_mass is None
+            else _as_array(self.node_mass, "node_mass", n + 1)
+        )
+        if np.any(node_mass < 0):
+            raise InputError("node_mass must be >= 0", file=_WHERE, where="node_mass")
         for name, arr in (
             ("length_m", length),
             ("stiffness", stiffness),
             ("inertia_per_length", inertia),
             ("loss_factor", loss),
             ("spring", spring),
+            ("node_mass", node_mass),
         ):
             arr = arr.copy()
             arr.setflags(write=False)
@@ -187,6 +199,7 @@ class LineParameters:
             self.inertia_per_length,
             np.zeros_like(self.loss_factor),
             self.spring,
+            self.node_mass,
         )
 
 
@@ -200,9 +213,14 @@ def line_parameters(grid, motion: str) -> LineParameters:
     motion : {'axial', 'torsional'}
         Axial: stiffness ``E A`` [N], inertia = mass per length [kg/m], spring =
         ``axial_spring_n_per_m``. Torsional: ``G J_p`` [N·m²], rotary inertia per length
-        [kg·m²/m], ``torsional_spring_nm_per_rad``.
+        [kg·m²/m], ``torsional_spring_nm_per_rad``. The grid's concentrated masses (axial)
+        or inertias (torsional) become ``node_mass``.
     """
     motion = check_motion(motion)
+    node_mass = np.zeros(grid.n_elements + 1)
+    for item in getattr(grid, "lumped", ()):
+        if item.kind == "mass":
+            node_mass[item.node] += item.mass_kg if motion == "axial" else item.inertia_kg_m2
     if motion == "axial":
         return LineParameters(
             grid.length_m,
@@ -210,6 +228,7 @@ def line_parameters(grid, motion: str) -> LineParameters:
             grid.mass_per_length_kg_m,
             grid.loss_factor,
             grid.axial_spring_n_per_m,
+            node_mass,
         )
     return LineParameters(
         grid.length_m,
@@ -217,6 +236,7 @@ def line_parameters(grid, motion: str) -> LineParameters:
         grid.rotary_inertia_per_length_kg_m,
         grid.loss_factor,
         grid.torsional_spring_nm_per_rad,
+        node_mass,
     )
 
 
@@ -521,7 +541,7 @@ def scaled_chain(
             m12[beam] = sp / zeta
             m21[beam] = zeta * sp
             g[beam] = gl
-    node_kappa = np.zeros((n + 1, nf), dtype=complex)
+    node_kappa = (-(omega**2) * params.node_mass[:, None] / kref).astype(complex)
     if np.any(spring):
         ks = sub.spring[spring, None] * (1 + 1j * sub.loss_factor[spring, None])
         m11[spring] = 1.0
