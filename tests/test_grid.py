@@ -182,3 +182,20 @@ def test_lumped_items_at_their_nodes():
     assert by_kind["bit_rock_spring"].axial_stiffness_n_per_m == pytest.approx(
         1.0e6 * 4.4482216152605 / IN
     )
+
+
+def test_tool_joints_as_elements_keep_the_given_weight():
+    # With a nominal weight and tool joints as their own elements, body and joint elements
+    # take geometric masses scaled so that the component's mean mass per length is the
+    # weight it was given (mass conservation, exact up to round-off).
+    c = case()
+    data = c.model_dump(exclude={"source", "base_dir"})
+    data["units"] = "si"
+    data["string"][0]["weight"] = 29.0  # kg/m, heavier than the geometry gives
+    split = build_grid(case_from_mapping(data), tool_joints_as_elements=True)
+    dp = split.elements_of("drill_pipe")
+    mean = np.sum(split.mass_per_length_kg_m[dp] * split.length_m[dp]) / np.sum(split.length_m[dp])
+    assert mean == pytest.approx(29.0, rel=1e-12)
+    joints = dp[np.isclose(split.od_m[dp], 6.625 * IN)]
+    assert joints.size > 0
+    assert np.all(split.mass_per_length_kg_m[joints] > split.mass_per_length_kg_m[dp].min())

@@ -258,79 +258,63 @@ def build_grid(
         )
     lengths = placed_lengths(case, depth)
 
-    cols: dict[str, list] = {
-        k: []
-        for k in (
-            "length",
-            "od",
-            "id",
-            "contact",
-            "mass",
-            "rotary",
-            "E",
-            "G",
-            "rho",
-            "eta",
-            "kax",
-            "ktor",
-            "comp",
-        )
-    }
+    cols: dict[str, list[np.ndarray]] = {}
+
+    def add(name: str, values) -> None:
+        cols.setdefault(name, []).append(np.asarray(values, dtype=float))
+
     placed: list[PlacedComponent] = []
     md = 0.0
+    n_elements = 0
     for index, (component, length) in enumerate(zip(case.string, lengths, strict=True)):
         E, G, rho, eta = _material(case, component)
-        first = len(cols["length"])
+        first = n_elements
         segments = _segments(component, length, element_length, tj_elements)
-        split_joints = any(is_tj for _, is_tj in segments)
-        smeared_mass = _mass_per_length(component, rho, length)
-        # With tool joints as elements, body and joints take their geometric masses, scaled so
-        # that the component's mean mass per length is its weight where one is given.
-        scale = 1.0
-        if split_joints and component.weight is not None:
-            scale = component.weight / _mass_per_length(
-                component.model_copy(update={"weight": None}), rho, smear_tool_joints=True
-            )
-        for seg_length, is_tj in segments:
-            if is_tj:
-                od, id_ = component.tool_joint.od, component.tool_joint.id
-            else:
-                od, id_ = component.od, component.id
-            if split_joints:
-                mass = scale * rho * math.pi / 4 * (od**2 - id_**2)
-            else:
-                mass = smeared_mass
-            area = math.pi / 4 * (od**2 - id_**2)
-            polar = math.pi / 32 * (od**4 - id_**4)
-            contact = od
-            if component.tool_joint is not None and not is_tj:
-                contact = max(od, component.tool_joint.od)
-            if component.kind == "stabilizer" and component.blade_od is not None:
-                contact = component.blade_od
-            spring = (
-                component.axial_stiffness
-                if (component.axial_stiffness is not None and component.kind != "bit")
-                else 0.0
-            )
-            tspring = (
-                component.torsional_stiffness
-                if (component.torsional_stiffness is not None and component.kind != "bit")
-                else 0.0
-            )
-            cols["length"].append(seg_length)
-            cols["od"].append(od)
-            cols["id"].append(id_)
-            cols["contact"].append(contact)
-            cols["mass"].append(mass)
-            # rotary inertia consistent with the mass: ρ J_p scaled by the mass factor.
-            cols["rotary"].append(mass / area * polar if area > 0 else 0.0)
-            cols["E"].append(E)
-            cols["G"].append(G)
-            cols["rho"].append(rho)
-            cols["eta"].append(eta)
-            cols["kax"].append(spring)
-            cols["ktor"].append(tspring)
-            cols["comp"].append(index)
+        seg_length = np.array([seg for seg, _ in segments], dtype=float)
+        is_tj = np.array([tj for _, tj in segments], dtype=bool)
+        n_elements += seg_length.size
+        tool_joint = component.tool_joint
+        od = np.where(is_tj, tool_joint.od if tool_joint else 0.0, component.od)
+        id_ = np.where(is_tj, tool_joint.id if tool_joint else 0.0, component.id)
+        area = np.pi / 4 * (od**2 - id_**2)
+        polar = np.pi / 32 * (od**4 - id_**4)
+        if is_tj.any():
+            # Tool joints as elements: body and joints take their geometric masses, scaled
+            # so that the component's mean mass per length is its weight where one is given.
+            scale = 1.0
+            if component.weight is not None:
+                geometric = component.model_copy(update={"weight": None})
+                scale = component.weight / _mass_per_length(geometric, rho, length)
+            mass = scale * rho * area
+        else:
+            mass = np.full(seg_length.size, _mass_per_length(component, rho, length))
+        contact = od.copy()
+        if tool_joint is not None:
+            contact = np.where(is_tj, od, np.maximum(od, tool_joint.od))
+        if component.kind == "stabilizer" and component.blade_od is not None:
+            contact = np.full(seg_length.size, component.blade_od)
+        is_spring = component.kind != "bit"
+        spring = component.axial_stiffness if is_spring and component.axial_stiffness else 0.0
+        tspring = (
+            component.torsional_stiffness if is_spring and component.torsional_stiffness else 0.0
+        )
+        add("length", seg_length)
+        add("od", od)
+        add("id", id_)
+        add("contact", contact)
+        add("mass", mass)
+        # Rotary inertia consistent with the mass: ρ J_p scaled by the same mass factor.
+        add("rotary", np.divide(mass * polar, area, out=np.zeros_like(mass), where=area > 0))
+        for name, value in (
+            ("E", E),
+            ("G", G),
+            ("rho", rho),
+            ("eta", eta),
+            ("kax", spring),
+            ("ktor", tspring),
+            ("comp", index),
+        ):
+            add(name, np.full(seg_length.size, value))
         placed.append(
             PlacedComponent(
                 index=index,
@@ -339,12 +323,13 @@ def build_grid(
                 md_top_m=md,
                 md_bottom_m=md + length,
                 first_element=first,
-                last_element=len(cols["length"]),
+                last_element=n_elements,
             )
         )
         md += length
 
-    length_arr = np.asarray(cols["length"], dtype=float)
+    col = {name: np.concatenate(parts) for name, parts in cols.items()}
+    length_arr = col["length"]
     if length_arr.size == 0:
         raise InputError(
             "the string has no element of positive length", file=case.source, where="string"
@@ -361,8 +346,8 @@ def build_grid(
     cased = mid_md < case.well.casing_shoe_md
     casing_id = case.well.casing_id or case.well.hole_diameter
     hole = np.where(cased, casing_id, case.well.hole_diameter)
-    od = np.asarray(cols["od"])
-    id_ = np.asarray(cols["id"])
+    od = col["od"]
+    id_ = col["id"]
     lumped = _lumped_items(case, placed)
     return Grid(
         bit_depth_m=depth,
@@ -370,17 +355,17 @@ def build_grid(
         length_m=length_arr,
         od_m=od,
         id_m=id_,
-        contact_od_m=np.asarray(cols["contact"]),
+        contact_od_m=col["contact"],
         area_m2=np.pi / 4 * (od**2 - id_**2),
         polar_moment_m4=np.pi / 32 * (od**4 - id_**4),
-        mass_per_length_kg_m=np.asarray(cols["mass"]),
-        rotary_inertia_per_length_kg_m=np.asarray(cols["rotary"]),
-        youngs_modulus_pa=np.asarray(cols["E"]),
-        shear_modulus_pa=np.asarray(cols["G"]),
-        density_kg_m3=np.asarray(cols["rho"]),
-        loss_factor=np.asarray(cols["eta"]),
-        axial_spring_n_per_m=np.asarray(cols["kax"]),
-        torsional_spring_nm_per_rad=np.asarray(cols["ktor"]),
+        mass_per_length_kg_m=col["mass"],
+        rotary_inertia_per_length_kg_m=col["rotary"],
+        youngs_modulus_pa=col["E"],
+        shear_modulus_pa=col["G"],
+        density_kg_m3=col["rho"],
+        loss_factor=col["eta"],
+        axial_spring_n_per_m=col["kax"],
+        torsional_spring_nm_per_rad=col["ktor"],
         inclination_rad=inc,
         azimuth_rad=azi,
         tvd_m=np.asarray(points.tvd_m, dtype=float),
@@ -389,7 +374,7 @@ def build_grid(
         dogleg_rad=dogleg,
         cased=cased,
         hole_diameter_m=hole,
-        component_index=np.asarray(cols["comp"], dtype=int),
+        component_index=col["comp"].astype(int),
         components=tuple(placed),
         lumped=lumped,
     )
