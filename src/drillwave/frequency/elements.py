@@ -541,7 +541,9 @@ def scaled_chain(
             m12[beam] = sp / zeta
             m21[beam] = zeta * sp
             g[beam] = gl
-    node_kappa = (-(omega**2) * params.node_mass[:, None] / kref).astype(complex)
+    node_kappa = np.zeros((n + 1, nf), dtype=complex)
+    if np.any(params.node_mass):
+        node_kappa -= omega**2 * params.node_mass[:, None] / kref
     if np.any(spring):
         ks = sub.spring[spring, None] * (1 + 1j * sub.loss_factor[spring, None])
         m11[spring] = 1.0
