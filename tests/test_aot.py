@@ -308,6 +308,7 @@ def test_two_aots_at_different_frequencies_add_amplitudes():
     data = _mapping()
     string = data["string"]
     extra = dict(string[2], name="AOT2", frequency="19 Hz", force="3000 lbf")
+    extra.pop("nozzles")  # given a force, the second tool has no nozzles (one or the other)
     data["string"] = [string[0], extra, *string[1:]]
     two = case_from_mapping(data)
     r = aot_response_for_case(two)

@@ -42,6 +42,7 @@ def uniform_case(*, rig=True, lobes=3, rock=None, constant=0.0):
         "units": "si",
         "well": {"plan": {"type": "vertical", "total_depth": L_ROD}, "hole_diameter": 0.2159},
         "string": [{"kind": "drill_pipe", "length": L_ROD, "od": OD, "id": ID}, bit],
+        "fluid": {"density": 0.0},  # air: the closed forms have no buoyancy or mud damping
         "damping": {"constant": constant},
     }
     if rig:

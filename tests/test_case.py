@@ -20,6 +20,7 @@ def minimal(**overrides):
             {"kind": "bit", "od": 8.5},
         ],
         "friction": {"cased": 0.2, "open_hole": 0.3},
+        "fluid": {"density": "10 ppg"},
     }
     data.update(overrides)
     return data
@@ -102,6 +103,43 @@ def test_si_case_takes_si_defaults():
             "string[0].weight",
             "not a mass per length unit",
         ),
+        (lambda d: d.pop("fluid"), "fluid", "required field is missing"),
+        (
+            lambda d: d["friction"].update(static_cased=0.1),
+            "friction",
+            r"static_cased \(0.1\) must not be below the kinetic cased factor",
+        ),
+        (
+            lambda d: d["string"].insert(
+                1,
+                {
+                    "kind": "aot",
+                    "length": 10,
+                    "od": 6.75,
+                    "id": 2.25,
+                    "frequency": 16,
+                    "force": 5000,
+                    "nozzles": {"flow_area": 0.6, "pump_open_area": 7},
+                },
+            ),
+            "string[1]",
+            "not both",
+        ),
+        (
+            lambda d: d["string"][0].update(
+                joint_length=31, tool_joint={"od": 4.5, "id": 3.25, "length": 1.5}
+            ),
+            "string[0]",
+            "tool_joint.od must not be smaller",
+        ),
+        (lambda d: d["well"].update(plan=None, stations=[[0, 0, 0]]), "well", "at least two rows"),
+        (lambda d: d.update(damping={"levels": []}), "damping.levels", "at least 1"),
+        (
+            lambda d: d.update(grid={"element_length": "1 cm"}),
+            "grid.element_length",
+            "must be >= 0.1",
+        ),
+        (lambda d: d["fluid"].update(density="40 ppg"), "fluid.density", "must be <= 3000"),
     ],
 )
 def test_schema_errors_name_field_and_rule(mutate, where, message):
@@ -135,3 +173,12 @@ def test_friction_has_no_default():
     with pytest.raises(InputError, match="needs a friction section") as info:
         case.require_friction()
     assert info.value.where == "friction"
+
+
+def test_a_key_given_twice_is_refused(tmp_path):
+    # YAML keys are unique; PyYAML alone would keep the last one silently.
+    path = tmp_path / "twice.yaml"
+    path.write_text("name: a\noperation: {wob: 10}\noperation: {wob: 20}\n")
+    with pytest.raises(InputError, match="'operation' is given twice") as info:
+        load_case(path)
+    assert info.value.where == "line 3"

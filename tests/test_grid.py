@@ -56,6 +56,7 @@ def case(**overrides):
             {"kind": "bit", "od": 8.5, "axial_stiffness": 2.85e6},
         ],
         "friction": {"cased": 0.2, "open_hole": 0.3},
+        "fluid": {"density": "10 ppg"},
     }
     data.update(overrides)
     return case_from_mapping(data, source="grid.yaml")
@@ -199,3 +200,20 @@ def test_tool_joints_as_elements_keep_the_given_weight():
     joints = dp[np.isclose(split.od_m[dp], 6.625 * IN)]
     assert joints.size > 0
     assert np.all(split.mass_per_length_kg_m[joints] > split.mass_per_length_kg_m[dp].min())
+
+
+def test_component_wider_than_the_hole_is_refused():
+    c = case()
+    data = c.model_dump(exclude={"source", "base_dir"})
+    data["units"] = "si"
+    data["string"][2]["od"] = 0.30  # a 11.8 in collar in an 8.5 in hole
+    with pytest.raises(InputError, match="does not fit the hole") as info:
+        build_grid(case_from_mapping(data, source="wide.yaml"))
+    assert info.value.where == "string[2]"
+
+
+def test_well_path_must_start_at_the_surface():
+    c = case(well={"stations": [[100, 0, 0], [12000, 0, 0]], "hole_diameter": 8.5})
+    with pytest.raises(InputError, match="must start at the surface") as info:
+        build_grid(c)
+    assert info.value.where == "well.stations"

@@ -28,6 +28,7 @@ def uniform_case(constant=0.0, torsional_constant=0.0, rig=False, rock=None):
         "units": "si",
         "well": {"plan": {"type": "vertical", "total_depth": L_ROD}, "hole_diameter": 0.2159},
         "string": [{"kind": "drill_pipe", "length": L_ROD, "od": OD, "id": ID}, bit],
+        "fluid": {"density": 0.0},  # air: the closed forms have no buoyancy or mud damping
         "damping": {"constant": constant, "torsional_constant": torsional_constant},
     }
     if rig:
@@ -157,6 +158,7 @@ def test_concentrated_mass_from_the_case_is_a_tip_mass():
                     "lumped_inertia": tip_inertia,
                 }
             ],
+            "fluid": {"density": 0.0},
         }
     )
     area = np.pi / 4 * (od**2 - id_**2)

@@ -80,3 +80,13 @@ def test_convert_round_trip():
     assert convert(convert(12.5, "in", "m"), "m", "in") == pytest.approx(12.5, rel=1e-14)
     with pytest.raises(InputError, match="cannot convert"):
         convert(1.0, "ft", "psi")
+
+
+def test_cycle_and_angular_rates_differ_by_two_pi():
+    # pint takes the radian as dimensionless; drillwave converts cycles (Hz) and turns (rpm)
+    # explicitly: 16 rpm is 16/60 Hz, and 1 Hz is 2π rad/s (exact).
+    assert to_si("16 rpm", "frequency") == pytest.approx(16 / 60, rel=1e-14)
+    assert to_si("1 Hz", "angular_velocity") == pytest.approx(2 * math.pi, rel=1e-14)
+    assert to_si("2 cps", "frequency") == 2.0
+    assert to_si("60 rpm", "angular_velocity") == pytest.approx(2 * math.pi, rel=1e-14)
+    assert to_si("6.283185307179586 rad/s", "frequency") == pytest.approx(1.0, rel=1e-14)

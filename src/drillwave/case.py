@@ -219,10 +219,14 @@ class Component(_Model):
         if self.kind == "aot":
             if self.force is None and self.nozzles is None:
                 raise ValueError("an aot needs force (amplitude) or nozzles to compute it from")
+            if self.force is not None and self.nozzles is not None:
+                raise ValueError("give an aot's force or its nozzles, not both")
             if self.frequency is None and self.frequency_per_flow is None:
                 raise ValueError("an aot needs frequency, or frequency_per_flow with a flow rate")
         if self.tool_joint is not None and self.joint_length is None:
             raise ValueError("tool_joint needs joint_length (the length of one joint)")
+        if self.tool_joint is not None and self.tool_joint.od < self.od:
+            raise ValueError("tool_joint.od must not be smaller than the body od")
         if self.tool_joint is not None and self.joint_length is not None:
             if self.tool_joint.length >= self.joint_length:
                 raise ValueError("tool_joint.length must be shorter than joint_length")
@@ -262,6 +266,8 @@ class Well(_Model):
                 f"got {', '.join(given) if given else 'none'}"
             )
         if self.stations is not None:
+            if len(self.stations) < 2:
+                raise ValueError("stations needs at least two rows [md, inc, azi]")
             for i, row in enumerate(self.stations):
                 if len(row) != 3:
                     raise ValueError(f"stations[{i}] must be [md, inc, azi], got {row}")
@@ -269,9 +275,12 @@ class Well(_Model):
 
 
 class Fluid(_Model):
-    """Drilling fluid. ``viscosity`` is needed only for mud damping."""
+    """Drilling fluid, required: buoyancy is never assumed (``density: 0`` is air drilling).
 
-    density: Density = Field(ge=0, description="Mud density [kg/m³]")
+    ``viscosity`` is needed only for mud damping.
+    """
+
+    density: Density = Field(ge=0, le=3000, description="Mud density [kg/m³], at most 3000")
     viscosity: Viscosity | None = Field(default=None, gt=0, description="Plastic viscosity [Pa·s]")
 
 
@@ -285,6 +294,17 @@ class Friction(_Model):
     open_hole: Dimensionless = Field(ge=0, le=2)
     static_cased: Dimensionless | None = Field(default=None, ge=0, le=2)
     static_open_hole: Dimensionless | None = Field(default=None, ge=0, le=2)
+
+    @pydantic.model_validator(mode="after")
+    def _static_not_below_kinetic(self) -> Friction:
+        for section in ("cased", "open_hole"):
+            static = getattr(self, f"static_{section}")
+            if static is not None and static < getattr(self, section):
+                raise ValueError(
+                    f"static_{section} ({static:g}) must not be below the kinetic {section} "
+                    f"factor ({getattr(self, section):g})"
+                )
+        return self
 
 
 class Operation(_Model):
@@ -323,7 +343,9 @@ class DampingSpec(_Model):
         default=0.0, ge=0, description="Constant axial viscous damping per length [N·s/m²]"
     )
     levels: list[Annotated[float, _quantity("damping_per_length")]] | None = Field(
-        default=None, description="Constant damping levels compared side by side [N·s/m²]"
+        default=None,
+        min_length=1,
+        description="Constant damping levels compared side by side [N·s/m²], each >= 0",
     )
     torsional_constant: Annotated[float, _quantity("torsional_damping_per_length")] = Field(
         default=0.0, ge=0, description="Constant torsional damping per length [N·m·s/m]"
@@ -344,7 +366,9 @@ class DampingSpec(_Model):
 class GridSpec(_Model):
     """Discretisation: element length (default 30 ft) and tool joints as their own elements."""
 
-    element_length: Length = Field(default=9.144, gt=0)
+    element_length: Length = Field(
+        default=9.144, ge=0.1, le=100.0, description="Longest element [m], 0.1 m to 100 m"
+    )
     tool_joints_as_elements: bool = False
 
 
@@ -357,7 +381,7 @@ class Case(_Model):
     well: Well
     string: list[Component] = Field(min_length=1)
     material: Material = Material()
-    fluid: Fluid = Fluid(density=0.0)
+    fluid: Fluid
     friction: Friction | None = None
     operation: Operation = Operation()
     rig: Rig | None = None
@@ -530,7 +554,7 @@ def _load_file(path: Path, *, source: str) -> Case:
             f"cannot read the file ({exc.__class__.__name__}: {exc})", file=source
         ) from None
     try:
-        data = yaml.safe_load(text)
+        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except yaml.YAMLError as exc:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else None
@@ -539,6 +563,22 @@ def _load_file(path: Path, *, source: str) -> Case:
     if data is None:
         raise InputError("the file is empty", file=source)
     return case_from_mapping(data, source=source, base_dir=str(path.parent.resolve()))
+
+
+class _UniqueKeyLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, refusing a key given twice in one mapping (YAML says keys are
+    unique; PyYAML would silently keep the last)."""
+
+    def construct_mapping(self, node, deep=False):
+        seen = set()
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=deep)
+            if key in seen:
+                raise yaml.constructor.ConstructorError(
+                    None, None, f"key '{key}' is given twice", key_node.start_mark
+                )
+            seen.add(key)
+        return super().construct_mapping(node, deep=deep)
 
 
 def resolve_path(case: Case, relative: str) -> Path:

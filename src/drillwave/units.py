@@ -91,6 +91,7 @@ SYNONYMS: dict[str, str] = {
     "RPM": "revolutions_per_minute",
     "rev/min": "revolutions_per_minute",
     "rad/s": "radian / second",
+    "cps": "hertz",
     "Hz": "hertz",
     "hz": "hertz",
     "ft-lbf": "foot * force_pound",
@@ -166,6 +167,7 @@ SYNONYMS: dict[str, str] = {
     "N.m/rad": "newton * meter / radian",
     "N·m/rad": "newton * meter / radian",
     "ft.lbf/rad": "foot * force_pound / radian",
+    "ft-lbf/rad": "foot * force_pound / radian",
     "ft·lbf/rad": "foot * force_pound / radian",
     "rev/gal": "revolution / gallon",
     "N.s/m2": "newton * second / meter ** 2",
@@ -190,6 +192,11 @@ SYNONYMS: dict[str, str] = {
     "": "dimensionless",
     "%": "percent",
 }
+
+ANGULAR_RATE_UNITS = frozenset({"rpm", "RPM", "rev/min", "rad/s"})
+"""Unit names of angular rates (a turn is 2π rad)."""
+CYCLE_RATE_UNITS = frozenset({"Hz", "hz", "cps"})
+"""Unit names of cycle rates (one cycle per second is 2π rad/s)."""
 
 # The SI unit each physical dimension is converted to.
 _SI_UNITS: dict[str, str] = {
@@ -401,6 +408,13 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
         raise InputError(f"value {value!r} is not finite")
     unit = unit_of(unit_name)
     target = _si_unit(kind)
+    key = " ".join(unit_name.split())
+    # pint takes the radian as dimensionless, so it would read 1 Hz as 1 rad/s. A cycle is
+    # 2π rad: convert between cycle rates and angular rates explicitly.
+    if kind == "frequency" and key in ANGULAR_RATE_UNITS:
+        return float(Q_(number, unit).to("radian / second").magnitude) / (2.0 * math.pi)
+    if kind == "angular_velocity" and key in CYCLE_RATE_UNITS:
+        return float(Q_(number, unit).to("hertz").magnitude) * 2.0 * math.pi
     quantity = Q_(number, unit)
     try:
         converted = quantity.to(target)

@@ -96,15 +96,20 @@ def bit_boundary(
 ):
     """The bit boundary for ``motion``.
 
-    ``kind`` is ``free``, ``fixed`` or ``rock`` (the bit–rock spring, axial). Default:
-    ``rock`` for axial motion when the bit has an ``axial_stiffness``, else ``free``.
+    ``kind`` is ``free``, ``fixed`` or ``rock``: the bit's ``axial_stiffness`` for axial
+    motion, its ``torsional_stiffness`` for torsion. Default: ``rock`` for axial motion when
+    the bit has an ``axial_stiffness``, else ``free``.
     ``rock_stiffness_n_per_m`` overrides the case's spring (formation sweeps).
     """
     from drillwave.frequency.boundaries import Boundary, rock_boundary
 
-    stiffness = (
-        rock_stiffness_n_per_m if rock_stiffness_n_per_m is not None else (bit_rock_stiffness(case))
-    )
+    bit = case.bit
+    if rock_stiffness_n_per_m is not None:
+        stiffness = rock_stiffness_n_per_m
+    elif motion == "axial":
+        stiffness = bit_rock_stiffness(case)
+    else:
+        stiffness = None if bit is None else bit.torsional_stiffness
     kind = resolved_bit_kind(case, motion, kind, stiffness)
     if kind not in BIT_KINDS:
         raise InputError(
@@ -117,10 +122,12 @@ def bit_boundary(
     if kind == "free":
         return Boundary.free()
     if stiffness is None:
+        field = "axial_stiffness" if motion == "axial" else "torsional_stiffness"
         raise InputError(
-            "bit boundary 'rock' needs the bit's axial_stiffness (bit-rock spring)",
+            f"bit boundary 'rock' for {motion} motion needs the bit's {field} (the bit-rock "
+            f"spring{' [N·m/rad]' if motion == 'torsional' else ''})",
             file=case.source,
-            where=f"string[{len(case.string) - 1}].axial_stiffness",
+            where=f"string[{len(case.string) - 1}].{field}",
         )
     return rock_boundary(stiffness)
 
@@ -258,11 +265,29 @@ def damping_for(
 
 
 def bit_speed_rad_s(case: Case, surface_speed_rad_s, flow_rate_m3_s: float | None = None):
-    """Bit speed [rad/s]: surface speed plus motor speed (rev/gal × flow rate), if a motor."""
+    """Bit speed [rad/s]: surface speed plus each motor's speed (rev/gal × flow rate).
+
+    A motor needs ``rev_per_gal`` and the case a flow rate > 0: a motor is never assumed
+    to stand still.
+    """
     flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
-    motor_speed = sum(
-        c.rev_per_gal * flow for c in case.string if c.kind == "motor" and c.rev_per_gal is not None
-    )
+    motor_speed = 0.0
+    for index, component in enumerate(case.string):
+        if component.kind != "motor":
+            continue
+        if component.rev_per_gal is None:
+            raise InputError(
+                "the bit speed needs the motor's rev_per_gal (e.g. 0.3 rev/gal)",
+                file=case.source,
+                where=f"string[{index}].rev_per_gal",
+            )
+        if flow <= 0:
+            raise InputError(
+                "a string with a motor needs operation.flow_rate > 0 for the bit speed",
+                file=case.source,
+                where="operation.flow_rate",
+            )
+        motor_speed += component.rev_per_gal * flow
     return np.asarray(surface_speed_rad_s, dtype=float) + motor_speed
 
 

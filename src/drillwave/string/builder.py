@@ -17,8 +17,9 @@ joints is cut joint by joint into a body element and a tool-joint element (the j
 ``tool_joint.length``). Otherwise tool-joint mass is smeared into the mass per length and the
 tool-joint OD is the contact diameter. Zero-length components (the bit) have no elements.
 
-Shock subs (and any component with ``axial_stiffness`` other than the bit) are one element that
-is an axial spring; its mass counts for torque and drag.
+Shock subs (and any component other than the bit with an ``axial_stiffness`` or
+``torsional_stiffness``) are one element that is a spring; its mass counts for torque and
+drag.
 """
 
 from __future__ import annotations
@@ -102,6 +103,15 @@ def _plan_in_si(case: Case) -> dict:
     return out
 
 
+MAX_ELEMENTS = 200_000
+"""Most elements a grid may have (a 20 km string at 0.1 m)."""
+
+
+def _path_field(case: Case) -> str:
+    well = case.well
+    return "well.survey" if well.survey else ("well.stations" if well.stations else "well.plan")
+
+
 def shallowest_bit_depth_m(case: Case) -> float:
     """The shallowest bit depth the string can reach [m]: all of it but the top drill pipe.
 
@@ -159,9 +169,8 @@ def _segments(
     """(length, is_tool_joint) of the elements a component is cut into."""
     if length <= 0:
         return []
-    if component.kind == "shock_sub" or (
-        component.axial_stiffness is not None and component.kind != "bit"
-    ):
+    is_spring = component.axial_stiffness is not None or component.torsional_stiffness is not None
+    if component.kind == "shock_sub" or (is_spring and component.kind != "bit"):
         return [(length, False)]
     if tool_joints_as_elements and component.tool_joint is not None:
         tj = component.tool_joint.length
@@ -249,6 +258,13 @@ def build_grid(
         else tool_joints_as_elements
     )
     survey = well_survey(case) if survey is None else survey
+    if survey.md_m[0] > 1e-9:
+        raise InputError(
+            f"the well path starts at MD {survey.md_m[0]:.2f} m; it must start at the surface "
+            "(MD 0) so that the string can be placed in it",
+            file=case.source,
+            where=_path_field(case),
+        )
     last_md = float(survey.md_m[-1])
     if depth > last_md + 1e-6:
         raise InputError(
@@ -266,6 +282,14 @@ def build_grid(
     placed: list[PlacedComponent] = []
     md = 0.0
     n_elements = 0
+    estimate = sum(math.ceil(length / element_length) for length in lengths)
+    if estimate > MAX_ELEMENTS:
+        raise InputError(
+            f"{estimate} elements of {element_length:.3g} m is more than the {MAX_ELEMENTS} "
+            "allowed; use a longer grid.element_length",
+            file=case.source,
+            where="grid.element_length",
+        )
     for index, (component, length) in enumerate(zip(case.string, lengths, strict=True)):
         E, G, rho, eta = _material(case, component)
         first = n_elements
@@ -346,6 +370,16 @@ def build_grid(
     cased = mid_md < case.well.casing_shoe_md
     casing_id = case.well.casing_id or case.well.hole_diameter
     hole = np.where(cased, casing_id, case.well.hole_diameter)
+    too_big = np.flatnonzero(col["contact"] >= hole)
+    if too_big.size:
+        i = int(col["comp"][too_big[0]])
+        raise InputError(
+            f"the {case.string[i].kind}'s outer diameter {col['contact'][too_big[0]] * 1e3:.1f} mm "
+            f"does not fit the hole ({hole[too_big[0]] * 1e3:.1f} mm) at MD "
+            f"{mid_md[too_big[0]]:.1f} m; it must be smaller than the hole or casing ID",
+            file=case.source,
+            where=f"string[{i}]",
+        )
     od = col["od"]
     id_ = col["id"]
     lumped = _lumped_items(case, placed)
