@@ -345,10 +345,10 @@ def test_bit_depths_outside_the_well_path(depth):
             lower_sensor_from_bit_m=10.0,
             bit_depths_m=[depth],
         )
-    assert err.value.where == "--depths"
+    assert err.value.where == "--bit-depths"
     with pytest.raises(InputError) as err:
         recorder_acceleration_for_case(case, recorder_from_aot_m=10.0, bit_depths_m=[depth])
-    assert err.value.where == "--depths"
+    assert err.value.where == "--bit-depths"
 
 
 @pytest.mark.parametrize("distance", [-100.0, 5000.0])

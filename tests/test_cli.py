@@ -135,3 +135,15 @@ def test_human_output_and_figures(tmp_path, capsys, units):
     code, out, _ = run(capsys, "torque-drag", "vibounce", "--units", units, "-o", str(fig))
     assert code == 0 and "hookload" in out
     assert fig.stat().st_size > 10_000
+
+
+def test_figure_path_errors_are_input_errors(tmp_path, capsys):
+    # An unsupported figure type is refused before any work; an unwritable path names -o.
+    for argv, needle in (
+        (["torque-drag", "vibounce", "-o", str(tmp_path / "x.jpg")], "'.jpg'"),
+        (["torque-drag", "vibounce", "-o", "/proc/no-such-dir/x.png"], "cannot write"),
+        (["torque-drag", "vibounce", "--bit-depth", "-5"], "<command line>:--bit-depth"),
+    ):
+        code, out, err = run(capsys, *argv)
+        assert code == 2 and out == "", argv
+        assert err.startswith("error: ") and needle in err and len(err.splitlines()) == 1

@@ -345,7 +345,7 @@ def test_bit_depths_outside_the_well_path(depth):
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
         spectra_for_case(case, bit_depths_m=[2000.0, depth], frequency_hz=[1.0])
-    assert err.value.where == "--depths"
+    assert err.value.where == "--bit-depths"
 
 
 def test_bad_quantity_motion_and_stiffness():

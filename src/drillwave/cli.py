@@ -60,8 +60,13 @@ def _emit(args, payload: dict, human: Callable[[], str]) -> None:
         sys.stdout.write(human() + "\n")
 
 
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+"""File types ``-o`` writes a figure as; any other path is a folder."""
+
+
 def _save_figure(result, args, name: str) -> None:
-    """Write ``result.plot()`` to ``-o PATH`` (a .png/.pdf/.svg file or a folder)."""
+    """Write ``result.plot()`` to ``-o PATH``: a .png/.pdf/.svg file, or a folder for
+    ``<name>.png`` (a path without a suffix)."""
     if not args.output:
         return
     import matplotlib
@@ -70,13 +75,19 @@ def _save_figure(result, args, name: str) -> None:
     import matplotlib.pyplot as plt
 
     out = Path(args.output)
-    if out.suffix.lower() not in (".png", ".pdf", ".svg"):
-        out.mkdir(parents=True, exist_ok=True)
-        out = out / f"{name}.png"
-    else:
-        out.parent.mkdir(parents=True, exist_ok=True)
-    fig = result.plot(units=args.units)
-    fig.savefig(out, dpi=120, bbox_inches="tight")
+    suffix = out.suffix.lower()  # checked against FIGURE_SUFFIXES in main()
+    try:
+        if suffix:
+            out.parent.mkdir(parents=True, exist_ok=True)
+        else:
+            out.mkdir(parents=True, exist_ok=True)
+            out = out / f"{name}.png"
+        fig = result.plot(units=args.units)
+        fig.savefig(out, dpi=120, bbox_inches="tight")
+    except OSError as exc:
+        raise InputError(
+            f"cannot write the figure ({exc.strerror or exc})", file=str(out), where="-o"
+        ) from None
     plt.close(fig)
     if not args.json:
         print(f"wrote {out}", file=sys.stderr)
@@ -114,8 +125,8 @@ def _cmd_survey(args) -> None:
             )
         return "\n".join(rows)
 
-    _emit(args, survey.to_json(), human)
     _save_figure(survey, args, "survey")
+    _emit(args, survey.to_json(), human)
 
 
 def _case_and_grid(args):
@@ -123,10 +134,15 @@ def _case_and_grid(args):
     from drillwave.string.builder import build_grid
 
     case = load_case(args.case)
-    depth = None
-    if getattr(args, "bit_depth", None) is not None:
-        depth = _length_argument(args.bit_depth, case.units, "--bit-depth")
-    return case, build_grid(case, depth)
+    if getattr(args, "bit_depth", None) is None:
+        return case, build_grid(case)
+    depth = _length_argument(args.bit_depth, case.units, "--bit-depth")
+    try:
+        return case, build_grid(case, depth)
+    except InputError as exc:
+        if exc.where != "operation.bit_depth":
+            raise
+        raise InputError(exc.message, file="<command line>", where="--bit-depth") from None
 
 
 def _length_argument(text: str, system: str, name: str) -> float:
@@ -176,8 +192,8 @@ def _cmd_torque_drag(args) -> None:
                     break
         return "\n".join(lines)
 
-    _emit(args, result.to_json(), human)
     _save_figure(result, args, "torque-drag")
+    _emit(args, result.to_json(), human)
 
 
 def _cmd_check(args) -> None:
@@ -358,6 +374,14 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     try:
         args = parser.parse_args(argv)
+        suffix = Path(args.output).suffix.lower() if getattr(args, "output", None) else ""
+        if suffix and suffix not in FIGURE_SUFFIXES and args.verb not in ("demo", "report"):
+            raise InputError(
+                f"cannot write a figure as '{suffix}'; give a {', '.join(FIGURE_SUFFIXES)} file "
+                "or a folder",
+                file=args.output,
+                where="-o",
+            )
         args.func(args)
     except InputError as exc:
         print(f"error: {exc.one_line()}", file=sys.stderr)

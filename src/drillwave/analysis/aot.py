@@ -192,11 +192,15 @@ def _check_force(force_n) -> float | None:
         value = float(force_n)
     except (TypeError, ValueError):
         raise InputError(
-            f"the AOT force must be a number, got {force_n!r}", where="--force"
+            f"the AOT force must be a number, got {force_n!r}",
+            file="<command line>",
+            where="--force",
         ) from None
     if not math.isfinite(value) or value <= 0:
         raise InputError(
-            f"the AOT force must be finite and > 0 N, got {force_n!r}", where="--force"
+            f"the AOT force must be finite and > 0 N, got {force_n!r}",
+            file="<command line>",
+            where="--force",
         )
     return value
 
@@ -614,7 +618,7 @@ def _default_depths(case: Case, survey, min_depth: float) -> np.ndarray:
         raise InputError(
             f"no bit depth between {min_depth:.1f} m (needed for the AOT distances) and the end "
             f"of the well path ({td:.1f} m)",
-            file=case.source,
+            file="<command line>",
             where="--bit-depths",
         )
     return np.linspace(start, td, PLACEMENT_DEPTHS)
@@ -696,7 +700,7 @@ def aot_placement_for_case(
             raise InputError(
                 "the string has several AOTs; choose the one to move with aot_index "
                 f"(one of {', '.join(str(t.index) for t in tools)})",
-                file=case.source,
+                file="<command line>",
                 where="--aot-index",
             )
         tool = tools[0]
@@ -706,7 +710,7 @@ def aot_placement_for_case(
             raise InputError(
                 f"string[{aot_index}] is not an aot (AOTs: "
                 f"{', '.join(str(t.index) for t in tools)})",
-                file=case.source,
+                file="<command line>",
                 where="--aot-index",
             )
         tool = chosen[0]
@@ -719,7 +723,7 @@ def aot_placement_for_case(
     if move == "with_shock_sub" and not has_shock:
         raise InputError(
             "move 'with_shock_sub' needs a shock_sub directly below the AOT in the string",
-            file=case.source,
+            file="<command line>",
             where="--move",
         )
     home = float(sum(c.length for c in case.string[tool.index + 1 :]))
@@ -732,7 +736,7 @@ def aot_placement_for_case(
         if np.any(depths <= 0) or np.any(depths > td + 1e-6):
             raise InputError(
                 f"bit depths must lie in (0, {td:.2f}] m (the well path's end)",
-                file=case.source,
+                file="<command line>",
                 where="--bit-depths",
             )
     shallowest = float(depths.min())
@@ -742,7 +746,7 @@ def aot_placement_for_case(
             raise InputError(
                 f"the shallowest bit depth {shallowest:.1f} m leaves no room to move the AOT "
                 f"above its BHA ({home:.1f} m)",
-                file=case.source,
+                file="<command line>",
                 where="--bit-depths",
             )
         distances = np.linspace(home, top, PLACEMENT_DISTANCES)
@@ -755,7 +759,7 @@ def aot_placement_for_case(
                 f"an AOT {bad:.2f} m above the bit would overlap the BHA below it "
                 f"({', '.join(c.label for c in case.string[tool.index + 1 :])}: {home:.2f} m) "
                 "or sit below the bit; distances must be at least that",
-                file=case.source,
+                file="<command line>",
                 where="--aot-distances",
             )
         if np.any(distances >= shallowest):
@@ -763,7 +767,7 @@ def aot_placement_for_case(
             raise InputError(
                 f"an AOT {bad:.2f} m above the bit is above the surface for the bit depth "
                 f"{shallowest:.2f} m; distances must be below every bit depth",
-                file=case.source,
+                file="<command line>",
                 where="--aot-distances",
             )
     fractions = np.empty((depths.size, distances.size))

@@ -34,6 +34,8 @@ _FINE_POINTS = 201
 _MAX_COARSE = 50_000
 """Most samples of the damped-peak scan [-]."""
 _CHUNK = 4096
+MAX_MODES = 200
+"""Most modes one call computes."""
 """Frequencies per engine call in the damped-peak scan [-] (bounds memory)."""
 
 
@@ -213,9 +215,11 @@ def modes_for_case(
         raise InputError(
             f"motion '{motion}' is not one of axial, torsional", file=_OPTION, where="--motion"
         )
-    if isinstance(count, bool) or int(count) != count or count < 1:
+    if isinstance(count, bool) or int(count) != count or not 1 <= count <= MAX_MODES:
         raise InputError(
-            f"count must be a whole number >= 1, got {count!r}", file=_OPTION, where="--count"
+            f"count must be a whole number from 1 to {MAX_MODES}, got {count!r}",
+            file=_OPTION,
+            where="--count",
         )
     count = int(count)
     top_kind = setup.resolved_top_kind(case, motion, top)
@@ -245,9 +249,10 @@ def modes_for_case(
     def response(f):
         f = np.asarray(f, dtype=float)
         out = np.empty(f.size, dtype=complex)
-        for start in range(0, f.size, _CHUNK):  # bounded memory: (n, chunk) arrays
-            part = f[start : start + _CHUNK]
-            out[start : start + _CHUNK] = driving_point_mobility(
+        chunk = max(64, min(_CHUNK, 10_000_000 // params.n_elements))
+        for start in range(0, f.size, chunk):  # bounded memory: (n, chunk) arrays
+            part = f[start : start + chunk]
+            out[start : start + chunk] = driving_point_mobility(
                 params,
                 part,
                 node,

@@ -156,11 +156,22 @@ def uniform_rod_bit_displacement(
 # ------------------------------------------------------------------------------------------
 
 
+MAX_FREQUENCIES = 100_000
+"""Most frequencies one map or spectrum takes."""
+
+
 def check_frequencies(frequency_hz, where: str = "--frequency") -> np.ndarray:
     """Frequencies [Hz] as a 1-D array, finite and > 0, or an InputError at ``where``."""
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0:
         raise InputError("give one or more frequencies [Hz]", file=_CLI, where=where)
+    if f.size > MAX_FREQUENCIES:
+        raise InputError(
+            f"{f.size} frequencies is more than the {MAX_FREQUENCIES} allowed; use a coarser "
+            "step or a narrower band",
+            file=_CLI,
+            where=where,
+        )
     if not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError(
             f"frequencies must be finite and > 0 Hz, got {f[~(np.isfinite(f) & (f > 0))][0]}",
@@ -181,7 +192,7 @@ def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.nda
     return np.linspace(start, td, count)
 
 
-def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--depths") -> np.ndarray:
+def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--bit-depths") -> np.ndarray:
     """Bit depths [m] inside the well path and reachable by the string, or InputError."""
     if bit_depths_m is None:
         depths = default_bit_depths_m(case)

@@ -71,8 +71,8 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         def handler(args) -> None:
             case = load_case(args.case)
             result, human = run(case, args)
-            emit(args, result.to_json(), human)
             save_figure(result, args, name)
+            emit(args, result.to_json(), human)
 
         p.set_defaults(func=handler)
 
@@ -174,6 +174,16 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         df = 0.1 if args.df is None else args.df
         if not (0 < fmin < fmax) or df <= 0:
             raise InputError("need 0 < --fmin < --fmax and --df > 0", file=_CLI, where="--fmin")
+        from drillwave.analysis.spectra import MAX_FREQUENCIES
+
+        count = int((fmax - fmin) / df) + 1
+        if count > MAX_FREQUENCIES:
+            raise InputError(
+                f"{count} frequencies is more than the {MAX_FREQUENCIES} allowed; use a larger "
+                "--df or a narrower band",
+                file=_CLI,
+                where="--df",
+            )
         return np.arange(fmin, fmax + 0.5 * df, df)
 
     def spectra_options(p) -> None:

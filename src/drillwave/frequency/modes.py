@@ -37,6 +37,8 @@ from drillwave.frequency.elements import as_line_parameters, check_frequency
 _WHERE = "<argument>"
 _SCAN_PER_SPACING = 32
 _CHUNK = 2048
+_CHUNK_BUDGET = 10_000_000
+"""Most elements × frequencies per characteristic-function scan (bounds memory)."""
 _F_LIMIT_HZ = 1.0e6
 
 
@@ -120,8 +122,9 @@ def natural_frequencies(
 
     roots: list[float] = []
     f_lo = 0.25 * df
+    chunk = max(64, min(_CHUNK, _CHUNK_BUDGET // max(p.n_elements, 1)))
     while f_lo < limit and (count is None or len(roots) < count):
-        grid = f_lo + df * np.arange(_CHUNK + 1)
+        grid = f_lo + df * np.arange(chunk + 1)
         if grid[-1] > limit:
             grid = np.append(grid[grid < limit], limit)
         if grid.size < 2:

@@ -308,6 +308,10 @@ class _Chain:
         return lam * bu[i] / self.kref
 
 
+MAX_ELEMENT_FREQUENCIES = 50_000_000
+"""Most elements × frequencies one solve may hold (about 1 GB per complex array set)."""
+
+
 def prepare_chain(
     params,
     frequency_hz,
@@ -330,6 +334,14 @@ def prepare_chain(
     """
     p = as_line_parameters(params, motion)
     f = check_frequency(frequency_hz)
+    if p.n_elements * f.size > MAX_ELEMENT_FREQUENCIES:
+        raise InputError(
+            f"{p.n_elements} elements × {f.size} frequencies is more than the "
+            f"{MAX_ELEMENT_FREQUENCIES:.0e} one solve may hold; use fewer frequencies or "
+            "longer elements",
+            file=_WHERE,
+            where="frequency_hz",
+        )
     omega = 2 * np.pi * f
     sc = scaled_chain(p, omega, damping_per_length, undamped=undamped)
     kappa = sc.node_kappa + load_kappa(

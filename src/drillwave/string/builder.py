@@ -103,8 +103,8 @@ def _plan_in_si(case: Case) -> dict:
     return out
 
 
-MAX_ELEMENTS = 200_000
-"""Most elements a grid may have (a 20 km string at 0.1 m)."""
+MAX_ELEMENTS = 20_000
+"""Most elements a grid may have (a 20 km string at 1 m elements)."""
 
 
 def _path_field(case: Case) -> str:
