@@ -67,27 +67,21 @@ def well_survey(case: Case):
         raise exc.located(file=case.source) from None
 
 
-_PLAN_KINDS = {
-    "total_depth": "length",
-    "kickoff_md": "length",
-    "build_length": "length",
-    "lateral_length": "length",
-    "hold_length": "length",
-    "step": "length",
-    "build_rate": "dogleg",
-    "drop_rate": "dogleg",
-    "hold_inclination": "angle",
-    "final_inclination": "angle",
-    "azimuth": "angle",
-}
-
-
 def _plan_in_si(case: Case) -> dict:
-    """The plan mapping with quantities converted: lengths [m], angles [deg], rates [deg/30m]."""
+    """The plan mapping with the user's bare-named quantities converted to SI numbers.
+
+    Keys keep their spelling so that errors name what the user wrote. Bare-named keys
+    (``kickoff_md``, ``build_rate`` ...) take the case's unit system; keys with a unit suffix
+    (``kickoff_md_m``) and strings with a unit are left to :func:`plan_from_mapping`.
+    Lengths become metres, angles degrees, rates deg/30 m.
+    """
+    from drillwave.well.plans import PLAN_PARAMETERS
+
+    kind_of = {alias: kind for kind, aliases in PLAN_PARAMETERS.values() for alias in aliases}
     out: dict = {}
     for key, value in (case.well.plan or {}).items():
-        kind = _PLAN_KINDS.get(key)
-        if kind is None or key == "type":
+        kind = kind_of.get(key)
+        if kind is None:
             out[key] = value
             continue
         try:
@@ -95,11 +89,11 @@ def _plan_in_si(case: Case) -> dict:
         except InputError as exc:
             raise InputError(exc.message, file=case.source, where=f"well.plan.{key}") from None
         if kind == "length":
-            out[f"{key}_m"] = si
+            out[key] = si
         elif kind == "angle":
-            out[f"{key}_deg"] = math.degrees(si)
+            out[key] = math.degrees(si)
         else:
-            out[f"{key}_deg_per_30m"] = math.degrees(si) * 30.0
+            out[key] = math.degrees(si) * 30.0
     return out
 
 

@@ -284,8 +284,8 @@ def s_shaped_plan(
 # Case-file mapping
 # ---------------------------------------------------------------------------------------------
 
-# parameter: (kind for to_si, aliases)
-_PARAMETERS = {
+# parameter: (kind for to_si, the names a case file may use for it)
+PLAN_PARAMETERS: dict[str, tuple[str, tuple[str, ...]]] = {
     "total_depth_m": ("length", ("total_depth",)),
     "kickoff_md_m": ("length", ("kickoff_md", "kickoff")),
     "build_rate_deg_per_30m": ("dogleg", ("build_rate",)),
@@ -329,7 +329,7 @@ _PLANS = {
 def _si_value(parameter: str, value, *, file, where) -> float:
     """A mapping value in the parameter's unit: bare numbers are SI (m, deg, deg/30 m);
     strings with a unit (``"5000 ft"``, ``"3 deg/100ft"``) are converted."""
-    kind = _PARAMETERS[parameter][0]
+    kind = PLAN_PARAMETERS[parameter][0]
     if isinstance(value, bool) or not isinstance(value, int | float | str):
         raise InputError(
             f"must be a number (or a string with a unit), got {value!r}", file=file, where=where
@@ -397,7 +397,7 @@ def plan_from_mapping(
     alias_of = {}
     for parameter in allowed:
         alias_of[parameter] = parameter
-        for alias in _PARAMETERS[parameter][1]:
+        for alias in PLAN_PARAMETERS[parameter][1]:
             alias_of[alias] = parameter
     given: dict[str, float] = {}
     spelled: dict[str, str] = {}
@@ -407,7 +407,8 @@ def plan_from_mapping(
         parameter = alias_of.get(key)
         if parameter is None:
             raise InputError(
-                f"unknown key {key!r} for a {kind} plan; allowed: {', '.join(allowed)}",
+                f"unknown key {key!r} for a {kind} plan; allowed: "
+                f"{', '.join(PLAN_PARAMETERS[p][1][0] for p in allowed)}",
                 file=file,
                 where=f"{where}.{key}",
             )
