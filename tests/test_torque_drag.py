@@ -504,3 +504,34 @@ def test_case_entry_point_matches_wrapper():
     for mode in MODES:
         assert res.hookload_n[mode] == pytest.approx(ref.hookload_n[mode], rel=1e-12)
     assert res.hookload_n["trip_out"] > res.hookload_n["rotating"] > res.hookload_n["trip_in"]
+
+
+def test_concentrated_mass_weighs_in_the_hookload():
+    # Closed form: in a vertical hole the hookload is the buoyed weight of the string plus
+    # that of a concentrated mass M: (m L + M) g (1 - rho_mud / rho_steel), exact up to
+    # round-off (no friction acts in a straight vertical hole).
+    from drillwave.case import case_from_mapping
+    from drillwave.mechanics.torque_drag import torque_drag_for_case
+    from drillwave.string.builder import build_grid
+
+    mapping = {
+        "units": "si",
+        "well": {"plan": {"type": "vertical", "total_depth": 2000}, "hole_diameter": 0.2159},
+        "string": [
+            {"kind": "drill_pipe", "length": 1800, "od": 0.127, "id": 0.1086, "weight": 29.0},
+            {
+                "kind": "sub",
+                "length": 200,
+                "od": 0.1651,
+                "id": 0.0714,
+                "weight": 130.0,
+                "lumped_mass": 2500.0,
+            },
+        ],
+        "fluid": {"density": 1200.0},
+        "friction": {"cased": 0.2, "open_hole": 0.3},
+    }
+    case = case_from_mapping(mapping)
+    result = torque_drag_for_case(case, build_grid(case))
+    expected = (29.0 * 1800 + 130.0 * 200 + 2500.0) * 9.80665 * (1 - 1200 / 7850)
+    assert result.hookload_n["trip_out"] == pytest.approx(expected, rel=1e-12)

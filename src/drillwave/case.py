@@ -183,7 +183,6 @@ class Component(_Model):
         description="Axial spring stiffness [N/m]: shock sub spring, or bit–rock for a bit",
     )
     torsional_stiffness: TorsionalStiffness | None = Field(default=None, gt=0)
-    axial_damping: Damping | None = Field(default=None, ge=0, description="[N·s/m]")
     lumped_mass: Mass | None = Field(
         default=None, gt=0, description="Concentrated mass at the component's lower end [kg]"
     )

@@ -431,7 +431,13 @@ def _buoyed_weight(grid: Grid, mud_density_kg_m3: float) -> np.ndarray:
             f" ({steel.min():g} kg/m3): a floating string has no soft-string solution",
             where="fluid.density",
         )
-    return grid.mass_per_length_kg_m * GRAVITY * buoyancy_factor(mud_density_kg_m3, steel)
+    mass = np.array(grid.mass_per_length_kg_m, dtype=float)
+    # Concentrated masses (the grid's ``mass`` items) weigh on the element just above their
+    # node, smeared over its length.
+    for item in getattr(grid, "lumped", ()):
+        if item.kind == "mass" and item.mass_kg > 0 and item.node > 0:
+            mass[item.node - 1] += item.mass_kg / grid.length_m[item.node - 1]
+    return mass * GRAVITY * buoyancy_factor(mud_density_kg_m3, steel)
 
 
 def _check_mode_list(modes) -> tuple[str, ...]:
