@@ -25,7 +25,6 @@ from drillwave.analysis.aot import (  # noqa: E402
     dynamic_fraction,
     dynamic_friction,
     element_force_amplitude,
-    nozzle_force_oilfield_lbf,
 )
 from drillwave.case import case_from_mapping, load_case  # noqa: E402
 from drillwave.errors import InputError  # noqa: E402
@@ -62,7 +61,6 @@ def test_nozzle_force_matches_oilfield_hand_number(case):
     # F = dP * 7.0 in^2 = 4476.6 lbf.
     hand_lbf = 10 * 500**2 / (12032 * 0.95**2 * 0.6**2) * 7.0
     assert hand_lbf == pytest.approx(4476.6, abs=0.1)
-    assert nozzle_force_oilfield_lbf(10, 500, 0.6, 0.95, 7.0) == pytest.approx(hand_lbf, rel=1e-12)
     index, comp = setup.aot_components(case)[0]
     force_lbf = convert(setup.aot_force_n(case, comp), "N", "lbf")
     # 12032 is a rounded constant: the exact value from the unit definitions is 12033.9

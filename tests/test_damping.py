@@ -306,7 +306,7 @@ def test_wrapper_sums_the_parts():
     f = np.array([0.5, 2.0, 10.0])
     omega = 2 * np.pi * f
     normal = np.array([0.0, 100.0, 400.0, 900.0])
-    mu = dmp.friction_per_element(grid.cased, 0.2, 0.3)
+    mu = np.where(grid.cased, 0.2, 0.3)
     assert np.array_equal(mu, [0.2, 0.2, 0.3, 0.3])
     model = dmp.DampingModel(
         constant_per_length_axial=120.0,

@@ -139,12 +139,6 @@ def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:
     return np.sum(np.where(dyn, length, 0.0), axis=0) / np.sum(length, axis=0)
 
 
-def nozzle_force_oilfield_lbf(mud_weight_ppg, flow_rate_gpm, flow_area_in2, cd, open_area_in2):
-    """AOT force [lbf] in oilfield units: ΔP[psi] × area [in²] (Shor 2016 eq. 4.8–4.9, C_d²)."""
-    dp_psi = mud_weight_ppg * flow_rate_gpm**2 / (12032.0 * cd**2 * flow_area_in2**2)
-    return dp_psi * open_area_in2
-
-
 # ---------------------------------------------------------------------------------------------
 # Case helpers
 

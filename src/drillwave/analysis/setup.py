@@ -175,7 +175,9 @@ def friction_per_element(case: Case, grid: Grid, *, static: bool = False) -> np.
         open_hole = (
             friction.static_open_hole if friction.static_open_hole is not None else open_hole
         )
-    return np.where(grid.cased, cased, open_hole)
+    from drillwave.mechanics.torque_drag import friction_per_element as by_section
+
+    return by_section(grid, cased, open_hole)
 
 
 def needs_normal_force(case: Case) -> bool:

@@ -375,26 +375,6 @@ def coulomb_equivalent_torsional(
     return damping
 
 
-def friction_per_element(cased, cased_friction: float, open_hole_friction: float) -> np.ndarray:
-    """Friction coefficient of each element: one value inside casing, another in open hole.
-
-    Shor (2016) §4.4.2: "the friction coefficient μ will be varied along the wellbore, with a
-    different value used for the drillstring within casing and within open hole".
-
-    Parameters
-    ----------
-    cased : array_like of bool, shape (n,)
-        True where the element is inside casing (``Grid.cased``).
-    cased_friction, open_hole_friction : float
-        Friction coefficients [-].
-
-    Returns
-    -------
-    ndarray, shape (n,)
-    """
-    return np.where(np.asarray(cased, dtype=bool), cased_friction, open_hole_friction).astype(float)
-
-
 # ------------------------------------------------------------------------------------------
 # What a case asks for, and the validating wrapper
 # ------------------------------------------------------------------------------------------
@@ -612,7 +592,7 @@ def damping_breakdown(
         Wall contact force of each element [N] (a total per element, from torque & drag);
         required when ``model.coulomb``. Divided by ``grid.length_m`` to get a force per length.
     friction : float or array_like, shape (n,), optional
-        Friction coefficient of each element [-] (see :func:`friction_per_element`); required
+        Friction coefficient of each element [-] (see :func:`drillwave.mechanics.torque_drag.friction_per_element`); required
         when ``model.coulomb``.
 
     Returns
