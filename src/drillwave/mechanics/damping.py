@@ -592,8 +592,9 @@ def damping_breakdown(
         Wall contact force of each element [N] (a total per element, from torque & drag);
         required when ``model.coulomb``. Divided by ``grid.length_m`` to get a force per length.
     friction : float or array_like, shape (n,), optional
-        Friction coefficient of each element [-] (see :func:`drillwave.mechanics.torque_drag.friction_per_element`); required
-        when ``model.coulomb``.
+        Friction coefficient of each element [-] (see
+        :func:`drillwave.mechanics.torque_drag.friction_per_element`); required when
+        ``model.coulomb``.
 
     Returns
     -------
