@@ -256,6 +256,12 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
             default=None,
             help="move the force alone, or the force with its shock sub",
         )
+        p.add_argument(
+            "--aot-index",
+            type=int,
+            default=None,
+            help="which AOT (its index in the string list) when the case has several",
+        )
 
     def aot_run(case, args):
         from drillwave.analysis.aot import aot_placement_for_case
@@ -266,6 +272,7 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
             aot_distances_m=_lengths(case, args.aot_distances, "--aot-distances"),
             force_n=args.force,
             move=args.move,
+            aot_index=args.aot_index,
         )
         data = result.to_json()
         best = max(max(row) for row in data["dynamic_fraction"])
