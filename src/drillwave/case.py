@@ -528,6 +528,15 @@ def embedded_case_names() -> list[str]:
 def load_case(name_or_path: str | Path) -> Case:
     """Load a case file, or an embedded case by name (see :func:`embedded_case_names`).
 
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A YAML case file, or the name of an embedded case (used when no such file exists).
+
+    Returns
+    -------
+    Case
+
     Raises
     ------
     InputError

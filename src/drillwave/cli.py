@@ -34,7 +34,19 @@ class _Parser(argparse.ArgumentParser):
 
 
 def jsonable(value):
-    """Plain-Python form of results for ``json.dumps`` (arrays to lists, non-finite refused)."""
+    """Plain-Python form of results for ``json.dumps`` (arrays to lists, non-finite refused).
+
+    Parameters
+    ----------
+    value : object
+        A result's ``to_json()`` or any part of it: dicts (keys made str), lists, tuples,
+        ndarrays, numpy scalars; other values are returned as they are.
+
+    Raises
+    ------
+    RuntimeError
+        On a NaN or infinite number (an internal failure, exit status 1).
+    """
     if isinstance(value, dict):
         return {str(k): jsonable(v) for k, v in value.items()}
     if isinstance(value, list | tuple):
@@ -370,7 +382,19 @@ _EXTRA_VERBS.append(_register_frequency_verbs)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    """Run ``drillwave``; returns the exit status."""
+    """Run ``drillwave``; returns the exit status.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Command-line arguments without the program name; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        0 on success, 2 on bad input (one ``error:`` line on stderr), 1 on an internal
+        failure.
+    """
     parser = build_parser()
     try:
         args = parser.parse_args(argv)

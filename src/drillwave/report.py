@@ -78,7 +78,21 @@ def write_report(
 ) -> dict:
     """Run every analysis that applies to a case; write figures, JSON and ``index.html``.
 
-    Returns a summary ``{"case", "folder", "analyses": [...], "skipped": {name: why}}``.
+    Parameters
+    ----------
+    case_name : str
+        Case file path or embedded case name (:func:`drillwave.case.load_case`).
+    folder : Path
+        Output folder, created if needed.
+    units : {'si', 'oilfield'}
+        Units of the figures; the JSON files are SI either way. Default ``'oilfield'``.
+    progress : bool
+        Print each analysis name on stderr as it runs; default True.
+
+    Returns
+    -------
+    dict
+        Summary ``{"case", "folder", "analyses": [...], "skipped": {name: why}}``.
     """
     import matplotlib
 
@@ -148,7 +162,24 @@ def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, 
 def write_demo(
     cases: list[str], folder: Path, *, units: str = "oilfield", progress: bool = True
 ) -> dict:
-    """One report per case in ``folder/<case>/`` and an ``index.html`` linking them."""
+    """One report per case in ``folder/<case>/`` and an ``index.html`` linking them.
+
+    Parameters
+    ----------
+    cases : list of str
+        Case file paths or embedded case names; each report goes to ``folder/<stem>/``.
+    folder : Path
+        Output folder.
+    units : {'si', 'oilfield'}
+        Units of the figures; the JSON files are SI either way. Default ``'oilfield'``.
+    progress : bool
+        Print each analysis name on stderr as it runs; default True.
+
+    Returns
+    -------
+    dict
+        ``{"folder", "cases": [summary of :func:`write_report` per case]}``.
+    """
     folder = Path(folder)
     summaries = []
     for name in cases:

@@ -359,7 +359,25 @@ def _si_unit(kind: str) -> pint.Unit:
 
 
 def convert(value: float, from_unit: str, to_unit: str) -> float:
-    """Convert a plain number between two unit names (both looked up by :func:`unit_of`)."""
+    """Convert a plain number between two unit names (both looked up by :func:`unit_of`).
+
+    Parameters
+    ----------
+    value : float
+        The number in ``from_unit``.
+    from_unit, to_unit : str
+        Unit names (``"ft"``, ``"gpm"``, ``"m3/s"``, ``"lbf/in"`` ...).
+
+    Returns
+    -------
+    float
+        The number in ``to_unit``.
+
+    Raises
+    ------
+    InputError
+        On an unknown unit or units of different dimensions.
+    """
     quantity = Q_(value, unit_of(from_unit))
     try:
         return float(quantity.to(unit_of(to_unit)).magnitude)

@@ -126,6 +126,20 @@ def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:
     Elements without contact satisfy eq. 4.11 trivially (``|F| ≥ 0``) and would otherwise
     count as freed, so that a long vertical section inflates the figure. A string with no
     wall contact at all has nothing to free and gives 1.
+
+    Parameters
+    ----------
+    dynamic : array_like of bool, shape (n, ...)
+        Whether each element is in dynamic friction (eq. 4.11, :func:`dynamic_friction`).
+    length_m : array_like, shape (n,)
+        Element lengths [m], the weights.
+    normal_force_n : array_like, shape (n,), optional
+        Element normal force [N]; when given, only elements with ``N > 0`` count.
+
+    Returns
+    -------
+    ndarray, shape (...), or float
+        Fraction in [0, 1] [-].
     """
     dyn = np.asarray(dynamic, dtype=bool)
     length = np.asarray(length_m, dtype=float)
@@ -563,6 +577,13 @@ class AotPlacementResult:
     def plot(self, ax=None, units: str = "si"):
         """The map (distance × bit depth, colour = dynamic fraction) with the best distance.
 
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display units of the distances and depths (m or ft); the data stay SI.
+
         Returns
         -------
         matplotlib.figure.Figure
@@ -886,6 +907,13 @@ class AotBenefit:
     def plot(self, ax=None, units: str = "si"):
         """Bars of WOB at the bit and surface hookload, without and with the tool.
 
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display unit of the forces (kN or klbf); the data stay SI.
+
         Returns
         -------
         matplotlib.figure.Figure
@@ -919,6 +947,23 @@ def sliding_hookload(grid: Grid, buoyed_weight_n_per_m, friction, wob_n) -> np.n
 
     Johancsik et al. (1984), :func:`drillwave.mechanics.torque_drag.soft_string` in mode
     ``sliding`` with ``F = −WOB`` at the bit.
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string (inclination, azimuth, element lengths, contact OD).
+    buoyed_weight_n_per_m : array_like, shape (n,)
+        Buoyed weight per length of each element [N/m].
+    friction : array_like, shape (..., n)
+        Friction factor of each element [-]; leading axes are separate friction sets (e.g.
+        without and with the tool), solved at once.
+    wob_n : float
+        Weight on bit [N], ≥ 0 (compression at the bit).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Axial force at the top of the string [N], one per friction row.
     """
     from drillwave.mechanics.torque_drag import soft_string
 
@@ -950,6 +995,22 @@ def wob_for_hookload(grid: Grid, buoyed_weight_n_per_m, friction, hookload_n: fl
 
     The sliding hookload decreases with WOB; raises InputError if ``hookload_n`` exceeds the
     hookload at zero WOB (the string would not reach bottom).
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string.
+    buoyed_weight_n_per_m : array_like, shape (n,)
+        Buoyed weight per length of each element [N/m].
+    friction : array_like, shape (n,)
+        Friction factor of each element [-].
+    hookload_n : float
+        Target sliding hookload [N].
+
+    Returns
+    -------
+    float
+        WOB [N], ≥ 0, to an absolute tolerance of 1e-6 N.
     """
     from scipy.optimize import brentq
 

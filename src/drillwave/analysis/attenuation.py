@@ -166,6 +166,13 @@ class AttenuationResult:
     def plot(self, ax=None, units: str = "si"):
         """``Z_U/L`` against bit depth, one curve per friction level (low red → high violet).
 
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display unit of the bit depth (m or ft); the data stay SI.
+
         Returns
         -------
         matplotlib.figure.Figure
@@ -235,6 +242,13 @@ class RecorderResult:
 
     def plot(self, ax=None, units: str = "si"):
         """Acceleration amplitude [g] at the recorder against bit depth.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display unit of the bit depth (m or ft); the data stay SI.
 
         Returns
         -------

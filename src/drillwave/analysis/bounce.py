@@ -91,6 +91,19 @@ def series_rock_spring(string_stiffness, rock_stiffness_n_per_m: float | None) -
 
     ``z = z_s k_r / (z_s + k_r)`` (two springs in series: the bit element of Shor 2016
     Table 4.1 as the last factor of the chain product eq. 4.16). ``None`` returns ``z_s``.
+
+    Parameters
+    ----------
+    string_stiffness : array_like, complex
+        Dynamic stiffness ``z_s`` of the string at the bit [N/m]
+        (:func:`bit_dynamic_stiffness` without the rock spring).
+    rock_stiffness_n_per_m : float or None
+        Bit–rock spring ``k_r`` [N/m], > 0; None for no spring.
+
+    Returns
+    -------
+    ndarray, complex, shape of ``string_stiffness``
+        [N/m].
     """
     z = np.asarray(string_stiffness, dtype=complex)
     if rock_stiffness_n_per_m is None:
@@ -105,6 +118,16 @@ def phase_deg(dynamic_stiffness) -> np.ndarray:
     ``φ = arg z``, taken in ``(−90°, 270°]``: passive strings (``Im z ≥ 0``) give
     ``0 ≤ φ ≤ 180°`` and the range is continuous across 180°, so that an undamped mass-like
     stiffness whose imaginary part is a rounding-level negative number reads 180°, not −180°.
+
+    Parameters
+    ----------
+    dynamic_stiffness : array_like, complex
+        Bit dynamic stiffness ``z`` [N/m] (any shape).
+
+    Returns
+    -------
+    ndarray, shape of ``dynamic_stiffness``
+        Phase [deg] in (−90, 270].
     """
     z = np.asarray(dynamic_stiffness, dtype=complex)
     phi = np.degrees(np.arctan2(z.imag, z.real))
@@ -294,6 +317,14 @@ class BounceResult:
     def plot(self, ax=None, units: str = "si"):
         """Phase against surface RPM, threshold line and shaded unsafe windows.
 
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Units of the legend (damping per length, collar length); RPM and degrees
+            either way.
+
         Returns
         -------
         matplotlib.figure.Figure
@@ -313,7 +344,13 @@ def damping_label(level: float) -> str:
 
 
 def collar_label(length_m: float) -> str:
-    """Curve label of a collar length below the shock sub [m]."""
+    """Curve label of a collar length below the shock sub: ``"9.144 m collar below shock sub"``.
+
+    Parameters
+    ----------
+    length_m : float
+        Collar length between shock sub and bit [m].
+    """
     return f"{length_m:.4g} m collar below shock sub"
 
 
@@ -464,8 +501,37 @@ def bit_phase_for_case(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Bit dynamic stiffness [N/m] and its phase [deg] at any surface speeds (one curve).
 
-    The single-curve kernel of :func:`bounce_for_case` (same arguments); ``level`` defaults to
-    the case's ``damping.constant``. Returns ``(z, phase_deg)``, each shape of ``rpm``.
+    The single-curve kernel of :func:`bounce_for_case`: excitation ``lobes × bit speed``
+    (eq. 4.15, motor speed added), bit dynamic stiffness by :func:`bit_dynamic_stiffness`,
+    phase by eq. 4.19.
+
+    Parameters
+    ----------
+    case : Case
+        Needs a bit with ``lobes`` (or ``lobes`` given) and, for ``top='rig'``, a ``rig``.
+    rpm : array_like
+        Surface rotary speeds [rpm], any shape; the bit must turn at each (bit speed > 0).
+    level : float, optional
+        Constant axial viscous damping per length [N·s/m²]; default the case's
+        ``damping.constant``. Mud and Coulomb damping switched on in the case are added.
+    collar_below_shock_sub_m : float, optional
+        Collar length between shock sub and bit [m]
+        (:func:`case_with_collar_below_shock_sub`); default the string as given.
+    lobes : int, optional
+        Override of the bit's ``lobes`` (≥ 1).
+    top : {'rig', 'fixed', 'free'}
+        Top boundary; default the rig.
+    rock_spring : bool
+        Put the bit's ``axial_stiffness`` in series below the string; default True.
+    bit_depth_m : float, optional
+        Bit depth [m]; default the case's operating point.
+
+    Returns
+    -------
+    z : ndarray, complex, shape of ``rpm``
+        Bit dynamic stiffness [N/m].
+    phase_deg : ndarray, shape of ``rpm``
+        Its phase [deg] (:func:`phase_deg`).
     """
     from drillwave.analysis.setup import bit_rock_stiffness, damping_for, top_boundary
     from drillwave.frequency.elements import line_parameters

@@ -51,7 +51,18 @@ DEFAULT_AMPLITUDE_FLOOR_M = 1e-6
 
 
 def element_amplitude(displacement) -> np.ndarray:
-    """Element amplitude ``(|U_e| + |U_{e+1}|) / 2`` from nodal values (n+1, ...) → (n, ...)."""
+    """Element amplitude ``(|U_e| + |U_{e+1}|) / 2`` from nodal values (n+1, ...) → (n, ...).
+
+    Parameters
+    ----------
+    displacement : array_like, shape (n+1, ...)
+        Nodal (complex) displacement [m] or twist [rad], e.g. ``Response.displacement``.
+
+    Returns
+    -------
+    ndarray, shape (n, ...)
+        Mean amplitude at the two ends of each element [m] or [rad].
+    """
     mag = np.abs(np.asarray(displacement))
     return 0.5 * (mag[:-1] + mag[1:])
 

@@ -34,13 +34,29 @@ _FINE_POINTS = 201
 _MAX_COARSE = 50_000
 """Most samples of the damped-peak scan [-]."""
 _CHUNK = 4096
+"""Frequencies per engine call in the damped-peak scan [-] (bounds memory)."""
 MAX_MODES = 200
 """Most modes one call computes."""
-"""Frequencies per engine call in the damped-peak scan [-] (bounds memory)."""
 
 
 def driving_node(top_kind: str, bit_kind: str, first_shape: np.ndarray) -> int:
-    """Node where the damped driving-point response is taken (see module docstring)."""
+    """Node where the damped driving-point response is taken (see module docstring).
+
+    Parameters
+    ----------
+    top_kind : {'fixed', 'free', 'rig'}
+        Top boundary kind.
+    bit_kind : {'free', 'fixed', 'rock'}
+        Bit boundary kind.
+    first_shape : ndarray, shape (n+1,)
+        Undamped shape of the first mode at the nodes.
+
+    Returns
+    -------
+    int
+        ``n`` (the bit) unless the bit is fixed; then 0 (the top) unless the top is fixed
+        too; then the node where ``|first_shape|`` is largest.
+    """
     n = first_shape.size - 1
     if bit_kind != "fixed":
         return n
@@ -55,6 +71,21 @@ def refine_peaks(response, coarse_hz: np.ndarray, peaks_hz: np.ndarray) -> np.nd
     ``response(f) -> complex array`` is evaluated once on all refinement windows (each two
     coarse steps either side of a peak); the peak of each window is then located with
     :func:`drillwave.frequency.solve.peak_frequencies`.
+
+    Parameters
+    ----------
+    response : callable
+        ``response(f)`` for a 1-D array of frequencies [Hz], returning the complex response
+        (e.g. a mobility) at each.
+    coarse_hz : ndarray, shape (nc,)
+        The uniformly spaced coarse scan [Hz]; its first step sets the window width.
+    peaks_hz : ndarray, shape (k,)
+        Peak frequencies found on the coarse scan [Hz].
+
+    Returns
+    -------
+    ndarray
+        Refined peak frequencies [Hz], ascending, duplicates removed.
     """
     from drillwave.frequency.solve import peak_frequencies
 
@@ -132,6 +163,13 @@ class ModesResult:
 
     def plot(self, ax=None, units: str = "si"):
         """Mode shapes against MD (MD downwards), one line per mode.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display unit of MD (m or ft); the data stay SI.
 
         Returns
         -------

@@ -24,7 +24,16 @@ DEFAULT_DERRICK_LINE_LENGTH_M = 30.48
 
 def resolved_top_kind(case: Case, motion: str, kind: str | None = None) -> str:
     """The top boundary kind for ``kind=None``: ``rig`` for axial motion with a rig, else
-    ``fixed``; a given kind is returned as it is."""
+    ``fixed``; a given kind is returned as it is (unchecked).
+
+    Parameters
+    ----------
+    case : Case
+        Its ``rig`` section decides the default.
+    motion : {'axial', 'torsional'}
+    kind : {'fixed', 'free', 'rig'}, optional
+        The kind asked for; None for the default.
+    """
     if kind is not None:
         return kind
     return "rig" if (motion == "axial" and case.rig is not None) else "fixed"
@@ -34,7 +43,19 @@ def resolved_bit_kind(
     case: Case, motion: str, kind: str | None = None, rock_stiffness_n_per_m: float | None = None
 ) -> str:
     """The bit boundary kind for ``kind=None``: ``rock`` for axial motion when the bit has a
-    bit–rock spring, else ``free``; a given kind is returned as it is."""
+    bit–rock spring, else ``free``; a given kind is returned as it is (unchecked).
+
+    Parameters
+    ----------
+    case : Case
+        Its bit's ``axial_stiffness`` decides the default when ``rock_stiffness_n_per_m`` is
+        None.
+    motion : {'axial', 'torsional'}
+    kind : {'free', 'fixed', 'rock'}, optional
+        The kind asked for; None for the default.
+    rock_stiffness_n_per_m : float, optional
+        Bit–rock spring to judge by instead of the case's [N/m].
+    """
     if kind is not None:
         return kind
     stiffness = (
@@ -167,7 +188,22 @@ def damping_model(
 
 
 def friction_per_element(case: Case, grid: Grid, *, static: bool = False) -> np.ndarray:
-    """Friction factor of each element [-] (kinetic, or static for eq. 4.11)."""
+    """Friction factor of each element [-] (kinetic, or static for eq. 4.11).
+
+    Parameters
+    ----------
+    case : Case
+        Needs a ``friction`` section (InputError otherwise).
+    grid : Grid
+        Its ``cased`` flags pick the cased or the open-hole factor per element.
+    static : bool
+        Use the static factors ``friction.static_cased`` / ``static_open_hole`` (each
+        defaulting to its kinetic factor), as Shor (2016) eq. 4.11 needs; default kinetic.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+    """
     friction = case.require_friction()
     cased, open_hole = friction.cased, friction.open_hole
     if static:
@@ -190,6 +226,18 @@ def normal_force_for_damping(case: Case, grid: Grid) -> np.ndarray:
 
     The same numbers as :func:`~drillwave.mechanics.torque_drag.torque_drag_for_case` (mud
     density, kinetic friction, WOB and bit torque), computing the operating mode only.
+
+    Parameters
+    ----------
+    case : Case
+        Needs a ``friction`` section; its ``operation`` gives the mode, WOB and bit torque.
+    grid : Grid
+        The discretised string for one bit depth.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Wall contact force of each element (a total per element) [N].
     """
     from drillwave.mechanics.torque_drag import torque_drag
 
@@ -230,8 +278,31 @@ def damping_for(
 ) -> np.ndarray:
     """Viscous damping per length ``(n, nf)`` for the engine [N·s/m²] or [N·m·s/m].
 
-    ``displacement_amplitude_m`` may be an array ``(n,)`` or ``(n, nf)`` (self-consistent
-    Coulomb damping); a scalar overrides the case's assumed amplitude.
+    The case's constant, mud and Coulomb damping (:func:`damping_model`,
+    :func:`drillwave.mechanics.damping.damping_per_length`).
+
+    Parameters
+    ----------
+    case : Case
+    grid : Grid
+        The discretised string for one bit depth.
+    motion : {'axial', 'torsional'}
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz].
+    constant : float, optional
+        Constant axial damping per length [N·s/m²] instead of the case's
+        ``damping.constant``.
+    normal_force_n : ndarray, shape (n,), optional
+        Element wall normal force for Coulomb damping [N]; default
+        :func:`normal_force_for_damping` when the case's Coulomb damping is on.
+    displacement_amplitude_m : float or ndarray, optional
+        Axial displacement amplitude for Coulomb damping [m]. An array ``(n,)`` or ``(n, nf)``
+        (self-consistent Coulomb damping) is used per element; a scalar overrides the case's
+        assumed amplitude.
+
+    Returns
+    -------
+    ndarray, shape (n, nf)
     """
     from drillwave.mechanics.damping import coulomb_equivalent_axial, damping_per_length
 
@@ -271,6 +342,20 @@ def bit_speed_rad_s(case: Case, surface_speed_rad_s, flow_rate_m3_s: float | Non
 
     A motor needs ``rev_per_gal`` and the case a flow rate > 0: a motor is never assumed
     to stand still.
+
+    Parameters
+    ----------
+    case : Case
+        Its ``motor`` components (``rev_per_gal``, held in [rad/m³]) add their speed.
+    surface_speed_rad_s : array_like
+        Surface rotary speed [rad/s], any shape.
+    flow_rate_m3_s : float, optional
+        Flow rate [m³/s]; default the case's ``operation.flow_rate``.
+
+    Returns
+    -------
+    ndarray, shape of ``surface_speed_rad_s``
+        [rad/s].
     """
     flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
     motor_speed = 0.0
@@ -303,6 +388,17 @@ def nozzle_pressure_drop_pa(
 
     ``ΔP = ρ Q² / (2 C_d² A²)`` in SI, which is ``ρ[ppg] Q[gpm]² / (12032 C_d² A[in²]²)``
     [psi] in oilfield units (Robinson 2010).
+
+    Parameters
+    ----------
+    mud_density_kg_m3 : float
+        Mud density ``ρ`` [kg/m³].
+    flow_rate_m3_s : float
+        Flow rate ``Q`` through the nozzles [m³/s].
+    flow_area_m2 : float
+        Total nozzle flow area ``A`` [m²], > 0.
+    discharge_coefficient : float
+        Nozzle discharge coefficient ``C_d`` [-], > 0.
     """
     return (
         mud_density_kg_m3 * flow_rate_m3_s**2 / (2.0 * discharge_coefficient**2 * flow_area_m2**2)
@@ -310,7 +406,24 @@ def nozzle_pressure_drop_pa(
 
 
 def aot_force_n(case: Case, component: Component, flow_rate_m3_s: float | None = None) -> float:
-    """Force amplitude of an AOT [N]: given, or ΔP × shock-sub pump-open area (eq. 4.9)."""
+    """Force amplitude of an AOT [N]: given, or ΔP × shock-sub pump-open area (eq. 4.9).
+
+    Parameters
+    ----------
+    case : Case
+        Gives the mud density and, by default, the flow rate.
+    component : Component
+        The AOT (``kind: aot``) of ``case.string``: its ``force``, else its ``nozzles``
+        (``flow_area``, ``discharge_coefficient``, ``pump_open_area``) with
+        :func:`nozzle_pressure_drop_pa`.
+    flow_rate_m3_s : float, optional
+        Flow rate [m³/s] instead of the case's ``operation.flow_rate``.
+
+    Raises
+    ------
+    InputError
+        Nozzle data with a flow rate or a mud density that is not > 0.
+    """
     if component.force is not None:
         return component.force
     flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
@@ -341,7 +454,23 @@ def aot_force_n(case: Case, component: Component, flow_rate_m3_s: float | None =
 def aot_frequency_hz(
     case: Case, component: Component, flow_rate_m3_s: float | None = None
 ) -> float:
-    """Frequency of an AOT [Hz]: given, or frequency per flow × flow rate (per gpm)."""
+    """Frequency of an AOT [Hz]: given, or frequency per flow × flow rate (per gpm).
+
+    Parameters
+    ----------
+    case : Case
+        Gives the flow rate by default.
+    component : Component
+        The AOT of ``case.string``: its ``frequency`` [Hz], else its
+        ``frequency_per_flow`` [Hz per gpm] times the flow rate in gpm.
+    flow_rate_m3_s : float, optional
+        Flow rate [m³/s] instead of the case's ``operation.flow_rate``.
+
+    Raises
+    ------
+    InputError
+        A frequency from ``frequency_per_flow`` that is not > 0 (no flow).
+    """
     if component.frequency is not None:
         return component.frequency
     flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
@@ -364,7 +493,25 @@ def aot_components(case: Case) -> list[tuple[int, Component]]:
 
 def aot_node(grid: Grid, component_index: int) -> int:
     """The node where an AOT's force acts: the AOT's lower end, above the shock sub it drives
-    (the grid's ``aot_source`` lumped item)."""
+    (the grid's ``aot_source`` lumped item).
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string.
+    component_index : int
+        Index of the AOT in ``case.string``.
+
+    Returns
+    -------
+    int
+        Node index (0 = surface).
+
+    Raises
+    ------
+    InputError
+        If that component is not an AOT of the grid.
+    """
     for item in grid.lumped_of("aot_source"):
         if item.component_index == component_index:
             return item.node

@@ -161,7 +161,19 @@ MAX_FREQUENCIES = 100_000
 
 
 def check_frequencies(frequency_hz, where: str = "--frequency") -> np.ndarray:
-    """Frequencies [Hz] as a 1-D array, finite and > 0, or an InputError at ``where``."""
+    """Frequencies [Hz] as a 1-D array, finite and > 0, or an InputError at ``where``.
+
+    Parameters
+    ----------
+    frequency_hz : float or array_like, shape (nf,)
+        Frequencies [Hz]: 1 to :data:`MAX_FREQUENCIES` values, finite and > 0.
+    where : str
+        Option named in the error.
+
+    Returns
+    -------
+    ndarray, shape (nf,)
+    """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0:
         raise InputError("give one or more frequencies [Hz]", file=_CLI, where=where)
@@ -182,7 +194,18 @@ def check_frequencies(frequency_hz, where: str = "--frequency") -> np.ndarray:
 
 
 def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.ndarray:
-    """``count`` bit depths from 30 % of TD (or the shallowest reachable) to TD [m]."""
+    """``count`` equally spaced bit depths up to the case's bit depth [m].
+
+    The first is the deeper of 30 % of the case's bit depth (``operation.bit_depth``) and the
+    shallowest bit depth the string reaches plus one element; the last is the case's bit
+    depth. A single depth when the two meet.
+
+    Parameters
+    ----------
+    case : Case
+    count : int
+        Number of depths; default :data:`DEFAULT_DEPTH_COUNT`.
+    """
     td = case.bit_depth_m
     # One element of drill pipe at the top at the shallowest.
     reachable = shallowest_bit_depth_m(case) + case.grid.element_length
@@ -193,7 +216,24 @@ def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.nda
 
 
 def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--bit-depths") -> np.ndarray:
-    """Bit depths [m] inside the well path and reachable by the string, or InputError."""
+    """Bit depths [m] inside the well path and reachable by the string, or InputError.
+
+    Parameters
+    ----------
+    case : Case
+    bit_depths_m : array_like or None
+        Bit depths [m]; None for :func:`default_bit_depths_m`. Each must lie deeper than the
+        components below the top drill pipe and not beyond the well path's last MD (a string
+        whose top is not drill pipe has its own length as its only depth).
+    survey : Survey
+        The case's well path (:func:`drillwave.string.builder.well_survey`).
+    where : str
+        Option named in the error.
+
+    Returns
+    -------
+    ndarray, shape (nd,)
+    """
     if bit_depths_m is None:
         depths = default_bit_depths_m(case)
     else:
@@ -231,7 +271,22 @@ def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--bit-depth
 
 
 def case_damping(case: Case, grid: Grid, motion: str, frequency_hz) -> np.ndarray:
-    """The case's damping per length ``(n, nf)`` for one grid (normal force from T&D)."""
+    """The case's damping per length ``(n, nf)`` for one grid (normal force from T&D).
+
+    Parameters
+    ----------
+    case : Case
+    grid : Grid
+        The discretised string for one bit depth.
+    motion : {'axial', 'torsional'}
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz].
+
+    Returns
+    -------
+    ndarray, shape (n, nf)
+        [N·s/m²] (axial) or [N·m·s/m] (torsional).
+    """
     normal = setup.normal_force_for_damping(case, grid) if setup.needs_normal_force(case) else None
     return setup.damping_for(case, grid, motion, frequency_hz, normal_force_n=normal)
 
@@ -275,6 +330,25 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
 
     ``mode`` is ``bit``, ``surface``, ``md`` (fixed MD ``value``) or ``from_bit`` (``value``
     above the bit).
+
+    Parameters
+    ----------
+    sensor : None, 'bit', 'surface', float or str
+        Where the sensor is: the bit (default), the surface, or an MD [m] (a number or a
+        numeric string) between 0 and the shallowest bit depth.
+    sensor_from_bit_m : float or None
+        Distance of the sensor above the bit [m], ≥ 0 and below the shallowest bit depth;
+        excludes a ``sensor`` other than None or ``bit``.
+    depths : ndarray
+        The bit depths of the analysis [m]; the shallowest bounds the sensor position.
+
+    Returns
+    -------
+    mode : str
+    value : float
+        MD or distance above the bit [m] (0 for ``bit`` and ``surface``).
+    label : str
+        Human description (``"MD 1200 m"``, ``"30 m above the bit"``).
     """
     shallowest = float(np.min(depths))
     if sensor_from_bit_m is not None:
@@ -318,7 +392,21 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
 
 
 def sensor_node(grid: Grid, mode: str, value: float) -> int:
-    """The node of a sensor resolved by :func:`resolve_sensor` on one grid."""
+    """The node of a sensor resolved by :func:`resolve_sensor` on one grid.
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string for one bit depth.
+    mode : {'bit', 'surface', 'md', 'from_bit'}
+    value : float
+        MD (``md``) or distance above the bit (``from_bit``) [m]; unused otherwise.
+
+    Returns
+    -------
+    int
+        The node nearest to that position.
+    """
     if mode == "bit":
         return grid.n_elements
     if mode == "surface":
@@ -390,7 +478,13 @@ class SpectraResult:
         }
 
     def peak_frequencies_hz(self, depth_index: int) -> np.ndarray:
-        """Local maxima of the map at one bit depth [Hz] (interior points only)."""
+        """Local maxima of the map at one bit depth [Hz] (interior points only).
+
+        Parameters
+        ----------
+        depth_index : int
+            Row of :attr:`bit_depth_m`.
+        """
         row = self.magnitude[depth_index]
         inner = (row[1:-1] > row[:-2]) & (row[1:-1] > row[2:])
         return self.frequency_hz[1:-1][inner]
@@ -399,6 +493,13 @@ class SpectraResult:
         """Intensity map: frequency (x) against bit depth (y, down), log colour scale.
 
         Natural frequencies, where computed, are drawn as white dots.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display unit of the bit depth (m or ft); the data stay SI.
 
         Returns
         -------
@@ -463,7 +564,15 @@ class FormationSpectraResult:
     force_amplitude: float
 
     def dominant_frequency_hz(self, label: str, fmin_hz: float = 0.0) -> float:
-        """Frequency of the largest response above ``fmin_hz`` for one formation [Hz]."""
+        """Frequency of the largest response at or above ``fmin_hz`` for one formation [Hz].
+
+        Parameters
+        ----------
+        label : str
+            Formation, a key of :attr:`magnitude`.
+        fmin_hz : float
+            Lowest frequency considered [Hz]; default 0.
+        """
         keep = self.frequency_hz >= fmin_hz
         row = self.magnitude[label][keep]
         return float(self.frequency_hz[keep][int(np.argmax(row))])
@@ -485,6 +594,13 @@ class FormationSpectraResult:
 
     def plot(self, ax=None, units: str = "si"):
         """One curve per formation, magnitude (log) against frequency.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Unit of the stiffnesses in the legend (N/m or lbf/in); the data stay SI.
 
         Returns
         -------

@@ -59,7 +59,23 @@ def _numbers(text: str | None, option: str) -> list[float] | None:
 
 
 def register(sub, common, emit, save_figure, case_and_grid) -> None:
-    """Add the frequency-domain verbs to the ``drillwave`` parser."""
+    """Add the frequency-domain verbs to the ``drillwave`` parser.
+
+    Parameters
+    ----------
+    sub : argparse subparsers action
+        From ``parser.add_subparsers()``; each verb is added with ``sub.add_parser``.
+    common : callable
+        ``common(parser)`` adds the options every verb shares (``--json``, ``--units``, ``-o``).
+    emit : callable
+        ``emit(args, payload, human)`` prints the JSON ``payload`` (``--json``) or the text of
+        ``human()``.
+    save_figure : callable
+        ``save_figure(result, args, name)`` writes ``result.plot()`` where ``-o`` says.
+    case_and_grid : callable
+        ``case_and_grid(args) -> (Case, Grid)``; accepted for the registrar signature of
+        :mod:`drillwave.cli`, not used by these verbs (they build their own grids).
+    """
     from drillwave.case import load_case
 
     def verb(name: str, help_text: str, run: Callable, options: Callable) -> None:
@@ -374,7 +390,19 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
 
 
 def report_analyses(not_applicable: type[Exception]) -> list:
-    """Report entries for the frequency-domain analyses that apply to a case."""
+    """Report entries for the frequency-domain analyses that apply to a case.
+
+    Parameters
+    ----------
+    not_applicable : type of Exception
+        Raised by an entry's ``run(case)`` when the analysis does not apply to the case (no
+        rig, no AOT ...); :func:`drillwave.report.write_report` passes its ``NotApplicable``
+        and lists such analyses as skipped.
+
+    Returns
+    -------
+    list of drillwave.report.Analysis
+    """
     from drillwave.report import Analysis
 
     def modes(case):

@@ -117,6 +117,15 @@ class Boundary:
         """A mass on a spring and a damper to ground: ``K = k + iωc − mω²``.
 
         Shor (2016) eq. 4.17 with the DESIGN.md erratum (the mass term is ``−mω²``).
+
+        Parameters
+        ----------
+        stiffness : float
+            Spring ``k`` [N/m] (axial) or [N·m/rad] (torsional), finite and ≥ 0.
+        mass : float
+            Mass ``m`` [kg] or rotary inertia [kg·m²], finite and ≥ 0; default 0.
+        damping : float
+            Viscous damping ``c`` [N·s/m] or [N·m·s/rad], finite and ≥ 0; default 0.
         """
         return Boundary(
             "impedance",
@@ -128,7 +137,15 @@ class Boundary:
 
     @staticmethod
     def impedance(dynamic_stiffness: Callable[[np.ndarray], np.ndarray]) -> Boundary:
-        """An arbitrary dynamic stiffness ``K(ω)`` (callable of ω [rad/s])."""
+        """An arbitrary dynamic stiffness ``K(ω)`` (callable of ω [rad/s]).
+
+        Parameters
+        ----------
+        dynamic_stiffness : callable
+            ``dynamic_stiffness(omega)`` for an array of angular frequencies [rad/s], returning
+            ``K`` [N/m] or [N·m/rad] broadcastable to the shape of ``omega``, finite;
+            ``Im K ≥ 0`` for a passive attachment.
+        """
         if not callable(dynamic_stiffness):
             raise InputError(
                 "dynamic_stiffness must be a callable omega -> K(omega)",
@@ -168,6 +185,24 @@ class Boundary:
         """The boundary condition as a scaled state direction ``(U, F/K_ref)``.
 
         ``end="top"``: ``F = +K U``; ``end="bit"``: ``F = −K U``. Normalised to max 1.
+
+        Parameters
+        ----------
+        omega : array_like, shape (nf,)
+            Angular frequencies [rad/s].
+        kref : ndarray, shape (nf,)
+            Reference stiffness ``K_ref`` that scales the force [N/m] or [N·m/rad].
+        end : {'top', 'bit'}
+            Which end of the string the boundary is at.
+        damped : bool
+            Keep the boundary's damping; False for the conservative part
+            (:meth:`dynamic_stiffness`).
+
+        Returns
+        -------
+        u, f : ndarray, complex, shape (nf,)
+            ``(U, F/K_ref)`` with ``max(1, |K/K_ref|)`` divided out: ``(0, 1)`` fixed,
+            ``(1, 0)`` free.
         """
         omega = np.asarray(omega, dtype=float)
         one = np.ones(omega.shape, dtype=complex)
@@ -261,5 +296,13 @@ def rig_boundary(
 
 def rock_boundary(stiffness, damping=0.0) -> Boundary:
     """Bit–rock contact as a spring (and damper) to ground: ``K = k + iωc``
-    (Shor 2016 §3.2.3: the rock is "a simple spring")."""
+    (Shor 2016 §3.2.3: the rock is "a simple spring").
+
+    Parameters
+    ----------
+    stiffness : float
+        Bit–rock spring ``k`` [N/m] (axial) or [N·m/rad] (torsional), ≥ 0.
+    damping : float
+        Viscous damping ``c`` [N·s/m] or [N·m·s/rad], ≥ 0; default 0.
+    """
     return Boundary.spring_mass_damper(stiffness, 0.0, damping)

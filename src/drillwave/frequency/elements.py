@@ -250,7 +250,15 @@ def check_motion(motion: str) -> str:
 
 
 def as_line_parameters(params, motion: str) -> LineParameters:
-    """A LineParameters from a LineParameters or a Grid (via :func:`line_parameters`)."""
+    """A LineParameters from a LineParameters or a Grid (via :func:`line_parameters`).
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+        Returned as it is, or mapped to its line.
+    motion : {'axial', 'torsional'}
+        Validated in either case; selects the line of a Grid.
+    """
     check_motion(motion)
     if isinstance(params, LineParameters):
         return params
@@ -260,7 +268,17 @@ def as_line_parameters(params, motion: str) -> LineParameters:
 
 
 def check_frequency(frequency_hz) -> np.ndarray:
-    """Validate a frequency array [Hz]: 1-D (a scalar is promoted), finite, > 0."""
+    """Validate a frequency array [Hz]: 1-D (a scalar is promoted), finite, > 0.
+
+    Parameters
+    ----------
+    frequency_hz : float or array_like, shape (nf,)
+        Frequencies [Hz], non-empty.
+
+    Returns
+    -------
+    ndarray, shape (nf,)
+    """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0:
         raise InputError(
@@ -276,6 +294,21 @@ def damping_array(damping_per_length, n: int, nf: int) -> np.ndarray:
 
     The view has zero strides along frequency (or elements) where the values do not change
     along that axis.
+
+    Parameters
+    ----------
+    damping_per_length : float or array_like
+        Viscous damping per length [N·s/m²] (axial) or [N·m·s/m] (torsional), finite and
+        ≥ 0: a scalar, one value per element (n,), or an array broadcastable to (n, nf).
+    n : int
+        Number of elements.
+    nf : int
+        Number of frequencies.
+
+    Returns
+    -------
+    ndarray, shape (n, nf)
+        A read-only broadcast view.
     """
     c = np.asarray(damping_per_length, dtype=float)
     if c.ndim == 1 and c.size == n and n != nf:
@@ -338,6 +371,19 @@ def transfer_matrices(params: LineParameters, frequency_hz, damping_per_length=0
     Beam: Shor (2016) eq. 3.54; spring: eq. 3.63 with the element's mass and damping lumped
     half to each end (eq. 3.60, 3.69). Overflows for long damped elements at high frequency:
     use only for short chains, tests and baselines.
+
+    Parameters
+    ----------
+    params : LineParameters
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], > 0.
+    damping_per_length : float or array broadcastable to (n, nf)
+        Viscous damping per length [N·s/m²] or [N·m·s/m].
+
+    Returns
+    -------
+    ndarray, complex, shape (n, nf, 2, 2)
+        ``(U, F)_bottom = T (U, F)_top`` per element and frequency.
     """
     f = check_frequency(frequency_hz)
     omega = 2 * np.pi * f
@@ -375,6 +421,19 @@ def augmented_transfer_matrix(matrix, u_external=0.0, f_external=0.0) -> np.ndar
     With the sign convention of :class:`drillwave.frequency.solve.Source`, a force source of
     amplitude ``P`` (external force towards the bit) at the node below the element is
     ``f_external = -P``.
+
+    Parameters
+    ----------
+    matrix : array_like, shape (..., 2, 2)
+        Element transfer matrices (:func:`transfer_matrices`).
+    u_external : complex or array_like, shape (...)
+        Displacement jump ``U_ext`` [m] or [rad]; default 0.
+    f_external : complex or array_like, shape (...)
+        Force jump ``F_ext`` [N] or [N·m]; default 0.
+
+    Returns
+    -------
+    ndarray, complex, shape (..., 3, 3)
     """
     matrix = np.asarray(matrix, dtype=complex)
     out = np.zeros(matrix.shape[:-2] + (3, 3), dtype=complex)
@@ -427,7 +486,18 @@ class ScaledChain:
 
 def reference_stiffness(params: LineParameters, omega: np.ndarray) -> np.ndarray:
     """``K_ref(ω) = ω · exp(mean log sqrt(k ρA))`` over beam elements, or the mean spring
-    stiffness for a line of springs only [N/m or N·m/rad]; positive for ω > 0."""
+    stiffness for a line of springs only [N/m or N·m/rad]; positive for ω > 0.
+
+    Parameters
+    ----------
+    params : LineParameters
+    omega : ndarray, shape (nf,)
+        Angular frequencies [rad/s].
+
+    Returns
+    -------
+    ndarray, shape (nf,)
+    """
     beam = ~params.is_spring
     if np.any(beam):
         z = np.exp(np.mean(0.5 * np.log(params.stiffness[beam] * params.inertia_per_length[beam])))
@@ -582,6 +652,19 @@ def sweep_down(m11, m12, m21, m22, index, kappa, u0, f0, stop):  # pragma: no co
     ``L_k = [[1, 0], [kappa_k, 1]]`` adds the node's lumped dynamic stiffness. Returns
     ``(tu, tf, nu)`` of shape (n+1, nf): the state just below each node (``F`` = force below
     the node, scaled by K_ref) and the normalisation factors (``nu[0] = 1``).
+
+    Parameters
+    ----------
+    m11, m12, m21, m22 : ndarray, complex, shape (n_unique, nf)
+        Bounded matrices ``M`` of the distinct elements (:class:`ScaledChain`).
+    index : ndarray of int64, shape (n,)
+        The distinct element each element is.
+    kappa : ndarray, complex, shape (n+1, nf)
+        Scaled lumped dynamic stiffness ``K_L / K_ref`` at each node.
+    u0, f0 : ndarray, complex, shape (nf,)
+        Top boundary state direction (``Boundary.state_direction(..., "top")``).
+    stop : int
+        Last node swept (``n`` for all).
     """
     n = index.size
     nf = u0.size
@@ -617,6 +700,19 @@ def sweep_up(m11, m12, m21, m22, index, kappa, un, fn, stop):  # pragma: no cove
     L_{i+1}^{-1} b_{i+1})``. Returns ``(bu, bf, nu)`` of shape (n+1, nf): the state just below
     each node, not including that node's lumped load, and ``nu[i]`` the factor of step i
     (``nu[n] = 1``).
+
+    Parameters
+    ----------
+    m11, m12, m21, m22 : ndarray, complex, shape (n_unique, nf)
+        Bounded matrices ``M`` of the distinct elements (:class:`ScaledChain`).
+    index : ndarray of int64, shape (n,)
+        The distinct element each element is.
+    kappa : ndarray, complex, shape (n+1, nf)
+        Scaled lumped dynamic stiffness ``K_L / K_ref`` at each node.
+    un, fn : ndarray, complex, shape (nf,)
+        Bit boundary state direction (``Boundary.state_direction(..., "bit")``).
+    stop : int
+        First node swept (0 for all).
     """
     n = index.size
     nf = un.size
@@ -662,6 +758,25 @@ def add_upper_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # p
     ``λ_j = lam``; forces are multiplied by ``fscale`` (K_ref). Magnitudes are carried as a
     mantissa and a power of 1e-150 so that an intermediate underflow does not destroy values
     that grow again. Node j itself is left to :func:`add_lower_field`.
+
+    Parameters
+    ----------
+    eneg : ndarray, complex, shape (n_unique, nf)
+        ``e^{-g}`` of the distinct elements (:attr:`ScaledChain.eneg`).
+    index : ndarray of int64, shape (n,)
+        The distinct element each element is.
+    nu : ndarray, shape (n+1, nf)
+        Normalisation factors of the downward sweep (:func:`sweep_down`).
+    vu, vf : ndarray, complex, shape (n+1, nf)
+        Normalised states ``(U, F/K_ref)`` of that sweep.
+    lam : ndarray, complex, shape (nf,)
+        Amplitude at node ``j`` [m/unit state].
+    j : int
+        The source node.
+    fscale : ndarray, shape (nf,)
+        ``K_ref`` [N/m] or [N·m/rad], to turn scaled forces into forces.
+    u_out, f_out : ndarray, complex, shape (n+1, nf)
+        Displacement [m or rad] and force just below each node [N or N·m], added to in place.
     """
     nf = lam.size
     m = lam.copy()
@@ -688,6 +803,25 @@ def add_lower_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # p
     """Add the lower-part solution at nodes j..n to ``u_out``, ``f_out`` (n+1, nf).
 
     ``w_i = λ_i b_i`` with ``λ_{i+1} = λ_i e^{-g_i} / ν_i``, ``λ_j = lam``.
+
+    Parameters
+    ----------
+    eneg : ndarray, complex, shape (n_unique, nf)
+        ``e^{-g}`` of the distinct elements (:attr:`ScaledChain.eneg`).
+    index : ndarray of int64, shape (n,)
+        The distinct element each element is.
+    nu : ndarray, shape (n+1, nf)
+        Normalisation factors of the upward sweep (:func:`sweep_up`).
+    vu, vf : ndarray, complex, shape (n+1, nf)
+        Normalised states ``(U, F/K_ref)`` of that sweep.
+    lam : ndarray, complex, shape (nf,)
+        Amplitude at node ``j`` [m/unit state].
+    j : int
+        The source node.
+    fscale : ndarray, shape (nf,)
+        ``K_ref`` [N/m] or [N·m/rad], to turn scaled forces into forces.
+    u_out, f_out : ndarray, complex, shape (n+1, nf)
+        Displacement [m or rad] and force just below each node [N or N·m], added to in place.
     """
     n = index.size
     nf = lam.size
@@ -715,7 +849,19 @@ def add_lower_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # p
 
 @numba.njit(cache=True)
 def log_ratio_down(g, index, nu, i, j):  # pragma: no cover - compiled
-    """``log(λ_i / λ_j)`` of the upper solution for ``i <= j``, shape (nf,)."""
+    """``log(λ_i / λ_j)`` of the upper solution for ``i <= j``, shape (nf,).
+
+    Parameters
+    ----------
+    g : ndarray, complex, shape (n_unique, nf)
+        ``γL`` of the distinct elements (:attr:`ScaledChain.g`).
+    index : ndarray of int64, shape (n,)
+        The distinct element each element is.
+    nu : ndarray, shape (n+1, nf)
+        Normalisation factors of the downward sweep (:func:`sweep_down`).
+    i, j : int
+        Nodes, ``i <= j``.
+    """
     nf = nu.shape[1]
     out = np.zeros(nf, dtype=np.complex128)
     for k in range(i, j):
@@ -727,7 +873,19 @@ def log_ratio_down(g, index, nu, i, j):  # pragma: no cover - compiled
 
 @numba.njit(cache=True)
 def log_ratio_up(g, index, nu, j, i):  # pragma: no cover - compiled
-    """``log(λ_i / λ_j)`` of the lower solution for ``i >= j``, shape (nf,)."""
+    """``log(λ_i / λ_j)`` of the lower solution for ``i >= j``, shape (nf,).
+
+    Parameters
+    ----------
+    g : ndarray, complex, shape (n_unique, nf)
+        ``γL`` of the distinct elements (:attr:`ScaledChain.g`).
+    index : ndarray of int64, shape (n,)
+        The distinct element each element is.
+    nu : ndarray, shape (n+1, nf)
+        Normalisation factors of the upward sweep (:func:`sweep_up`).
+    j, i : int
+        Nodes, ``j <= i``.
+    """
     nf = nu.shape[1]
     out = np.zeros(nf, dtype=np.complex128)
     for k in range(j, i):

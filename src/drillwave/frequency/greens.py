@@ -90,7 +90,18 @@ class GreensFunction:
         return 0.5 * (np.abs(self.element_force_top) + np.abs(self.element_force_bottom))
 
     def response(self, column: int, amplitude=1.0, motion: str = "axial") -> Response:
-        """The :class:`~drillwave.frequency.solve.Response` of source ``column`` × amplitude."""
+        """The :class:`~drillwave.frequency.solve.Response` of source ``column`` × amplitude.
+
+        Parameters
+        ----------
+        column : int
+            Which source node (index into :attr:`source_nodes`).
+        amplitude : complex or array_like, shape (nf,)
+            Force amplitude [N] (or torque [N·m]) of the source; default 1.
+        motion : {'axial', 'torsional'}
+            Label stored in the Response; this object does not record its motion, so give
+            ``'torsional'`` for a torsional Green's function. Default ``'axial'``.
+        """
         amp = np.asarray(amplitude, dtype=complex)
         return Response(
             self.frequency_hz,

@@ -46,6 +46,22 @@ def characteristic(params, frequency_hz, *, motion: str, top, bit, loads: Sequen
     """Real characteristic function ``χ(f)`` of the undamped chain, shape (nf,).
 
     Zeros are the natural frequencies; continuous and pole-free (see module docstring).
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    top, bit : Boundary
+        End attachments; their damping is dropped (``k − mω²``, or ``Re K(ω)``).
+    loads : sequence of LumpedLoad
+        Lumped masses and springs (their dampers are dropped).
+
+    Returns
+    -------
+    ndarray, shape (nf,)
+        ``χ = t_F b_U − t_U b_F`` at the bit [-] (scaled; only its sign and zeros matter).
     """
     from drillwave.frequency.solve import prepare_chain
 
@@ -168,6 +184,21 @@ def mode_shapes(
     downward sweep by bounded ratios; normalised so that max |u| = 1 with the largest entry
     positive. ``frequencies_hz`` should be natural frequencies (from
     :func:`natural_frequencies`); elsewhere the result is the top-constrained forced shape.
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequencies_hz : array_like, shape (count,)
+        Natural frequencies [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    top : Boundary
+        Top attachment (damping dropped).
+    bit : Boundary
+        Not used: the shape is built from the top condition alone (at a natural frequency it
+        satisfies the bit's as well); accepted for a signature like
+        :func:`natural_frequencies`.
+    loads : sequence of LumpedLoad
+        Lumped masses and springs (their dampers are dropped).
     """
     from drillwave.frequency.solve import prepare_chain
 
@@ -191,6 +222,18 @@ def peak_frequencies(response_magnitude, frequency_hz) -> np.ndarray:
 
     Each interior local maximum is refined by the vertex of the parabola through it and its two
     neighbours in ``log |response|``.
+
+    Parameters
+    ----------
+    response_magnitude : array_like, shape (nf,)
+        The response, finite (complex values are taken in magnitude).
+    frequency_hz : array_like, shape (nf,)
+        Strictly increasing frequencies [Hz], > 0.
+
+    Returns
+    -------
+    ndarray
+        Empty with fewer than three frequencies.
     """
     f = check_frequency(frequency_hz)
     y = np.abs(np.asarray(response_magnitude))

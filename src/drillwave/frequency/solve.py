@@ -197,7 +197,17 @@ class Response:
         }
 
     def plot(self, ax=None, units: str = "si", quantity: str = "displacement"):
-        """Amplitude along MD (see :func:`drillwave.plot.frequency.plot_response`)."""
+        """Amplitude along MD (see :func:`drillwave.plot.frequency.plot_response`).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display units (MD in ft and force in lbf for ``oilfield``); the data stay SI.
+        quantity : {'displacement', 'force'}, optional
+            Which amplitude to draw; default ``'displacement'``.
+        """
         from drillwave.plot.frequency import plot_response
 
         return plot_response(self, ax=ax, units=units, quantity=quantity)
@@ -232,7 +242,22 @@ def _check_node(node, n: int, where: str) -> int:
 def load_kappa(
     loads: Sequence, n: int, omega: np.ndarray, kref: np.ndarray, damped: bool = True
 ) -> np.ndarray:
-    """Scaled lumped dynamic stiffness ``(k + iωc − mω²)/K_ref`` per node, (n+1, nf)."""
+    """Scaled lumped dynamic stiffness ``(k + iωc − mω²)/K_ref`` per node, (n+1, nf).
+
+    Parameters
+    ----------
+    loads : sequence of LumpedLoad
+        Loads at nodes ``0..n`` (several at one node add); mass, stiffness and damping finite
+        and ≥ 0.
+    n : int
+        Number of elements.
+    omega : ndarray, shape (nf,)
+        Angular frequencies [rad/s].
+    kref : ndarray, shape (nf,)
+        Reference stiffness ``K_ref`` [N/m] or [N·m/rad].
+    damped : bool
+        Keep the ``iωc`` terms; False drops them (undamped chain).
+    """
     kappa = np.zeros((n + 1, omega.size), dtype=complex)
     for i, load in enumerate(loads):
         where = f"loads[{i}]"
@@ -331,6 +356,25 @@ def prepare_chain(
     ``up_to..n``; rows outside are not computed. With ``undamped=True`` the lossless real
     chain is built (η = 0, c = 0, lumped and boundary damping dropped), with unscaled real
     matrices.
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    top, bit : Boundary or None
+        End attachments; None skips that end's sweep.
+    loads : sequence of LumpedLoad
+        Lumped masses, springs and dampers to ground.
+    damping_per_length : float or array broadcastable to (n, nf)
+        Viscous damping per length [N·s/m²] (axial) or [N·m·s/m] (torsional).
+    undamped : bool
+        Build the lossless real chain (natural frequencies, mode shapes).
+    down_to : int, optional
+        Last node of the downward sweep; default ``n``.
+    up_to : int
+        First node of the upward sweep; default 0.
     """
     p = as_line_parameters(params, motion)
     f = check_frequency(frequency_hz)
@@ -683,6 +727,21 @@ def driving_point_mobility(
 
     ``U = P / (Z_above + K_L + Z_below)`` with the dynamic stiffnesses of the parts above and
     below the node from the two sweeps; ``V = iωU``. Passive strings give ``Re ≥ 0``.
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    node : int
+        Node of the force and the velocity, 0 (surface) to n (bit).
+    top, bit : Boundary
+        Attachments at node 0 and node n.
+    loads : sequence of LumpedLoad
+        Lumped masses, springs and dampers to ground.
+    damping_per_length : float or array broadcastable to (n, nf)
+        Viscous damping per length [N·s/m²] (axial) or [N·m·s/m] (torsional).
     """
     j = _check_node(node, as_line_parameters(params, motion).n_elements, "node")
     chain = prepare_chain(
@@ -720,6 +779,24 @@ def transfer_mobility(
     """Transfer mobility ``V(node_response) / P(node_force)``, shape (nf,).
 
     Reciprocal: ``transfer_mobility(i, j) == transfer_mobility(j, i)``.
+    [m/(N·s)] or [rad/(N·m·s)].
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    node_response : int
+        Node whose velocity is taken, 0 to n.
+    node_force : int
+        Node of the external force (positive towards the bit), 0 to n.
+    top, bit : Boundary
+        Attachments at node 0 and node n.
+    loads : sequence of LumpedLoad
+        Lumped masses, springs and dampers to ground.
+    damping_per_length : float or array broadcastable to (n, nf)
+        Viscous damping per length [N·s/m²] (axial) or [N·m·s/m] (torsional).
     """
     chain = prepare_chain(
         params,
@@ -761,6 +838,23 @@ def end_dynamic_stiffness(
 
     ``at="top"``: the stiffness ``−F_top / U_top`` the string presents to the top attachment when
     it stands on the ``bit`` boundary (loads at node 0 included).
+
+    Parameters
+    ----------
+    params : LineParameters or Grid
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], > 0.
+    motion : {'axial', 'torsional'}
+    top : Boundary, optional
+        Top attachment; needed for ``at="bit"``.
+    loads : sequence of LumpedLoad
+        Lumped masses, springs and dampers to ground.
+    damping_per_length : float or array broadcastable to (n, nf)
+        Viscous damping per length [N·s/m²] (axial) or [N·m·s/m] (torsional).
+    at : {'bit', 'top'}
+        The end the string is seen from; default ``'bit'``.
+    bit : Boundary, optional
+        Bit attachment; needed for ``at="top"``.
     """
     if at == "bit":
         if top is None:

@@ -275,8 +275,20 @@ def read_survey(
 def read_survey_table(path, *, depth_unit: str | None = None) -> SurveyTable:
     """Read the columns of a survey file (MD, inclination, azimuth, listed positions).
 
-    Parameters and errors as :func:`read_survey`; no survey rule (MD order, inclination range)
-    is checked here.
+    Errors as :func:`read_survey`; no survey rule (MD order, inclination range) is checked
+    here.
+
+    Parameters
+    ----------
+    path : str or Path
+        CSV / TSV / TXT, XLSX or WITSML 1.4.1 trajectory XML (see the module docstring).
+    depth_unit : str, optional
+        Unit of depths where the file does not say (``"m"`` or ``"ft"``); metres when neither
+        the file nor this argument says.
+
+    Returns
+    -------
+    SurveyTable
     """
     name = str(path)
     if depth_unit is not None:

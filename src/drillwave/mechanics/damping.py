@@ -706,7 +706,22 @@ def damping_per_length(
     """Total viscous damping per unit length for the frequency engine.
 
     The sum of the constant, mud and Coulomb parts of :func:`damping_breakdown` (same
-    parameters and errors). Pass it as ``solve(..., damping_per_length=...)``.
+    errors). Pass it as ``solve(..., damping_per_length=...)``.
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string (``od_m``, ``id_m``, ``contact_od_m``, ``length_m`` are used).
+    motion : {'axial', 'torsional'}
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz], ≥ 0 (> 0 when Coulomb damping is requested).
+    model : DampingModel
+        Which damping sources are on, and their levels.
+    normal_force_n : array_like, shape (n,), optional
+        Wall contact force of each element [N] (a total per element, from torque & drag);
+        required when ``model.coulomb``.
+    friction : float or array_like, shape (n,), optional
+        Friction coefficient of each element [-]; required when ``model.coulomb``.
 
     Returns
     -------

@@ -363,7 +363,18 @@ class TorqueDragResult:
         return self.modes[0]
 
     def node_normal_force_n(self, mode: str | None = None) -> np.ndarray:
-        """Tributary normal force at the nodes [N] (half of each adjacent element's)."""
+        """Tributary normal force at the nodes [N] (half of each adjacent element's).
+
+        Parameters
+        ----------
+        mode : str, optional
+            A computed mode (a key of :attr:`normal_force_n`); default
+            :attr:`normal_force_mode`.
+
+        Returns
+        -------
+        ndarray, shape (n+1,)
+        """
         return node_normal_force(self.normal_force_n[mode or self.normal_force_mode])
 
     def to_json(self) -> dict:
@@ -455,7 +466,21 @@ def _check_mode_list(modes) -> tuple[str, ...]:
 
 
 def friction_per_element(grid: Grid, friction_cased: float, friction_open_hole: float):
-    """Friction factor of each element: ``friction_cased`` where ``grid.cased``, else open hole."""
+    """Friction factor of each element: ``friction_cased`` where ``grid.cased``, else open hole.
+
+    Parameters
+    ----------
+    grid : Grid
+        Its ``cased`` flags (one per element).
+    friction_cased : float
+        Friction factor inside casing [-].
+    friction_open_hole : float
+        Friction factor in open hole [-].
+
+    Returns
+    -------
+    ndarray, shape (n,)
+    """
     return np.where(np.asarray(grid.cased, dtype=bool), friction_cased, friction_open_hole)
 
 
@@ -607,6 +632,13 @@ class BroomstickResult:
 
     def plot(self, ax=None, units: str = "si"):
         """Broomstick chart: hookload (x) against bit depth (y, down) per factor and mode.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display units of hookload and depth (kN, m or klbf, ft); the data stay SI.
 
         Returns
         -------

@@ -17,7 +17,19 @@ def _check_units(units: str) -> None:
 
 
 def curve_labels(result, units: str = "si") -> list[str]:
-    """Legend labels of a :class:`~drillwave.analysis.bounce.BounceResult` in a unit system."""
+    """Legend labels of a :class:`~drillwave.analysis.bounce.BounceResult` in a unit system.
+
+    Parameters
+    ----------
+    result : drillwave.analysis.bounce.BounceResult
+    units : {'si', 'oilfield'}
+        Units of the damping level and the collar length in the labels.
+
+    Returns
+    -------
+    list of str
+        One per curve (row of ``result.phase_deg``).
+    """
     _check_units(units)
     length_unit = display_units(units)["length"]
     labels = []

@@ -83,7 +83,26 @@ def plot_response(
 
 
 def plot_spectrum(frequency_hz, values, ax=None, kind: str = "magnitude", label=None):
-    """Magnitude (log scale) or phase [deg] of a complex spectrum against frequency [Hz]."""
+    """Magnitude (log scale) or phase [deg] of a complex spectrum against frequency [Hz].
+
+    Parameters
+    ----------
+    frequency_hz : array_like, shape (nf,)
+        Frequencies [Hz].
+    values : array_like, shape (nf,)
+        The complex spectrum (any unit; the axis is labelled "Magnitude").
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; new ones when omitted.
+    kind : {'magnitude', 'phase'}
+        ``|values|`` on a log scale, or ``angle(values)`` [deg].
+    label : str, optional
+        Legend label (a legend is drawn when given).
+
+    Returns
+    -------
+    matplotlib.axes.Axes
+        The axes drawn on (not a Figure).
+    """
     if kind not in ("magnitude", "phase"):
         raise InputError(
             f"kind '{kind}' is not one of magnitude, phase", file="<argument>", where="kind"

@@ -110,6 +110,10 @@ def shallowest_bit_depth_m(case: Case) -> float:
     """The shallowest bit depth the string can reach [m]: all of it but the top drill pipe.
 
     A string whose top component is not drill pipe reaches only its own length.
+
+    Parameters
+    ----------
+    case : Case
     """
     if case.string[0].kind != "drill_pipe":
         return case.string_length_m
@@ -117,7 +121,25 @@ def shallowest_bit_depth_m(case: Case) -> float:
 
 
 def placed_lengths(case: Case, bit_depth_m: float) -> list[float]:
-    """Component lengths [m] for a bit depth (drill pipe added or removed at the top)."""
+    """Component lengths [m] for a bit depth (drill pipe added or removed at the top).
+
+    Parameters
+    ----------
+    case : Case
+    bit_depth_m : float
+        Bit depth [m]: the sum of the lengths returned.
+
+    Returns
+    -------
+    list of float
+        One length per ``case.string`` component [m].
+
+    Raises
+    ------
+    InputError
+        If only a top drill pipe can change length and it is not drill pipe, or the depth is
+        shallower than the components below the top drill pipe.
+    """
     lengths = [c.length for c in case.string]
     difference = bit_depth_m - sum(lengths)
     if abs(difference) <= 1e-9 * max(1.0, bit_depth_m):
@@ -443,6 +465,21 @@ def _lumped_items(case: Case, placed: list[PlacedComponent]) -> tuple[LumpedItem
 
 
 def grids_for_depths(case: Case, bit_depths_m, **options) -> list[Grid]:
-    """Grids for several bit depths [m], reading the well path once (depth sweeps)."""
+    """Grids for several bit depths [m], reading the well path once (depth sweeps).
+
+    Parameters
+    ----------
+    case : Case
+    bit_depths_m : iterable of float
+        Bit depths [m].
+    **options
+        Keyword arguments of :func:`build_grid` (``element_length_m``,
+        ``tool_joints_as_elements``).
+
+    Returns
+    -------
+    list of Grid
+        One per depth, in order.
+    """
     survey = well_survey(case)
     return [build_grid(case, float(d), survey=survey, **options) for d in bit_depths_m]
