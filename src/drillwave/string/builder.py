@@ -464,17 +464,25 @@ def _lumped_items(case: Case, placed: list[PlacedComponent]) -> tuple[LumpedItem
     return tuple(items)
 
 
-def grids_for_depths(case: Case, bit_depths_m, **options) -> list[Grid]:
+def grids_for_depths(
+    case: Case,
+    bit_depths_m,
+    *,
+    element_length_m: float | None = None,
+    tool_joints_as_elements: bool | None = None,
+) -> list[Grid]:
     """Grids for several bit depths [m], reading the well path once (depth sweeps).
 
     Parameters
     ----------
     case : Case
+        A validated case.
     bit_depths_m : iterable of float
         Bit depths [m].
-    **options
-        Keyword arguments of :func:`build_grid` (``element_length_m``,
-        ``tool_joints_as_elements``).
+    element_length_m : float, optional
+        Longest element [m]; default ``case.grid.element_length``.
+    tool_joints_as_elements : bool, optional
+        Tool joints as their own elements; default ``case.grid.tool_joints_as_elements``.
 
     Returns
     -------
@@ -482,4 +490,13 @@ def grids_for_depths(case: Case, bit_depths_m, **options) -> list[Grid]:
         One per depth, in order.
     """
     survey = well_survey(case)
-    return [build_grid(case, float(d), survey=survey, **options) for d in bit_depths_m]
+    return [
+        build_grid(
+            case,
+            float(d),
+            element_length_m=element_length_m,
+            tool_joints_as_elements=tool_joints_as_elements,
+            survey=survey,
+        )
+        for d in bit_depths_m
+    ]
