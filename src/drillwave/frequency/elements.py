@@ -644,7 +644,11 @@ def _l1(z):
     return abs(z.real) + abs(z.imag)
 
 
-@numba.njit(cache=True, fastmath={"contract", "arcp"})
+_BLOCK = 256
+"""Frequencies per parallel block of the sweeps."""
+
+
+@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
 def sweep_down(m11, m12, m21, m22, index, kappa, u0, f0, stop):  # pragma: no cover - compiled
     """Top-to-bit sweep of the upper-part state direction, nodes 0..stop (rows beyond unset).
 
@@ -677,22 +681,28 @@ def sweep_down(m11, m12, m21, m22, index, kappa, u0, f0, stop):  # pragma: no co
         s = max(_l1(u), _l1(q))
         tu[0, f] = u / s
         tf[0, f] = q / s
-    for i in range(stop):
-        e = index[i]
-        for f in range(nf):
-            u = tu[i, f]
-            q = tf[i, f]
-            u2 = m11[e, f] * u + m12[e, f] * q
-            q2 = m21[e, f] * u + m22[e, f] * q + kappa[i + 1, f] * u2
-            s = max(_l1(u2), _l1(q2))
-            r = 1.0 / s
-            tu[i + 1, f] = u2 * r
-            tf[i + 1, f] = q2 * r
-            nu[i + 1, f] = s
+    # Frequencies are independent: blocks of them run in parallel, each block stepping along
+    # the string with its rows in cache.
+    nblocks = (nf + _BLOCK - 1) // _BLOCK
+    for b in numba.prange(nblocks):
+        lo = b * _BLOCK
+        hi = min(nf, lo + _BLOCK)
+        for i in range(stop):
+            e = index[i]
+            for f in range(lo, hi):
+                u = tu[i, f]
+                q = tf[i, f]
+                u2 = m11[e, f] * u + m12[e, f] * q
+                q2 = m21[e, f] * u + m22[e, f] * q + kappa[i + 1, f] * u2
+                s = max(_l1(u2), _l1(q2))
+                r = 1.0 / s
+                tu[i + 1, f] = u2 * r
+                tf[i + 1, f] = q2 * r
+                nu[i + 1, f] = s
     return tu, tf, nu
 
 
-@numba.njit(cache=True, fastmath={"contract", "arcp"})
+@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
 def sweep_up(m11, m12, m21, m22, index, kappa, un, fn, stop):  # pragma: no cover - compiled
     """Bit-to-top sweep of the lower-part state direction, nodes stop..n (rows above unset).
 
@@ -723,18 +733,22 @@ def sweep_up(m11, m12, m21, m22, index, kappa, un, fn, stop):  # pragma: no cove
         s = max(_l1(un[f]), _l1(fn[f]))
         bu[n, f] = un[f] / s
         bf[n, f] = fn[f] / s
-    for i in range(n - 1, stop - 1, -1):
-        e = index[i]
-        for f in range(nf):
-            u = bu[i + 1, f]
-            q = bf[i + 1, f] - kappa[i + 1, f] * u
-            u2 = m22[e, f] * u - m12[e, f] * q
-            q2 = -m21[e, f] * u + m11[e, f] * q
-            s = max(_l1(u2), _l1(q2))
-            r = 1.0 / s
-            bu[i, f] = u2 * r
-            bf[i, f] = q2 * r
-            nu[i, f] = s
+    nblocks = (nf + _BLOCK - 1) // _BLOCK
+    for b in numba.prange(nblocks):
+        lo = b * _BLOCK
+        hi = min(nf, lo + _BLOCK)
+        for i in range(n - 1, stop - 1, -1):
+            e = index[i]
+            for f in range(lo, hi):
+                u = bu[i + 1, f]
+                q = bf[i + 1, f] - kappa[i + 1, f] * u
+                u2 = m22[e, f] * u - m12[e, f] * q
+                q2 = -m21[e, f] * u + m11[e, f] * q
+                s = max(_l1(u2), _l1(q2))
+                r = 1.0 / s
+                bu[i, f] = u2 * r
+                bf[i, f] = q2 * r
+                nu[i, f] = s
     return bu, bf, nu
 
 
@@ -750,7 +764,7 @@ def _unscale(m, k):
     return out
 
 
-@numba.njit(cache=True, fastmath={"contract", "arcp"})
+@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
 def add_upper_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # pragma: no cover
     """Add the upper-part solution at nodes 0..j-1 to ``u_out``, ``f_out`` (n+1, nf).
 
@@ -781,24 +795,28 @@ def add_upper_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # p
     nf = lam.size
     m = lam.copy()
     k = np.zeros(nf, dtype=np.int64)
-    for i in range(j - 1, -1, -1):
-        e = index[i]
-        for ff in range(nf):
-            mm = m[ff] * eneg[e, ff] * (1.0 / nu[i + 1, ff])
-            a = _l1(mm)
-            if a < _SMALL and a > 0.0:
-                mm = mm * _BIG
-                k[ff] += 1
-            elif a > _BIG and k[ff] > 0:
-                mm = mm * _SMALL
-                k[ff] -= 1
-            m[ff] = mm
-            val = _unscale(mm, k[ff]) if k[ff] > 0 else mm
-            u_out[i, ff] += val * vu[i, ff]
-            f_out[i, ff] += val * vf[i, ff] * fscale[ff]
+    nblocks = (nf + _BLOCK - 1) // _BLOCK
+    for b in numba.prange(nblocks):  # frequencies are independent
+        lo = b * _BLOCK
+        hi = min(nf, lo + _BLOCK)
+        for i in range(j - 1, -1, -1):
+            e = index[i]
+            for ff in range(lo, hi):
+                mm = m[ff] * eneg[e, ff] * (1.0 / nu[i + 1, ff])
+                a = _l1(mm)
+                if a < _SMALL and a > 0.0:
+                    mm = mm * _BIG
+                    k[ff] += 1
+                elif a > _BIG and k[ff] > 0:
+                    mm = mm * _SMALL
+                    k[ff] -= 1
+                m[ff] = mm
+                val = _unscale(mm, k[ff]) if k[ff] > 0 else mm
+                u_out[i, ff] += val * vu[i, ff]
+                f_out[i, ff] += val * vf[i, ff] * fscale[ff]
 
 
-@numba.njit(cache=True, fastmath={"contract", "arcp"})
+@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
 def add_lower_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # pragma: no cover
     """Add the lower-part solution at nodes j..n to ``u_out``, ``f_out`` (n+1, nf).
 
@@ -830,21 +848,25 @@ def add_lower_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # p
     for ff in range(nf):
         u_out[j, ff] += m[ff] * vu[j, ff]
         f_out[j, ff] += m[ff] * vf[j, ff] * fscale[ff]
-    for i in range(j, n):
-        e = index[i]
-        for ff in range(nf):
-            mm = m[ff] * eneg[e, ff] * (1.0 / nu[i, ff])
-            a = _l1(mm)
-            if a < _SMALL and a > 0.0:
-                mm = mm * _BIG
-                k[ff] += 1
-            elif a > _BIG and k[ff] > 0:
-                mm = mm * _SMALL
-                k[ff] -= 1
-            m[ff] = mm
-            val = _unscale(mm, k[ff]) if k[ff] > 0 else mm
-            u_out[i + 1, ff] += val * vu[i + 1, ff]
-            f_out[i + 1, ff] += val * vf[i + 1, ff] * fscale[ff]
+    nblocks = (nf + _BLOCK - 1) // _BLOCK
+    for b in numba.prange(nblocks):  # frequencies are independent
+        lo = b * _BLOCK
+        hi = min(nf, lo + _BLOCK)
+        for i in range(j, n):
+            e = index[i]
+            for ff in range(lo, hi):
+                mm = m[ff] * eneg[e, ff] * (1.0 / nu[i, ff])
+                a = _l1(mm)
+                if a < _SMALL and a > 0.0:
+                    mm = mm * _BIG
+                    k[ff] += 1
+                elif a > _BIG and k[ff] > 0:
+                    mm = mm * _SMALL
+                    k[ff] -= 1
+                m[ff] = mm
+                val = _unscale(mm, k[ff]) if k[ff] > 0 else mm
+                u_out[i + 1, ff] += val * vu[i + 1, ff]
+                f_out[i + 1, ff] += val * vf[i + 1, ff] * fscale[ff]
 
 
 @numba.njit(cache=True)
