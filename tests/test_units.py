@@ -90,3 +90,10 @@ def test_cycle_and_angular_rates_differ_by_two_pi():
     assert to_si("2 cps", "frequency") == 2.0
     assert to_si("60 rpm", "angular_velocity") == pytest.approx(2 * math.pi, rel=1e-14)
     assert to_si("6.283185307179586 rad/s", "frequency") == pytest.approx(1.0, rel=1e-14)
+
+
+def test_aot_frequency_per_flow():
+    # 0.032 Hz per gpm at 500 gpm is 16 Hz whatever the units it is written in (exact).
+    per_flow = to_si("0.032 Hz/gpm", "frequency_per_flow")
+    assert per_flow * to_si("500 gpm", "flow_rate") == pytest.approx(16.0, rel=1e-12)
+    assert to_si(0.032, "frequency_per_flow", "oilfield") == pytest.approx(per_flow, rel=1e-14)

@@ -196,8 +196,10 @@ class Component(_Model):
         default=None, gt=0, description="Motor speed per flow [rad/m³] (input in rev/gal)"
     )
     frequency: Frequency | None = Field(default=None, gt=0, description="AOT frequency [Hz]")
-    frequency_per_flow: Annotated[float, _quantity("dimensionless")] | None = Field(
-        default=None, gt=0, description="AOT frequency per flow rate [Hz per gpm]"
+    frequency_per_flow: Annotated[float, _quantity("frequency_per_flow")] | None = Field(
+        default=None,
+        gt=0,
+        description="AOT frequency per flow rate [Hz per m³/s] (bare numbers in Hz/gpm)",
     )
     force: Force | None = Field(default=None, gt=0, description="AOT force amplitude [N]")
     nozzles: Nozzles | None = None

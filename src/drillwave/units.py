@@ -223,6 +223,7 @@ _SI_UNITS: dict[str, str] = {
     "dimensionless": "dimensionless",
     "revolutions_per_volume": "radian / meter ** 3",
     "damping_per_length": "newton * second / meter ** 2",
+    "frequency_per_flow": "hertz / (meter ** 3 / second)",
     "torsional_damping_per_length": "newton * meter * second / meter",
 }
 
@@ -256,6 +257,7 @@ DEFAULT_UNITS: dict[str, dict[str, str]] = {
         "wob": "klbf",
         "damping_per_length": "N.s/m2",
         "torsional_damping_per_length": "N.m.s/m",
+        "frequency_per_flow": "Hz/gpm",
     },
     "si": {
         "length": "m",
@@ -285,6 +287,7 @@ DEFAULT_UNITS: dict[str, dict[str, str]] = {
         "wob": "N",
         "damping_per_length": "N.s/m2",
         "torsional_damping_per_length": "N.m.s/m",
+        "frequency_per_flow": "Hz/gpm",
     },
 }
 """Units of bare numbers, per quantity kind and unit system (``units: oilfield|si``).

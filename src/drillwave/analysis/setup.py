@@ -14,7 +14,6 @@ import numpy as np
 from drillwave.case import Case, Component
 from drillwave.errors import InputError
 from drillwave.string.grid import Grid
-from drillwave.units import convert
 
 TOP_KINDS = ("fixed", "free", "rig")
 BIT_KINDS = ("free", "fixed", "rock")
@@ -462,7 +461,7 @@ def aot_frequency_hz(
         Gives the flow rate by default.
     component : Component
         The AOT of ``case.string``: its ``frequency`` [Hz], else its
-        ``frequency_per_flow`` [Hz per gpm] times the flow rate in gpm.
+        ``frequency_per_flow`` [Hz per m³/s] times the flow rate [m³/s].
     flow_rate_m3_s : float, optional
         Flow rate [m³/s] instead of the case's ``operation.flow_rate``.
 
@@ -474,8 +473,7 @@ def aot_frequency_hz(
     if component.frequency is not None:
         return component.frequency
     flow = case.operation.flow_rate if flow_rate_m3_s is None else flow_rate_m3_s
-    gpm = convert(flow, "m3/s", "gpm")
-    frequency = component.frequency_per_flow * gpm
+    frequency = component.frequency_per_flow * flow
     if not math.isfinite(frequency) or frequency <= 0:
         index = case.string.index(component)
         raise InputError(

@@ -73,6 +73,8 @@ class GreensFunction:
     force_above : ndarray (n+1, m, nf) complex
         Internal force just above each node (at node 0: in the top attachment) per unit force;
         ``force_above[1:] == element_force_bottom``.
+    motion : str
+        ``axial`` or ``torsional``.
     """
 
     frequency_hz: np.ndarray
@@ -84,12 +86,13 @@ class GreensFunction:
     force: np.ndarray
     spring_moved: bool
     force_above: np.ndarray
+    motion: str = "axial"
 
     def element_force_amplitude(self) -> np.ndarray:
         """Mean of ``|F|`` at the two ends of each element per unit force, (n, m, nf)."""
         return 0.5 * (np.abs(self.element_force_top) + np.abs(self.element_force_bottom))
 
-    def response(self, column: int, amplitude=1.0, motion: str = "axial") -> Response:
+    def response(self, column: int, amplitude=1.0) -> Response:
         """The :class:`~drillwave.frequency.solve.Response` of source ``column`` × amplitude.
 
         Parameters
@@ -98,9 +101,6 @@ class GreensFunction:
             Which source node (index into :attr:`source_nodes`).
         amplitude : complex or array_like, shape (nf,)
             Force amplitude [N] (or torque [N·m]) of the source; default 1.
-        motion : {'axial', 'torsional'}
-            Label stored in the Response; this object does not record its motion, so give
-            ``'torsional'`` for a torsional Green's function. Default ``'axial'``.
         """
         amp = np.asarray(amplitude, dtype=complex)
         return Response(
@@ -108,7 +108,7 @@ class GreensFunction:
             self.node_md_m,
             self.displacement[:, column, :] * amp,
             self.force[:, column, :] * amp,
-            motion,
+            self.motion,
             self.force_above[:, column, :] * amp,
         )
 
@@ -316,4 +316,6 @@ def greens_function(
     fa[nodes, cols] += 1.0
     md = getattr(params, "node_md_m", None)
     node_md = np.asarray(md, dtype=float) if md is not None else p.node_md_m
-    return GreensFunction(ns.frequency_hz, node_md, nodes, u, fb[:n], fa[1:], fb, use_spring, fa)
+    return GreensFunction(
+        ns.frequency_hz, node_md, nodes, u, fb[:n], fa[1:], fb, use_spring, fa, motion
+    )
