@@ -281,7 +281,7 @@ class Fluid(_Model):
     ``viscosity`` is needed only for mud damping.
     """
 
-    density: Density = Field(ge=0, le=3000, description="Mud density [kg/m³], at most 3000")
+    density: Density = Field(ge=0, le=3000.0, description="Mud density [kg/m³], at most 3000")
     viscosity: Viscosity | None = Field(default=None, gt=0, description="Plastic viscosity [Pa·s]")
 
 
@@ -479,7 +479,9 @@ def _message(err: dict) -> str:
     if kind in ops:
         key, op = ops[kind]
         limit = (err.get("ctx") or {}).get(key)
-        return f"must be {op} {limit} (in SI units), got {err.get('input')!r}"
+        # A zero or whole-number limit (counts such as lobes) needs no unit; others are SI.
+        unit = "" if limit == 0 or isinstance(limit, int) else " (in SI units)"
+        return f"must be {op} {limit}{unit}, got {err.get('input')!r}"
     return msg
 
 
