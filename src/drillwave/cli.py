@@ -320,7 +320,13 @@ def _common(parser: argparse.ArgumentParser) -> None:
 
 def build_parser() -> argparse.ArgumentParser:
     """The argument parser of ``drillwave``."""
-    parser = _Parser(prog="drillwave", description=__doc__.splitlines()[0])
+    parser = _Parser(
+        prog="drillwave",
+        description="drillwave: the drillstring as a waveguide for axial and torsional waves "
+        "(surveys, torque & drag, damping, transfer-matrix dynamics after Shor 2016).",
+        epilog="CASE is a case file or an embedded case (drillwave demo --list). --json prints "
+        "SI JSON on stdout; errors are one line on stderr with exit status 2.",
+    )
     sub = parser.add_subparsers(dest="verb", required=True, parser_class=_Parser)
 
     p = sub.add_parser("survey", help="minimum-curvature positions of a survey file")
@@ -345,7 +351,7 @@ def build_parser() -> argparse.ArgumentParser:
     _common(p)
     p.set_defaults(func=_cmd_check)
 
-    p = sub.add_parser("demo", help="run every analysis on an embedded case; --list the cases")
+    p = sub.add_parser("demo", help="reports of the demo cases (or --case); --list the cases")
     p.add_argument("--list", action="store_true", help="print the embedded case names")
     p.add_argument(
         "--case",
