@@ -114,6 +114,7 @@ def _cmd_survey(args) -> None:
     from drillwave.units import display_units, from_si
 
     survey = read_survey(args.file, depth_unit=args.depth_unit)
+    args.units = args.units or "si"
 
     def human() -> str:
         units = display_units(args.units)
@@ -146,6 +147,7 @@ def _case_and_grid(args):
     from drillwave.string.builder import build_grid
 
     case = load_case(args.case)
+    args.units = args.units or case.units
     if getattr(args, "bit_depth", None) is None:
         return case, build_grid(case)
     depth = _length_argument(args.bit_depth, case.units, "--bit-depth")
@@ -214,6 +216,7 @@ def _cmd_check(args) -> None:
     from drillwave.units import display_units, from_si
 
     case = load_case(args.case)
+    args.units = args.units or case.units
     grid = build_grid(case)
     units = display_units(args.units)
     length, dia = units["length"], units["diameter"]
@@ -312,8 +315,9 @@ def _common(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--units",
         choices=("si", "oilfield"),
-        default="oilfield",
-        help="units of human tables and figures (JSON is always SI)",
+        default=None,
+        help="units of human tables and figures (default: the case's unit system; si for "
+        "survey files). JSON is always SI",
     )
     parser.add_argument("-o", "--output", metavar="PATH", help="figure file or output folder")
 

@@ -74,7 +74,7 @@ def _extra_analyses() -> list[Analysis]:
 
 
 def write_report(
-    case_name: str, folder: Path, *, units: str = "oilfield", progress: bool = True
+    case_name: str, folder: Path, *, units: str | None = None, progress: bool = True
 ) -> dict:
     """Run every analysis that applies to a case; write figures, JSON and ``index.html``.
 
@@ -84,8 +84,8 @@ def write_report(
         Case file path or embedded case name (:func:`drillwave.case.load_case`).
     folder : Path
         Output folder, created if needed.
-    units : {'si', 'oilfield'}
-        Units of the figures; the JSON files are SI either way. Default ``'oilfield'``.
+    units : {'si', 'oilfield'}, optional
+        Units of the figures; the JSON files are SI either way. Default: each case's own.
     progress : bool
         Print each analysis name on stderr as it runs; default True.
 
@@ -100,6 +100,7 @@ def write_report(
     import matplotlib.pyplot as plt
 
     case = load_case(case_name)
+    units = units or case.units  # each case in its own unit system by default
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -160,7 +161,7 @@ def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, 
 
 
 def write_demo(
-    cases: list[str], folder: Path, *, units: str = "oilfield", progress: bool = True
+    cases: list[str], folder: Path, *, units: str | None = None, progress: bool = True
 ) -> dict:
     """One report per case in ``folder/<case>/`` and an ``index.html`` linking them.
 
@@ -170,8 +171,8 @@ def write_demo(
         Case file paths or embedded case names; each report goes to ``folder/<stem>/``.
     folder : Path
         Output folder.
-    units : {'si', 'oilfield'}
-        Units of the figures; the JSON files are SI either way. Default ``'oilfield'``.
+    units : {'si', 'oilfield'}, optional
+        Units of the figures; the JSON files are SI either way. Default: each case's own.
     progress : bool
         Print each analysis name on stderr as it runs; default True.
 

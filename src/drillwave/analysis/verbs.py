@@ -86,6 +86,7 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
 
         def handler(args) -> None:
             case = load_case(args.case)
+            args.units = args.units or case.units
             result, human = run(case, args)
             save_figure(result, args, name)
             emit(args, result.to_json(), human)

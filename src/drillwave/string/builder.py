@@ -60,6 +60,7 @@ def well_survey(case: Case):
             rows[:, 2],
             source="<stations>",
             file=case.source,
+            where="well.stations",
         )
     try:
         return plan_from_mapping(_plan_in_si(case), file=case.source, where="well.plan")
