@@ -238,22 +238,10 @@ def normal_force_for_damping(case: Case, grid: Grid) -> np.ndarray:
     ndarray, shape (n,)
         Wall contact force of each element (a total per element) [N].
     """
-    from drillwave.mechanics.torque_drag import torque_drag
+    from drillwave.mechanics.torque_drag import torque_drag_for_case
 
-    friction = case.require_friction()
     mode = operating_mode(case)
-    try:
-        result = torque_drag(
-            grid,
-            mud_density_kg_m3=case.fluid.density,
-            friction_cased=friction.cased,
-            friction_open_hole=friction.open_hole,
-            wob_n=case.operation.wob,
-            bit_torque_nm=case.operation.bit_torque,
-            modes=(mode,),
-        )
-    except InputError as exc:
-        raise exc.located(file=case.source) from None
+    result = torque_drag_for_case(case, grid, modes=(mode,))
     return np.asarray(result.normal_force_n[mode], dtype=float)
 
 

@@ -747,8 +747,10 @@ BROOMSTICK_DEPTHS = 20
 """Number of bit depths of the case broomstick chart."""
 
 
-def torque_drag_for_case(case, grid: Grid | None = None) -> TorqueDragResult:
-    """Torque and drag of a case at its operating point, all :data:`MODES`.
+def torque_drag_for_case(
+    case, grid: Grid | None = None, *, modes: Sequence[str] = MODES
+) -> TorqueDragResult:
+    """Torque and drag of a case at its operating point, for ``modes`` (default all).
 
     Parameters
     ----------
@@ -757,6 +759,8 @@ def torque_drag_for_case(case, grid: Grid | None = None) -> TorqueDragResult:
         WOB and bit torque from ``operation``.
     grid : Grid, optional
         The case's grid; built with :func:`drillwave.string.builder.build_grid` when omitted.
+    modes : sequence of str, optional
+        Modes to compute (subset of :data:`MODES`); default all.
 
     Returns
     -------
@@ -781,6 +785,7 @@ def torque_drag_for_case(case, grid: Grid | None = None) -> TorqueDragResult:
             friction_open_hole=friction.open_hole,
             wob_n=case.operation.wob,
             bit_torque_nm=case.operation.bit_torque,
+            modes=tuple(modes),
         )
     except InputError as exc:
         raise exc.located(file=case.source) from None
