@@ -468,6 +468,8 @@ def _message(err: dict) -> str:
         return "required field is missing"
     if kind == "extra_forbidden":
         return "unknown field (check the spelling; see the user guide for allowed fields)"
+    if kind == "too_short":
+        return f"needs at least {(err.get('ctx') or {}).get('min_length', 1)} value(s)"
     if kind == "literal_error":
         return f"'{err.get('input')}' is not allowed: {msg.lower()}"
     ops = {
@@ -481,7 +483,9 @@ def _message(err: dict) -> str:
         limit = (err.get("ctx") or {}).get(key)
         # A zero or whole-number limit (counts such as lobes) needs no unit; others are SI.
         unit = "" if limit == 0 or isinstance(limit, int) else " (in SI units)"
-        return f"must be {op} {limit}{unit}, got {err.get('input')!r}"
+        given = err.get("input")
+        shown = f"{given:.6g}" if isinstance(given, float) else repr(given)
+        return f"must be {op} {limit}{unit}, got {shown}"
     return msg
 
 

@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.string.grid import GRAVITY
 
 DEMO_CASES = ("horizontal-aot", "vibounce")
 """Cases ``drillwave demo`` runs: the default (a horizontal well with an AOT) and the
@@ -235,7 +236,8 @@ def _cmd_check(args) -> None:
                 "elements": placed.last_element - placed.first_element,
             }
         )
-    air_weight = float(np.sum(grid.mass_per_length_kg_m * grid.length_m) * 9.80665)
+    lumped_mass = sum(item.mass_kg for item in grid.lumped_of("mass"))
+    air_weight = float((np.sum(grid.mass_per_length_kg_m * grid.length_m) + lumped_mass) * GRAVITY)
     payload = {
         "name": case.name,
         "units": case.units,

@@ -387,13 +387,13 @@ def build_grid(
     cased = mid_md < case.well.casing_shoe_md
     casing_id = case.well.casing_id or case.well.hole_diameter
     hole = np.where(cased, casing_id, case.well.hole_diameter)
-    too_big = np.flatnonzero(col["contact"] >= hole)
+    too_big = np.flatnonzero(col["contact"] > hole)  # full gauge (equal) is allowed
     if too_big.size:
         i = int(col["comp"][too_big[0]])
         raise InputError(
             f"the {case.string[i].kind}'s outer diameter {col['contact'][too_big[0]] * 1e3:.1f} mm "
             f"does not fit the hole ({hole[too_big[0]] * 1e3:.1f} mm) at MD "
-            f"{mid_md[too_big[0]]:.1f} m; it must be smaller than the hole or casing ID",
+            f"{mid_md[too_big[0]]:.1f} m; it must not be larger than the hole or casing ID",
             file=case.source,
             where=f"string[{i}]",
         )
