@@ -22,7 +22,9 @@ def main(argv: list[str]) -> int:
             if pattern and pattern not in bench.name:
                 continue
             t = best_time(bench.run, bench.repeat)
-            base = best_time(bench.baseline, max(1, bench.repeat // 2)) if bench.baseline else None
+            base = None
+            if bench.baseline is not None:
+                base = best_time(bench.baseline, max(1, bench.repeat // 2)) * bench.baseline_scale
             rows.append((bench, t, base))
             print(f"  ran {bench.name}", file=sys.stderr)
     header = (

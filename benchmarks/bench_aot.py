@@ -67,7 +67,8 @@ def benchmarks() -> list[Benchmark]:
             run=lambda: _map(case, depths, distances),
             target_s=5.0,
             baseline=lambda: _baseline_one_depth(case, float(depths[-1]), distances),
-            baseline_name=f"engine.solve per position, ONE depth (x{DEPTHS} for the full map)",
+            baseline_name=f"engine.solve per position, one depth timed, x{DEPTHS} depths",
+            baseline_scale=DEPTHS,
             repeat=3,
         ),
         Benchmark(

@@ -59,13 +59,16 @@ def benchmarks() -> list[Benchmark]:
         Benchmark(
             name="spectra: horizontal-aot map 40 depths x 1000 freq",
             run=full_map,
+            baseline=one_depth_loop,
+            baseline_name="per-frequency Python loop over solve(), one depth timed, x40",
+            baseline_scale=40,
             repeat=1,
         ),
         Benchmark(
             name="spectra: horizontal-aot 1 depth x 1000 freq",
             run=one_depth,
             baseline=one_depth_loop,
-            baseline_name="per-frequency Python loop over solve() (x40 for the map)",
+            baseline_name="per-frequency Python loop over solve()",
             repeat=3,
         ),
     ]

@@ -26,6 +26,9 @@ class Benchmark:
         A straightforward implementation of the same job, timed in the same run.
     baseline_name : str
         What the baseline is.
+    baseline_scale : float
+        How many baseline runs make up the job (a baseline timed on one of 40 depths has
+        scale 40); the reported baseline time is the measured one times this.
     repeat : int
         Timings taken; the best is reported (the machine is shared and noisy).
     """
@@ -35,6 +38,7 @@ class Benchmark:
     target_s: float | None = None
     baseline: Callable[[], object] | None = None
     baseline_name: str = ""
+    baseline_scale: float = 1.0
     repeat: int = 5
 
 
