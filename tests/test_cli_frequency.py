@@ -135,3 +135,19 @@ def test_bad_case_files_for_the_frequency_verbs(tmp_path, capsys, text, where, r
     lines = err.strip().splitlines()
     assert len(lines) == 1 and lines[0].startswith(f"error: {path}:{where}:"), err
     assert rule in lines[0]
+
+
+def test_spectra_by_formation(capsys):
+    # One curve per named bit-rock spring (bare numbers in the case's lbf/in), each as long
+    # as the frequency axis; a malformed item is one error line naming the option.
+    code, out, _ = run(
+        capsys, "spectra", "vibounce", "--formations", "soft=1e5,hard=1e7", "--fmax", "40", "--json"
+    )
+    assert code == 0
+    data = json.loads(out)
+    assert set(data["magnitude"]) == {"soft", "hard"}
+    assert data["stiffness_n_per_m"]["hard"] == pytest.approx(1e7 * 4.4482216152605 / 0.0254)
+    for curve in data["magnitude"].values():
+        assert len(curve) == len(data["frequency_hz"])
+    code, out, err = run(capsys, "spectra", "vibounce", "--formations", "soft")
+    assert code == 2 and "--formations" in err and len(err.splitlines()) == 1

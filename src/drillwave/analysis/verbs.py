@@ -58,6 +58,28 @@ def _numbers(text: str | None, option: str) -> list[float] | None:
     return values
 
 
+def _stiffnesses(case, text: str) -> dict[str, float] | None:
+    """``'soft=1e8,hard=5e9'`` to {name: N/m} (bare numbers in the case's stiffness unit)."""
+    from drillwave.units import to_si
+
+    if not text:
+        return None
+    out: dict[str, float] = {}
+    for item in text.split(","):
+        name, sep, value = item.partition("=")
+        if not sep or not name.strip():
+            raise InputError(f"'{item}' is not name=stiffness", file=_CLI, where="--formations")
+        try:
+            number: object = float(value)
+        except ValueError:
+            number = value.strip()
+        try:
+            out[name.strip()] = to_si(number, "stiffness", case.units)
+        except InputError as exc:
+            raise InputError(exc.message, file=_CLI, where="--formations") from None
+    return out
+
+
 def register(sub, common, emit, save_figure, case_and_grid) -> None:
     """Add the frequency-domain verbs to the ``drillwave`` parser.
 
@@ -221,14 +243,39 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
             "--quantity", choices=("acceleration", "displacement", "force"), default="acceleration"
         )
         p.add_argument("--bit-depths", default=None, help="bit depths, e.g. '8000,9000'")
+        p.add_argument(
+            "--formations",
+            nargs="?",
+            const="",
+            default=None,
+            help="response by formation instead of by depth: 'soft=1e8,hard=5e9' bit-rock "
+            "springs (case stiffness unit), or no value for soft/medium/hard defaults",
+        )
         frequency_grid(p)
 
     def spectra_run(case, args):
-        from drillwave.analysis.spectra import spectra_for_case
+        from drillwave.analysis.spectra import formation_spectra_for_case, spectra_for_case
 
         sensor: object = args.sensor
         if args.sensor_md is not None:
             sensor = _length(case, args.sensor_md, "--sensor-md")
+        if args.formations is not None:
+            result = formation_spectra_for_case(
+                case,
+                stiffnesses_n_per_m=_stiffnesses(case, args.formations),
+                sensor=sensor,
+                sensor_from_bit_m=_length(case, args.sensor_from_bit, "--sensor-from-bit"),
+                quantity=args.quantity,
+                frequency_hz=frequencies(args),
+            )
+            data = result.to_json()
+            return (
+                result,
+                lambda: (
+                    f"{case.name}: {args.quantity} at {sensor} for formations "
+                    f"{', '.join(str(k) for k in data.get('stiffness_n_per_m', {}))}"
+                ),
+            )
         result = spectra_for_case(
             case,
             sensor=sensor,
