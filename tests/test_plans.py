@@ -202,7 +202,7 @@ def test_mapping_strings_with_units():
     [
         ({"type": "zigzag"}, "well.plan.type", "unknown plan type 'zigzag'"),
         ({"total_depth_m": 100}, "well.plan", "missing 'type'"),
-        ({"type": "vertical"}, "well.plan.total_depth_m", "missing total_depth_m"),
+        ({"type": "vertical"}, "well.plan.total_depth", "missing total_depth"),
         ({"type": "vertical", "total_depth_m": "abc"}, "well.plan.total_depth_m", "abc"),
         ({"type": "vertical", "total_depth_m": float("nan")}, "well.plan.total_depth_m", "finite"),
         ({"type": "vertical", "total_depth_m": True}, "well.plan.total_depth_m", "number"),
@@ -245,3 +245,16 @@ def test_mapping_errors(mapping, where, match):
 def test_mapping_not_a_mapping():
     with pytest.raises(InputError, match="mapping"):
         plan_from_mapping([1, 2], file="c.yaml", where="well.plan")
+
+
+def test_plan_errors_use_the_names_the_case_file_uses():
+    # A case writes `kickoff`, not the SI parameter `kickoff_md_m`: errors say what was written.
+    with pytest.raises(InputError, match="total_depth must be > 0, got -5") as info:
+        plan_from_mapping({"type": "vertical", "total_depth": -5}, file="c.yaml")
+    assert "total_depth_m" not in str(info.value)
+    with pytest.raises(InputError, match="missing hold_inclination") as info:
+        plan_from_mapping(
+            {"type": "build_and_hold", "kickoff": 100, "build_rate": 3, "total_depth": 900},
+            file="c.yaml",
+        )
+    assert info.value.where == "well.plan.hold_inclination"

@@ -14,6 +14,7 @@ Build radius: ``R = 30 m / rate[rad]``; over a build from inclination θ₁ to �
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Mapping
 
 import numpy as np
@@ -420,7 +421,7 @@ def plan_from_mapping(
             )
         given[parameter] = _si_value(parameter, value, file=file, where=f"{where}.{key}")
         spelled[parameter] = key
-    missing = [p for p in required if p not in given]
+    missing = [PLAN_PARAMETERS[p][1][0] for p in required if p not in given]
     if missing:
         raise InputError(
             f"missing {', '.join(missing)} (required for a {kind} plan)",
@@ -431,4 +432,13 @@ def plan_from_mapping(
     try:
         return function(*positional, **given)
     except InputError as exc:
-        raise exc.located(file=file, where=where) from None
+        # The plan functions name their SI parameters; say it as the case file does.
+        message = exc.message
+        for parameter, name in spelled.items():
+            message = re.sub(rf"\b{parameter}\b", name, message)
+        field = exc.where
+        for parameter, name in spelled.items():
+            field = field.replace(parameter, name) if field else field
+        raise InputError(
+            message, file=exc.file or file, where=f"{where}.{field}" if field else where
+        ) from None
