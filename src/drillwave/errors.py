@@ -9,6 +9,9 @@ that was broken, so that the command line can print it as one line::
 
 from __future__ import annotations
 
+ARGUMENT = "<argument>"
+"""The ``file`` of an error in a function argument (see ``InputError.parameter``)."""
+
 
 class InputError(ValueError):
     """Bad input: an unreadable file, a schema rule or a physics rule broken.
@@ -21,10 +24,26 @@ class InputError(ValueError):
         The file the input came from (a path, or ``"<embedded:NAME>"``, or ``"<argument>"``).
     where : str, optional
         The place inside it: a field path (``string[2].id``), ``row 14`` or ``column MD``.
+    parameter : str, optional
+        The argument of a Python function that is wrong, spelled as the function spells it
+        (``count``, ``sensor_md``). Without ``file`` and ``where`` the error reads
+        ``<argument>:count: ...``; the command line reports it under the option that sets
+        that parameter (:meth:`for_option`).
     """
 
-    def __init__(self, message: str, *, file: str | None = None, where: str | None = None):
+    def __init__(
+        self,
+        message: str,
+        *,
+        file: str | None = None,
+        where: str | None = None,
+        parameter: str | None = None,
+    ):
         self.message = message
+        self.parameter = parameter
+        if parameter is not None:
+            file = file or ARGUMENT
+            where = where or parameter
         self.file = file
         self.where = where
         super().__init__(self.one_line())
@@ -46,3 +65,15 @@ class InputError(ValueError):
         if where:
             new_where = f"{where}.{self.where}" if self.where else where
         return InputError(self.message, file=self.file or file, where=new_where)
+
+    def for_option(self, option: str, file: str = "<command line>") -> InputError:
+        """The same error reported against a command-line ``option`` (``--count``).
+
+        Parameters
+        ----------
+        option : str
+            The flag that sets :attr:`parameter`.
+        file : str
+            What to name as the source; default ``<command line>``.
+        """
+        return InputError(self.message, file=file, where=option)
