@@ -15,7 +15,7 @@ import numpy as np
 
 from benchmarks.harness import Benchmark
 from drillwave.analysis import setup
-from drillwave.analysis.aot import aot_placement_for_case, dynamic_fraction, dynamic_friction
+from drillwave.analysis.aot import aot, dynamic_fraction, dynamic_friction
 from drillwave.analysis.setup import normal_force_for_damping
 from drillwave.case import load_case
 from drillwave.frequency.solve import Source, solve
@@ -34,9 +34,7 @@ def _inputs():
 
 
 def _map(case, depths, distances):
-    return aot_placement_for_case(
-        case, bit_depths_m=depths, aot_distances_m=distances, move="source"
-    )
+    return aot(case, bit_depths_m=depths, aot_distances_m=distances, move="source")
 
 
 def _baseline_one_depth(case, depth, distances):
@@ -73,9 +71,7 @@ def benchmarks() -> list[Benchmark]:
         ),
         Benchmark(
             name=f"aot placement map {DEPTHS}x{POSITIONS}, shock sub moving with the AOT",
-            run=lambda: aot_placement_for_case(
-                case, bit_depths_m=depths, aot_distances_m=distances
-            ),
+            run=lambda: aot(case, bit_depths_m=depths, aot_distances_m=distances),
             target_s=5.0,
             repeat=3,
         ),

@@ -60,13 +60,13 @@ def _baseline(grid, top, rock, rpm, levels):
 
 
 def benchmarks() -> list[Benchmark]:
-    from drillwave.analysis.bounce import bounce_for_case
+    from drillwave.analysis.bounce import bounce
 
     case, grid, top, rock = _setup()
     rpm = np.linspace(20.0, 250.0, 500)
 
     def run():
-        return bounce_for_case(case, levels=LEVELS, n_rpm=500)
+        return bounce(case, levels=LEVELS, n_rpm=500)
 
     def baseline():
         return _baseline(grid, top, rock, rpm, LEVELS)
@@ -84,10 +84,10 @@ def benchmarks() -> list[Benchmark]:
 
 
 if __name__ == "__main__":  # quick agreement check between the two
-    from drillwave.analysis.bounce import bounce_for_case
+    from drillwave.analysis.bounce import bounce
 
     case, grid, top, rock = _setup()
-    result = bounce_for_case(case, levels=LEVELS, n_rpm=50)
+    result = bounce(case, levels=LEVELS, n_rpm=50)
     ref = _baseline(grid, top, rock, result.rpm, LEVELS)
     ref = np.where(ref <= -90.0, ref + 360.0, ref)
     print("max |phase difference| [deg]:", float(np.max(np.abs(ref - result.phase_deg))))

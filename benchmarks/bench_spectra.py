@@ -20,7 +20,7 @@ N_DEPTHS = 40
 
 def benchmarks() -> list[Benchmark]:
     from drillwave.analysis import setup
-    from drillwave.analysis.spectra import case_damping, spectra_for_case
+    from drillwave.analysis.spectra import case_damping, spectra
     from drillwave.case import load_case
     from drillwave.frequency.solve import Source, solve
     from drillwave.string.builder import build_grid
@@ -33,10 +33,10 @@ def benchmarks() -> list[Benchmark]:
     source = (Source(grid.n_elements, 1.0),)
 
     def full_map():
-        return spectra_for_case(case, bit_depths_m=depths, frequency_hz=FREQUENCIES_HZ)
+        return spectra(case, bit_depths_m=depths, frequency_hz=FREQUENCIES_HZ)
 
     def one_depth():
-        return spectra_for_case(case, bit_depths_m=[case.bit_depth_m], frequency_hz=FREQUENCIES_HZ)
+        return spectra(case, bit_depths_m=[case.bit_depth_m], frequency_hz=FREQUENCIES_HZ)
 
     def one_depth_loop():
         damping = case_damping(case, grid, "axial", FREQUENCIES_HZ)

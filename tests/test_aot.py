@@ -17,11 +17,12 @@ from hypothesis import strategies as st
 
 matplotlib.use("Agg")
 
-from drillwave.analysis import aot, setup  # noqa: E402
+from drillwave.analysis import setup  # noqa: E402
 from drillwave.analysis.aot import (  # noqa: E402
-    aot_benefit_for_case,
-    aot_placement_for_case,
-    aot_response_for_case,
+    aot,
+    aot_benefit,
+    aot_response,
+    criterion,  # noqa: E402
     dynamic_fraction,
     dynamic_friction,
     element_force_amplitude,
@@ -260,7 +261,7 @@ def test_criterion_hand_computed_small_string():
 
 def test_response_criterion_is_eq_4_11_of_the_engine_fields(case):
     # Agreement with a direct engine solve at the case's operating point, criterion by hand.
-    r = aot_response_for_case(case)
+    r = aot_response(case)
     grid = build_grid(case)
     index, comp = setup.aot_components(case)[0]
     node = setup.aot_node(grid, index)
@@ -309,7 +310,7 @@ def test_two_aots_at_different_frequencies_add_amplitudes():
     extra.pop("nozzles")  # given a force, the second tool has no nozzles (one or the other)
     data["string"] = [string[0], extra, *string[1:]]
     two = case_from_mapping(data)
-    r = aot_response_for_case(two)
+    r = aot_response(two)
     assert r.frequency_hz.tolist() == [16.0, 19.0]
     np.testing.assert_allclose(r.displacement_m, np.abs(r.displacement).sum(axis=1))
     assert len(r.to_json()["aot_force_n"]) == 2
@@ -323,8 +324,8 @@ def test_placement_home_position_equals_response(case):
     # position (with_shock_sub moves the spring back exactly there): same fraction.
     depth = case.bit_depth_m
     home = sum(c.length for c in case.string[3:])
-    p = aot_placement_for_case(case, bit_depths_m=[depth], aot_distances_m=[home, 600.0])
-    r = aot_response_for_case(case)
+    p = aot(case, bit_depths_m=[depth], aot_distances_m=[home, 600.0])
+    r = aot_response(case)
     assert p.node_distance_m[0, 0] == pytest.approx(home, abs=1e-6)
     assert p.dynamic_fraction[0, 0] == pytest.approx(r.dynamic_fraction, abs=1e-12)
     js = p.to_json()
@@ -334,8 +335,8 @@ def test_placement_home_position_equals_response(case):
 
 
 def test_placement_default_grid(case):
-    p = aot_placement_for_case(case)
-    assert p.dynamic_fraction.shape == (aot.PLACEMENT_DEPTHS, aot.PLACEMENT_DISTANCES)
+    p = aot(case)
+    assert p.dynamic_fraction.shape == (criterion.PLACEMENT_DEPTHS, criterion.PLACEMENT_DISTANCES)
     assert min(p.dynamic_fraction.shape) >= 20  # the issue asks for at least 20 x 20
     assert p.move == "with_shock_sub"
     # defaults: depths from the first survey point at >= 80 deg (80 deg is reached at
@@ -355,41 +356,39 @@ def test_placement_fraction_bounded_and_monotone_in_force(case, force, factor):
     # Property (linear response with fixed equivalent-linear damping): the set of elements
     # meeting |F| >= mu_s Fn only grows with the force, so the fraction never falls.
     kw = {"bit_depths_m": [2000.0, 3000.0], "aot_distances_m": [50.0, 300.0, 900.0]}
-    lo = aot_placement_for_case(case, force_n=force, **kw).dynamic_fraction
-    hi = aot_placement_for_case(case, force_n=force * factor, **kw).dynamic_fraction
+    lo = aot(case, force_n=force, **kw).dynamic_fraction
+    hi = aot(case, force_n=force * factor, **kw).dynamic_fraction
     assert np.all((lo >= 0) & (lo <= 1)) and np.all((hi >= 0) & (hi <= 1))
     assert np.all(hi >= lo)
 
 
 def test_placement_move_source_only(case):
-    p = aot_placement_for_case(
-        case, bit_depths_m=[2500.0], aot_distances_m=[100.0, 400.0], move="source"
-    )
+    p = aot(case, bit_depths_m=[2500.0], aot_distances_m=[100.0, 400.0], move="source")
     assert p.move == "source"
     assert np.all((p.dynamic_fraction >= 0) & (p.dynamic_fraction <= 1))
 
 
 def test_placement_bad_input(case):
     with pytest.raises(InputError) as err:
-        aot_placement_for_case(case, bit_depths_m=[2500.0], aot_distances_m=[10.0])
+        aot(case, bit_depths_m=[2500.0], aot_distances_m=[10.0])
     assert err.value.where == "--aot-distances"
     with pytest.raises(InputError) as err:
-        aot_placement_for_case(case, bit_depths_m=[2500.0], aot_distances_m=[2500.0])
+        aot(case, bit_depths_m=[2500.0], aot_distances_m=[2500.0])
     assert err.value.where == "--aot-distances"
     for bad in (0.0, -5.0, float("nan")):
         with pytest.raises(InputError) as err:
-            aot_placement_for_case(case, force_n=bad)
+            aot(case, force_n=bad)
         assert err.value.where == "--force"
     with pytest.raises(InputError) as err:
-        aot_placement_for_case(case, move="teleport")
+        aot(case, move="teleport")
     assert err.value.where == "--move"
     with pytest.raises(InputError):
-        aot_placement_for_case(case, bit_depths_m=[1e5])
+        aot(case, bit_depths_m=[1e5])
 
 
 def test_no_aot_is_an_input_error():
     with pytest.raises(InputError) as err:
-        aot_response_for_case(load_case("vibounce"))
+        aot_response(load_case("vibounce"))
     assert err.value.where == "string"
 
 
@@ -410,24 +409,20 @@ def _sliding_hookload(case, grid, cased, open_hole):
 
 def test_benefit_limits_equal_kinetic_and_static_torque_drag(case):
     # Source: the torque-and-drag module's sliding hookload with scalar factors.
-    r = aot_response_for_case(case)
+    r = aot_response(case)
     grid = build_grid(case)
     fr = case.friction
     kinetic = _sliding_hookload(case, grid, fr.cased, fr.open_hole)
     static = _sliding_hookload(case, grid, fr.static_cased, fr.static_open_hole)
-    all_dyn = aot_benefit_for_case(
-        case, response=dataclasses.replace(r, dynamic=np.ones_like(r.dynamic))
-    )
-    none_dyn = aot_benefit_for_case(
-        case, response=dataclasses.replace(r, dynamic=np.zeros_like(r.dynamic))
-    )
+    all_dyn = aot_benefit(case, response=dataclasses.replace(r, dynamic=np.ones_like(r.dynamic)))
+    none_dyn = aot_benefit(case, response=dataclasses.replace(r, dynamic=np.zeros_like(r.dynamic)))
     # same soft-string recursion with the same numbers: rounding only
     assert all_dyn.hookload_with_n == pytest.approx(kinetic, rel=1e-12)
     assert none_dyn.hookload_with_n == pytest.approx(static, rel=1e-12)
     assert none_dyn.hookload_without_n == pytest.approx(static, rel=1e-12)
     # without any dynamic element the tool transfers exactly the case's WOB (root to 1e-6 N)
     assert none_dyn.wob_with_n == pytest.approx(case.operation.wob, abs=1e-3)
-    b = aot_benefit_for_case(case, response=r)
+    b = aot_benefit(case, response=r)
     assert b.wob_with_n > b.wob_without_n
     assert b.hookload_with_n > b.hookload_without_n
     b.plot()

@@ -12,9 +12,9 @@ import pytest
 
 from drillwave.analysis import setup
 from drillwave.analysis.attenuation import (
-    attenuation_for_case,
+    attenuation,
     friction_damping_levels,
-    recorder_acceleration_for_case,
+    recorder,
 )
 from drillwave.case import case_from_mapping, load_case
 from drillwave.errors import InputError
@@ -64,7 +64,7 @@ def test_undamped_uniform_string_fixed_top_follows_the_standing_wave(f_hz):
     # nodes' MDs. In a vertical hole there is no wall contact, so every friction level is the
     # undamped string. Tolerance 1e-9 relative: exact element matrices, round-off only.
     case = uniform_case()
-    result = attenuation_for_case(
+    result = attenuation(
         case,
         upper_sensor_from_bit_m=400.0,
         lower_sensor_from_bit_m=50.0,
@@ -84,7 +84,7 @@ def test_undamped_uniform_string_free_top_follows_the_cos_ratio(f_hz):
     # Source: closed form. Free top (U'(0) = 0): U(x) ∝ cos(βx), Z_U/L = |cos βx_u|/|cos βx_l|.
     # Tolerance 1e-9 relative (round-off).
     case = uniform_case()
-    result = attenuation_for_case(
+    result = attenuation(
         case,
         upper_sensor_from_bit_m=300.0,
         lower_sensor_from_bit_m=0.0,
@@ -117,7 +117,7 @@ def test_coulomb_friction_has_no_effect_in_a_vertical_hole():
         modes=("rotating",),
     ).normal_force_n["rotating"]
     assert np.max(np.abs(normal)) < 1e-6
-    result = attenuation_for_case(
+    result = attenuation(
         case,
         upper_sensor_from_bit_m=900.0,
         lower_sensor_from_bit_m=20.0,
@@ -136,7 +136,7 @@ def test_attenuation_grows_with_friction_in_the_lateral():
     # lateral: Z_U/L falls strictly as the Coulomb damping is scaled up, at every depth.
     case = load_case("horizontal-aot")
     scales = (0.5, 1.0, 2.0, 4.0, 8.0, 16.0)
-    result = attenuation_for_case(
+    result = attenuation(
         case,
         upper_sensor_from_bit_m=600.0,
         lower_sensor_from_bit_m=100.0,
@@ -159,7 +159,7 @@ def test_scale_one_is_the_case_damping():
     from drillwave.analysis.spectra import case_damping
 
     case = load_case("horizontal-aot")
-    result = attenuation_for_case(
+    result = attenuation(
         case,
         upper_sensor_from_bit_m=500.0,
         lower_sensor_from_bit_m=80.0,
@@ -206,7 +206,7 @@ def test_recorder_acceleration_is_omega_squared_u_of_a_direct_solve(distance):
     # computation, any difference is a bookkeeping error.
     case = load_case("horizontal-aot")
     depths = [2000.0, case.bit_depth_m]
-    result = recorder_acceleration_for_case(case, recorder_from_aot_m=distance, bit_depths_m=depths)
+    result = recorder(case, recorder_from_aot_m=distance, bit_depths_m=depths)
     ((index, aot),) = setup.aot_components(case)
     f = setup.aot_frequency_hz(case, aot)
     omega = 2 * np.pi * f
@@ -247,13 +247,13 @@ def test_recorder_acceleration_is_omega_squared_u_of_a_direct_solve(distance):
 def test_plots_draw():
     # Source: smoke test of the figures (Agg backend).
     case = load_case("horizontal-aot")
-    att = attenuation_for_case(
+    att = attenuation(
         case,
         upper_sensor_from_bit_m=300.0,
         lower_sensor_from_bit_m=60.0,
         bit_depths_m=[2500.0, 3000.0],
     )
-    rec = recorder_acceleration_for_case(case, recorder_from_aot_m=100.0, bit_depths_m=[2500.0])
+    rec = recorder(case, recorder_from_aot_m=100.0, bit_depths_m=[2500.0])
     assert att.plot(units="oilfield").axes
     assert rec.plot().axes
     import matplotlib.pyplot as plt
@@ -269,20 +269,20 @@ def test_plots_draw():
 def test_upper_sensor_not_above_lower():
     case = load_case("horizontal-aot")
     with pytest.raises(InputError) as err:
-        attenuation_for_case(case, upper_sensor_from_bit_m=50.0, lower_sensor_from_bit_m=50.0)
+        attenuation(case, upper_sensor_from_bit_m=50.0, lower_sensor_from_bit_m=50.0)
     assert err.value.where == "--upper-sensor"
     with pytest.raises(InputError) as err:
-        attenuation_for_case(case, upper_sensor_from_bit_m=10.0, lower_sensor_from_bit_m=200.0)
+        attenuation(case, upper_sensor_from_bit_m=10.0, lower_sensor_from_bit_m=200.0)
     assert err.value.where == "--upper-sensor"
 
 
 def test_sensors_outside_the_string():
     case = load_case("horizontal-aot")
     with pytest.raises(InputError) as err:
-        attenuation_for_case(case, upper_sensor_from_bit_m=50.0, lower_sensor_from_bit_m=-1.0)
+        attenuation(case, upper_sensor_from_bit_m=50.0, lower_sensor_from_bit_m=-1.0)
     assert err.value.where == "--lower-sensor"
     with pytest.raises(InputError) as err:
-        attenuation_for_case(
+        attenuation(
             case,
             upper_sensor_from_bit_m=2500.0,
             lower_sensor_from_bit_m=10.0,
@@ -295,7 +295,7 @@ def test_sensors_outside_the_string():
 def test_attenuation_frequency_not_positive(f):
     case = load_case("horizontal-aot")
     with pytest.raises(InputError) as err:
-        attenuation_for_case(
+        attenuation(
             case, upper_sensor_from_bit_m=300.0, lower_sensor_from_bit_m=10.0, frequency_hz=f
         )
     assert err.value.where == "--frequency"
@@ -304,14 +304,14 @@ def test_attenuation_frequency_not_positive(f):
 def test_frequency_required_without_an_aot():
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        attenuation_for_case(case, upper_sensor_from_bit_m=300.0, lower_sensor_from_bit_m=10.0)
+        attenuation(case, upper_sensor_from_bit_m=300.0, lower_sensor_from_bit_m=10.0)
     assert err.value.where == "--frequency"
 
 
 def test_aot_source_without_an_aot():
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        attenuation_for_case(
+        attenuation(
             case,
             upper_sensor_from_bit_m=300.0,
             lower_sensor_from_bit_m=10.0,
@@ -320,10 +320,10 @@ def test_aot_source_without_an_aot():
         )
     assert err.value.where == "--source"
     with pytest.raises(InputError) as err:
-        recorder_acceleration_for_case(case, recorder_from_aot_m=100.0)
+        recorder(case, recorder_from_aot_m=100.0)
     assert err.value.where == "--source"
     with pytest.raises(InputError) as err:
-        attenuation_for_case(
+        attenuation(
             case,
             upper_sensor_from_bit_m=300.0,
             lower_sensor_from_bit_m=10.0,
@@ -339,7 +339,7 @@ def test_bit_depths_outside_the_well_path(depth):
     # 133 m long.
     case = load_case("horizontal-aot")
     with pytest.raises(InputError) as err:
-        attenuation_for_case(
+        attenuation(
             case,
             upper_sensor_from_bit_m=100.0,
             lower_sensor_from_bit_m=10.0,
@@ -347,7 +347,7 @@ def test_bit_depths_outside_the_well_path(depth):
         )
     assert err.value.where == "--bit-depths"
     with pytest.raises(InputError) as err:
-        recorder_acceleration_for_case(case, recorder_from_aot_m=10.0, bit_depths_m=[depth])
+        recorder(case, recorder_from_aot_m=10.0, bit_depths_m=[depth])
     assert err.value.where == "--bit-depths"
 
 
@@ -355,7 +355,7 @@ def test_bit_depths_outside_the_well_path(depth):
 def test_recorder_outside_the_string(distance):
     case = load_case("horizontal-aot")
     with pytest.raises(InputError) as err:
-        recorder_acceleration_for_case(case, recorder_from_aot_m=distance, bit_depths_m=[2000.0])
+        recorder(case, recorder_from_aot_m=distance, bit_depths_m=[2000.0])
     assert err.value.where == "--recorder-from-aot"
 
 
@@ -363,7 +363,7 @@ def test_bad_friction_scales():
     case = load_case("horizontal-aot")
     for scales in ((), (-1.0,), (float("inf"),)):
         with pytest.raises(InputError) as err:
-            attenuation_for_case(
+            attenuation(
                 case,
                 upper_sensor_from_bit_m=100.0,
                 lower_sensor_from_bit_m=10.0,

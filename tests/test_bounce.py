@@ -12,8 +12,8 @@ matplotlib.use("Agg")
 
 from drillwave.analysis.bounce import (  # noqa: E402
     bit_dynamic_stiffness,
-    bit_phase_for_case,
-    bounce_for_case,
+    bit_phase,
+    bounce,
     case_with_collar_below_shock_sub,
     phase_deg,
     union_of_intervals,
@@ -82,7 +82,7 @@ def test_bit_stiffness_matches_closed_form_uniform_rod_on_rig():
     # only rounding remains (measured ~2e-11); near a zero of K the error is absolute at
     # the scale z of the pipe's characteristic stiffness, hence the + z.
     case = uniform_case()
-    result = bounce_for_case(case, levels=[0.0], n_rpm=400)
+    result = bounce(case, levels=[0.0], n_rpm=400)
     k_cf = closed_form_bit_stiffness(case, result.frequency_hz)
     z = 2 * np.pi * result.frequency_hz * np.sqrt(E * RHO) * np.pi / 4 * (OD**2 - ID**2)
     k = result.bit_dynamic_stiffness_n_per_m[0]
@@ -99,7 +99,7 @@ def test_rock_spring_in_series_matches_closed_form():
     # the last factor of eq. 4.16). Same tolerance argument as above.
     rock = 5.0e8
     case = uniform_case(rock=rock)
-    result = bounce_for_case(case, levels=[0.0], n_rpm=150)
+    result = bounce(case, levels=[0.0], n_rpm=150)
     k_cf = closed_form_bit_stiffness(case, result.frequency_hz, rock=rock)
     k = result.bit_dynamic_stiffness_n_per_m[0]
     np.testing.assert_array_less(np.abs(k - k_cf) / (np.abs(k_cf) + rock), 1e-9)
@@ -113,7 +113,7 @@ def test_small_damping_phase_leaves_0_and_180_continuously():
     # value below 2° at c = 1e-3 N·s/m², and deviation(1e-2)/deviation(1e-3) = 10 within 2 %
     # wherever the deviation is small (< 1°, the linear regime; measured 9.9992–10.0000).
     case = uniform_case()
-    result = bounce_for_case(case, levels=[0.0, 1e-3, 1e-2], n_rpm=400)
+    result = bounce(case, levels=[0.0, 1e-3, 1e-2], n_rpm=400)
     undamped, small, larger = result.phase_deg
     for row in (small, larger):
         assert np.all((row > 0) & (row < 180))
@@ -186,7 +186,7 @@ def test_vibounce_stiffness_agrees_with_raw_transfer_matrix_product():
 def test_vibounce_default_diagram_shape_and_json():
     # Source: the embedded case (Tables 4.1–4.2, three damping levels, tricone lobes: 3).
     case = load_case("vibounce")
-    result = bounce_for_case(case)
+    result = bounce(case)
     assert result.rpm.size >= 100
     assert result.rpm[0] == 20.0 and result.rpm[-1] == 250.0  # documented default range
     assert result.phase_deg.shape[0] >= 3
@@ -213,18 +213,18 @@ def test_unsafe_windows_lie_where_phase_exceeds_threshold():
     # Source: the definition of the windows (phase > threshold), checked against fresh
     # engine evaluations at window and gap midpoints (not the sampled curve itself).
     case = load_case("vibounce")
-    result = bounce_for_case(case, levels=LEVELS)
+    result = bounce(case, levels=LEVELS)
     thr = result.threshold_deg
     assert len(result.unsafe_rpm) >= 2
     for level, windows in zip(LEVELS, result.unsafe_rpm_by_curve, strict=True):
         mids = np.array([0.5 * (lo + hi) for lo, hi in windows])
-        _, phase = bit_phase_for_case(case, mids, level=level)
+        _, phase = bit_phase(case, mids, level=level)
         assert np.all(phase > thr)
     # union: every midpoint is above threshold on at least one curve
     mids = np.array([0.5 * (lo + hi) for lo, hi in result.unsafe_rpm])
     on_any = np.zeros(mids.size, dtype=bool)
     for level in LEVELS:
-        on_any |= bit_phase_for_case(case, mids, level=level)[1] > thr
+        on_any |= bit_phase(case, mids, level=level)[1] > thr
     assert np.all(on_any)
     # gaps between union windows: every curve below threshold
     gaps = [
@@ -233,7 +233,7 @@ def test_unsafe_windows_lie_where_phase_exceeds_threshold():
     ]
     assert gaps
     for level in LEVELS:
-        assert np.all(bit_phase_for_case(case, np.array(gaps), level=level)[1] <= thr)
+        assert np.all(bit_phase(case, np.array(gaps), level=level)[1] <= thr)
     # the union covers each curve's windows
     for windows in result.unsafe_rpm_by_curve:
         for lo, hi in windows:
@@ -246,7 +246,7 @@ def test_more_damping_lowers_phase_peaks():
     # for all 13 peaks of 20–250 RPM).
     case = load_case("vibounce")
     levels = [12.5, 25.0, 50.0, 100.0, 200.0]
-    result = bounce_for_case(case, levels=levels)
+    result = bounce(case, levels=levels)
     x, light = result.rpm, result.phase_deg[0]
     peaks = np.flatnonzero((light[1:-1] > light[:-2]) & (light[1:-1] >= light[2:])) + 1
     assert peaks.size >= 8
@@ -271,13 +271,13 @@ def test_collar_below_shock_sub_variant_fig_4_8():
         assert variant.string_length_m == pytest.approx(case.string_length_m, rel=1e-12)
         sub = [c.kind for c in variant.string].index("shock_sub")
         assert variant.string[sub + 1].length == pytest.approx(length)
-    result = bounce_for_case(case, shock_sub_collar_lengths_m=lengths)
+    result = bounce(case, shock_sub_collar_lengths_m=lengths)
     assert result.phase_deg.shape == (3, 500)
     assert result.collar_below_shock_sub_m.tolist() == lengths
     for i in range(3):
         for j in range(i + 1, 3):
             assert np.max(np.abs(result.phase_deg[i] - result.phase_deg[j])) > 20.0
-    plain = bounce_for_case(case, levels=[case.damping.constant])
+    plain = bounce(case, levels=[case.damping.constant])
     np.testing.assert_allclose(result.phase_deg[1], plain.phase_deg[0], atol=1e-6)
     json.dumps(result.to_json())
     assert set(result.to_json()["collar_below_shock_sub_m"]) == set(result.labels)
@@ -302,7 +302,7 @@ def test_interval_helpers():
 
 def test_plot_returns_figure():
     case = load_case("vibounce")
-    result = bounce_for_case(case, levels=LEVELS, n_rpm=50)
+    result = bounce(case, levels=LEVELS, n_rpm=50)
     fig = result.plot()
     assert len(fig.axes[0].lines) == 4  # three curves + threshold
     fig2 = result.plot(units="oilfield")
@@ -327,19 +327,19 @@ def test_plot_returns_figure():
 def test_bad_options_raise_input_error(kwargs, where):
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        bounce_for_case(case, **kwargs)
+        bounce(case, **kwargs)
     assert err.value.where == where
 
 
 def test_case_errors():
     # no rig: the rig top boundary is needed
     with pytest.raises(InputError) as err:
-        bounce_for_case(uniform_case(rig=False), n_rpm=10)
+        bounce(uniform_case(rig=False), n_rpm=10)
     assert err.value.where == "rig"
     # bit without lobes
     with pytest.raises(InputError) as err:
-        bounce_for_case(uniform_case(lobes=None), n_rpm=10)
+        bounce(uniform_case(lobes=None), n_rpm=10)
     assert "lobes" in err.value.where and "lobes" in err.value.message
     # no shock sub for the collar comparison
     with pytest.raises(InputError):
-        bounce_for_case(uniform_case(), shock_sub_collar_lengths_m=[10.0])
+        bounce(uniform_case(), shock_sub_collar_lengths_m=[10.0])

@@ -9,7 +9,7 @@ import pytest
 import yaml
 
 from drillwave.analysis import setup
-from drillwave.analysis.aot import aot_response_for_case
+from drillwave.analysis.aot import aot_response
 from drillwave.analysis.coulomb import (
     element_amplitude,
     self_consistent_response,
@@ -121,8 +121,8 @@ def test_vertical_hole_self_consistent_equals_fixed():
     np.testing.assert_allclose(sc.displacement, fixed.displacement, rtol=1e-12, atol=0)
     # and the switch in the case gives the same AOT response as the default
     switched = case_from_mapping({**data, "damping": {**data["damping"], "self_consistent": True}})
-    a = aot_response_for_case(vertical)
-    b = aot_response_for_case(switched)
+    a = aot_response(vertical)
+    b = aot_response(switched)
     assert b.self_consistent and b.converged
     np.testing.assert_allclose(b.displacement_m, a.displacement_m, rtol=1e-12)
 
@@ -132,7 +132,7 @@ def test_case_switch_runs_the_iteration(case):
         (resources.files("drillwave") / "data" / "cases" / "horizontal-aot.yaml").read_text()
     )
     data["damping"]["self_consistent"] = True
-    r = aot_response_for_case(case_from_mapping(data))
+    r = aot_response(case_from_mapping(data))
     assert r.self_consistent and r.converged and r.iterations[0] > 1
 
 

@@ -1,4 +1,4 @@
-"""Tests of modes_for_case (drillwave.analysis.modes), Shor (2016) §4.6.1."""
+"""Tests of modes (drillwave.analysis.modes), Shor (2016) §4.6.1."""
 
 from __future__ import annotations
 
@@ -10,7 +10,7 @@ import pytest
 
 matplotlib.use("Agg")
 
-from drillwave.analysis.modes import modes_for_case  # noqa: E402
+from drillwave.analysis.modes import modes  # noqa: E402
 from drillwave.case import case_from_mapping, load_case  # noqa: E402
 from drillwave.errors import InputError  # noqa: E402
 
@@ -46,7 +46,7 @@ def test_uniform_rod_axial_quarter_wave(kinds):
     # Source: closed form eq. 4.14, v = sqrt(E/ρ) (mass per length from geometry × ρ). The
     # brief's tolerance is 0.5 %; the transfer matrices are exact for a uniform rod, so the
     # engine's roots agree to ~1e-15 and we hold it to 1e-9.
-    result = modes_for_case(uniform_case(), count=5, **kinds)
+    result = modes(uniform_case(), count=5, **kinds)
     assert (result.top, result.bit) == ("fixed", "free")  # defaults without rig / rock spring
     expected = quarter_wave(5, np.sqrt(E / RHO))
     np.testing.assert_allclose(result.frequencies_hz, expected, rtol=5e-3)
@@ -60,7 +60,7 @@ def test_uniform_rod_axial_quarter_wave(kinds):
 
 def test_uniform_rod_torsional_quarter_wave():
     # Source: eq. 4.14 with the shear wave speed sqrt(G/ρ); same tolerance argument.
-    result = modes_for_case(uniform_case(), motion="torsional", count=3)
+    result = modes(uniform_case(), motion="torsional", count=3)
     np.testing.assert_allclose(result.frequencies_hz, quarter_wave(3, np.sqrt(G / RHO)), rtol=1e-9)
 
 
@@ -71,7 +71,7 @@ def test_light_damping_peaks_close_to_undamped():
     # O(ζ²) ≈ 1.4e-4 at most, so 1e-3 relative is safe yet far tighter than ζ_1.
     area = np.pi / 4 * (OD**2 - ID**2)
     c = 5.0
-    result = modes_for_case(uniform_case(constant=c), count=5)
+    result = modes(uniform_case(constant=c), count=5)
     zeta = c / (2 * RHO * area * 2 * np.pi * result.frequencies_hz)
     assert 0.005 < zeta[0] < 0.02
     peaks = result.damped_peak_frequencies_hz
@@ -84,7 +84,7 @@ def test_light_damping_peaks_close_to_undamped():
 def test_heavier_damping_still_finds_peaks_near_modes():
     # Source: same modal argument; ζ_1 ≈ 6 % shifts the velocity peak by O(ζ²) ≲ 0.4 %
     # through the neighbours' background: 1 % tolerance.
-    result = modes_for_case(uniform_case(constant=25.0), count=3)
+    result = modes(uniform_case(constant=25.0), count=3)
     peaks = result.damped_peak_frequencies_hz
     nearest = np.array([peaks[np.argmin(np.abs(peaks - f))] for f in result.frequencies_hz])
     np.testing.assert_allclose(nearest, result.frequencies_hz, rtol=1e-2)
@@ -94,7 +94,7 @@ def test_vibounce_modes_json_and_plot():
     # Source: the embedded case; the defaults follow setup.py (rig on top, rock spring at
     # the bit), frequencies ascending, one shape per frequency along MD.
     case = load_case("vibounce")
-    result = modes_for_case(case, count=4)
+    result = modes(case, count=4)
     assert (result.top, result.bit) == ("rig", "rock")
     data = result.to_json()
     json.dumps(data)
@@ -106,7 +106,7 @@ def test_vibounce_modes_json_and_plot():
     fig = result.plot(units="oilfield")
     assert len(fig.axes[0].lines) >= 4
     # the bit fixed: driven at the top (rig), peaks still near the undamped modes
-    fixed = modes_for_case(case, bit="fixed", count=3)
+    fixed = modes(case, bit="fixed", count=3)
     assert fixed.driving_node == 0
     assert fixed.damped_peak_frequencies_hz.size >= 3
 
@@ -124,13 +124,13 @@ def test_vibounce_modes_json_and_plot():
 )
 def test_bad_input(kwargs, where):
     with pytest.raises(InputError) as err:
-        modes_for_case(uniform_case(), **kwargs)
+        modes(uniform_case(), **kwargs)
     assert err.value.where == where
 
 
 def test_rig_is_axial_only():
     with pytest.raises(InputError) as err:
-        modes_for_case(uniform_case(rig=True), motion="torsional", top="rig")
+        modes(uniform_case(rig=True), motion="torsional", top="rig")
     assert err.value.where == "--top"
 
 
@@ -173,6 +173,6 @@ def test_concentrated_mass_from_the_case_is_a_tip_mass():
             lo, hi = k * np.pi + 1e-9, k * np.pi + np.pi / 2 - 1e-9
             roots.append(brentq(lambda z, r=ratio: z * np.tan(z) - r, lo, hi, xtol=1e-14))
         expected = np.array(roots) * c / (2 * np.pi * length)
-        result = modes_for_case(case, motion=motion, top="fixed", bit="free", count=3)
+        result = modes(case, motion=motion, top="fixed", bit="free", count=3)
         got = np.asarray(result.to_json()["frequencies_hz"])
         np.testing.assert_allclose(got, expected, rtol=1e-6)

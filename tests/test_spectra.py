@@ -11,8 +11,8 @@ import pytest
 
 from drillwave.analysis.spectra import (
     default_frequencies_hz,
-    formation_spectra_for_case,
-    spectra_for_case,
+    formation_spectra,
+    spectra,
     uniform_rod_bit_displacement,
 )
 from drillwave.case import case_from_mapping, load_case
@@ -68,7 +68,7 @@ def test_uniform_rod_undamped_matches_closed_form_away_from_resonance():
     spacing = c / (4 * LENGTH)  # poles and zeros alternate every c/4L
     phase = (f / spacing) % 1.0
     f = f[(phase > 0.03) & (phase < 0.97)]
-    result = spectra_for_case(
+    result = spectra(
         case, bit_depths_m=[LENGTH], frequency_hz=f, quantity="displacement", force=1.0
     )
     expected = np.abs(uniform_rod_bit_displacement(1.0, ea, rho_a, LENGTH, f))
@@ -83,7 +83,7 @@ def test_uniform_rod_damped_acceleration_matches_closed_form():
     case = uniform_case(loss_factor=eta, constant=cvisc)
     ea, rho_a = rod_properties()
     force = 2.5e3
-    result = spectra_for_case(case, bit_depths_m=[LENGTH], force=force)
+    result = spectra(case, bit_depths_m=[LENGTH], force=force)
     f = result.frequency_hz
     u = uniform_rod_bit_displacement(force, ea, rho_a, LENGTH, f, loss_factor=eta, damping=cvisc)
     expected = (2 * np.pi * f) ** 2 * np.abs(u)
@@ -98,7 +98,7 @@ def test_sensor_at_md_matches_closed_form_along_the_rod():
     eta = 0.05
     case = uniform_case(loss_factor=eta)
     ea, rho_a = rod_properties()
-    result = spectra_for_case(case, sensor=600.0, bit_depths_m=[LENGTH], quantity="displacement")
+    result = spectra(case, sensor=600.0, bit_depths_m=[LENGTH], quantity="displacement")
     x = result.sensor_md_m[0]
     assert abs(x - 600.0) < 9.144 / 2 + 1e-9
     f = result.frequency_hz
@@ -125,7 +125,7 @@ def test_map_peaks_are_the_natural_frequencies_at_each_depth():
     df = 0.02
     f = np.arange(0.5, 30.0, df)
     depths = [1800.0, case.bit_depth_m]
-    result = spectra_for_case(
+    result = spectra(
         case,
         bit_depths_m=depths,
         frequency_hz=f,
@@ -146,7 +146,7 @@ def test_surface_sensor_resonances_fall_as_the_string_lengthens():
     # Property: the first peak of the surface force map is lower at the deeper bit depth.
     case = load_case("vibounce")
     f = np.arange(0.2, 5.0, 0.01)
-    result = spectra_for_case(
+    result = spectra(
         case,
         sensor="surface",
         bit_depths_m=[1700.0, case.bit_depth_m],
@@ -177,7 +177,7 @@ def test_stiffer_formation_raises_the_bit_resonance():
     )
     f = np.arange(0.5, 100.0, 0.1)
     springs = {"very soft": 1e7, "soft": 5e7, "medium": 5e8, "hard": 5e9, "very hard": 5e10}
-    result = formation_spectra_for_case(
+    result = formation_spectra(
         case, stiffnesses_n_per_m=springs, frequency_hz=f, quantity="displacement"
     )
     dominant = [result.dominant_frequency_hz(k, fmin_hz=5.0) for k in springs]
@@ -195,7 +195,7 @@ def test_very_stiff_rock_approaches_the_fixed_bit_frequencies():
     case = base.model_copy(update={"damping": base.damping.model_copy(update={"constant": 1.0})})
     df = 0.02
     f = np.arange(5.0, 60.0, df)
-    result = formation_spectra_for_case(
+    result = formation_spectra(
         case,
         stiffnesses_n_per_m={"rigid": 1e13},
         frequency_hz=f,
@@ -228,7 +228,7 @@ def test_default_formations_scale_the_case_bit_stiffness():
     # 2.85e6 lbf/in from Shor 2016 Table 4.2 in the vibounce case). Exact up to the unit
     # conversion (1e-12 relative).
     case = load_case("vibounce")
-    result = formation_spectra_for_case(case, frequency_hz=[1.0, 2.0])
+    result = formation_spectra(case, frequency_hz=[1.0, 2.0])
     k = case.bit.axial_stiffness
     np.testing.assert_allclose(
         [result.stiffness_n_per_m[n] for n in ("soft", "medium", "hard")],
@@ -248,8 +248,8 @@ def test_sensor_from_bit_moves_with_the_bit_and_fixed_md_stays():
     case = load_case("vibounce")
     depths = [2000.0, 2400.0]
     f = [1.0, 2.0]
-    moving = spectra_for_case(case, sensor_from_bit_m=100.0, bit_depths_m=depths, frequency_hz=f)
-    fixed = spectra_for_case(case, sensor=1000.0, bit_depths_m=depths, frequency_hz=f)
+    moving = spectra(case, sensor_from_bit_m=100.0, bit_depths_m=depths, frequency_hz=f)
+    fixed = spectra(case, sensor=1000.0, bit_depths_m=depths, frequency_hz=f)
     np.testing.assert_allclose(moving.sensor_md_m, np.array(depths) - 100.0, atol=4.6)
     np.testing.assert_allclose(fixed.sensor_md_m, [1000.0, 1000.0], atol=4.6)
 
@@ -261,7 +261,7 @@ def test_default_depths_and_frequencies_and_json():
     f = default_frequencies_hz()
     assert f[0] == 0.5 and f[-1] == 100.0 and f.size == 996
     np.testing.assert_allclose(np.diff(f), 0.1, rtol=1e-9)
-    result = spectra_for_case(case, frequency_hz=[5.0, 16.0], quantity="force")
+    result = spectra(case, frequency_hz=[5.0, 16.0], quantity="force")
     assert result.bit_depth_m.size == 40
     assert result.bit_depth_m[-1] == pytest.approx(case.bit_depth_m)
     assert result.bit_depth_m[0] == pytest.approx(0.3 * case.bit_depth_m)
@@ -276,7 +276,7 @@ def test_default_depths_and_frequencies_and_json():
 def test_plots_draw():
     # Source: smoke test of the figures (Agg backend): they return a Figure with axes.
     case = load_case("vibounce")
-    result = spectra_for_case(
+    result = spectra(
         case,
         bit_depths_m=[2000.0, 2586.0],
         frequency_hz=np.arange(1.0, 5.0, 0.5),
@@ -284,7 +284,7 @@ def test_plots_draw():
     )
     fig = result.plot(units="oilfield")
     assert fig.axes
-    fig2 = formation_spectra_for_case(case, frequency_hz=[1.0, 2.0, 3.0]).plot()
+    fig2 = formation_spectra(case, frequency_hz=[1.0, 2.0, 3.0]).plot()
     assert fig2.axes
     import matplotlib.pyplot as plt
 
@@ -300,14 +300,14 @@ def test_plots_draw():
 def test_sensor_md_outside_the_string(md):
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, sensor=md, bit_depths_m=[2000.0], frequency_hz=[1.0])
+        spectra(case, sensor=md, bit_depths_m=[2000.0], frequency_hz=[1.0])
     assert err.value.where == "--sensor-md"
 
 
 def test_sensor_md_deeper_than_the_shallowest_bit():
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, sensor=2100.0, bit_depths_m=[2000.0, 2500.0], frequency_hz=[1.0])
+        spectra(case, sensor=2100.0, bit_depths_m=[2000.0, 2500.0], frequency_hz=[1.0])
     assert err.value.where == "--sensor-md"
 
 
@@ -315,16 +315,14 @@ def test_sensor_md_deeper_than_the_shallowest_bit():
 def test_sensor_from_bit_outside_the_string(distance):
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(
-            case, sensor_from_bit_m=distance, bit_depths_m=[2000.0], frequency_hz=[1.0]
-        )
+        spectra(case, sensor_from_bit_m=distance, bit_depths_m=[2000.0], frequency_hz=[1.0])
     assert err.value.where == "--sensor-from-bit"
 
 
 def test_sensor_md_and_from_bit_together():
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, sensor=100.0, sensor_from_bit_m=10.0, frequency_hz=[1.0])
+        spectra(case, sensor=100.0, sensor_from_bit_m=10.0, frequency_hz=[1.0])
     assert err.value.where == "--sensor-from-bit"
 
 
@@ -332,10 +330,10 @@ def test_sensor_md_and_from_bit_together():
 def test_frequency_not_positive(f):
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, frequency_hz=f, bit_depths_m=[2000.0])
+        spectra(case, frequency_hz=f, bit_depths_m=[2000.0])
     assert err.value.where == "--frequency"
     with pytest.raises(InputError) as err:
-        formation_spectra_for_case(case, frequency_hz=f)
+        formation_spectra(case, frequency_hz=f)
     assert err.value.where == "--frequency"
 
 
@@ -344,18 +342,18 @@ def test_bit_depths_outside_the_well_path(depth):
     # vibounce: the well ends at 2586.9 m; the components below the top pipe are 1673 m long.
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, bit_depths_m=[2000.0, depth], frequency_hz=[1.0])
+        spectra(case, bit_depths_m=[2000.0, depth], frequency_hz=[1.0])
     assert err.value.where == "--bit-depths"
 
 
 def test_bad_quantity_motion_and_stiffness():
     case = load_case("vibounce")
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, quantity="velocity", frequency_hz=[1.0])
+        spectra(case, quantity="velocity", frequency_hz=[1.0])
     assert err.value.where == "--quantity"
     with pytest.raises(InputError) as err:
-        spectra_for_case(case, motion="lateral", frequency_hz=[1.0])
+        spectra(case, motion="lateral", frequency_hz=[1.0])
     assert err.value.where == "--motion"
     with pytest.raises(InputError) as err:
-        formation_spectra_for_case(case, stiffnesses_n_per_m={"x": -1.0}, frequency_hz=[1.0])
+        formation_spectra(case, stiffnesses_n_per_m={"x": -1.0}, frequency_hz=[1.0])
     assert err.value.where == "--stiffness"

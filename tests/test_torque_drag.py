@@ -486,8 +486,8 @@ def test_sweep_bad_factor_names_index():
 def test_case_entry_point_matches_wrapper():
     # Source: agreement of the case-level entry point (CLI/report path) with torque_drag on the
     # same grid and the case's own numbers (same arithmetic: equal to rounding, 1e-12).
+    from drillwave.analysis.torque_drag import torque_drag as torque_drag_for_case
     from drillwave.case import load_case
-    from drillwave.mechanics.torque_drag import torque_drag_for_case
     from drillwave.string.builder import build_grid
 
     case = load_case("horizontal-aot")
@@ -510,8 +510,8 @@ def test_concentrated_mass_weighs_in_the_hookload():
     # Closed form: in a vertical hole the hookload is the buoyed weight of the string plus
     # that of a concentrated mass M: (m L + M) g (1 - rho_mud / rho_steel), exact up to
     # round-off (no friction acts in a straight vertical hole).
+    from drillwave.analysis.torque_drag import torque_drag as torque_drag_for_case
     from drillwave.case import case_from_mapping
-    from drillwave.mechanics.torque_drag import torque_drag_for_case
     from drillwave.string.builder import build_grid
 
     mapping = {

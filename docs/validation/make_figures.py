@@ -379,10 +379,10 @@ def fig_stability():
 def fig_bounce():
     """tests/test_bounce.py::test_bit_stiffness_matches_closed_form_uniform_rod_on_rig: 2000 m
     uniform 5 in pipe in air under a 15 t rig, undamped, 400 RPMs 20–250."""
-    from drillwave.analysis.bounce import bounce_for_case
+    from drillwave.analysis.bounce import bounce
 
     case = tb.uniform_case()
-    res = bounce_for_case(case, levels=[0.0], n_rpm=400)
+    res = bounce(case, levels=[0.0], n_rpm=400)
     k_cf = tb.closed_form_bit_stiffness(case, res.frequency_hz)
     k = res.bit_dynamic_stiffness_n_per_m[0]
     z = 2 * np.pi * res.frequency_hz * np.sqrt(tb.E * tb.RHO) * np.pi / 4 * (tb.OD**2 - tb.ID**2)
@@ -391,7 +391,7 @@ def fig_bounce():
     fig, (ax1, ax2) = plt.subplots(
         2, 1, figsize=FIGSIZE, sharex=True, gridspec_kw={"height_ratios": [3, 2]}
     )
-    ax1.plot(res.rpm, res.phase_deg[0], "C0", lw=1.2, label="engine (bounce_for_case)")
+    ax1.plot(res.rpm, res.phase_deg[0], "C0", lw=1.2, label="engine (bounce)")
     ax1.plot(res.rpm[::3], phase_cf[::3], "k.", ms=3, label="closed form: sign of K (0° / 180°)")
     ax1b = ax1.twinx()
     ax1b.plot(res.rpm, np.arcsinh(k_cf / 1e6), color="0.6", lw=0.7)

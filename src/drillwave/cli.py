@@ -174,7 +174,7 @@ def _length_argument(text: str, system: str, name: str) -> float:
 
 
 def _cmd_torque_drag(args) -> None:
-    from drillwave.mechanics.torque_drag import torque_drag_for_case
+    from drillwave.analysis.torque_drag import torque_drag as torque_drag_for_case
 
     case, grid = _case_and_grid(args)
     result = torque_drag_for_case(case, grid)

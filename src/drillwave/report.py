@@ -39,7 +39,7 @@ def _survey(case: Case):
 
 
 def _torque_drag(case: Case):
-    from drillwave.mechanics.torque_drag import torque_drag_for_case
+    from drillwave.analysis.torque_drag import torque_drag as torque_drag_for_case
     from drillwave.string.builder import build_grid
 
     if case.friction is None:
@@ -48,11 +48,11 @@ def _torque_drag(case: Case):
 
 
 def _broomstick(case: Case):
-    from drillwave.mechanics.torque_drag import broomstick_for_case
+    from drillwave.analysis.torque_drag import broomstick
 
     if case.friction is None:
         raise NotApplicable("the case has no friction section")
-    return broomstick_for_case(case)
+    return broomstick(case)
 
 
 ANALYSES: list[Analysis] = [

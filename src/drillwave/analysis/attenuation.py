@@ -19,7 +19,7 @@ mud, structural η) is kept in every curve.
 
 Shor (2016) §4.9.2, Fig. 4.24: the acceleration amplitude the AOT produces at a recorder a fixed
 distance from it in the string, as the bit — and the tool with it — moves through the curve:
-:func:`recorder_acceleration_for_case`, with the case's own damping.
+:func:`recorder`, with the case's own damping.
 
 Sensors are taken at the grid node nearest to the asked position; the node MDs are reported.
 """
@@ -336,7 +336,7 @@ def _coulomb_per_length(case: Case, grid: Grid, omega: float) -> np.ndarray:
 # ------------------------------------------------------------------------------------------
 
 
-def attenuation_for_case(
+def attenuation(
     case: Case,
     *,
     upper_sensor_from_bit_m: float,
@@ -497,7 +497,7 @@ def attenuation_for_case(
     )
 
 
-def recorder_acceleration_for_case(
+def recorder(
     case: Case,
     *,
     recorder_from_aot_m: float,

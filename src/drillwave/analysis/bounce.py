@@ -488,7 +488,7 @@ def _rpm_grid(rpm_min, rpm_max, n_rpm) -> np.ndarray:
     return np.linspace(lo, hi, int(n_rpm))
 
 
-def bit_phase_for_case(
+def bit_phase(
     case: Case,
     rpm,
     *,
@@ -501,7 +501,7 @@ def bit_phase_for_case(
 ) -> tuple[np.ndarray, np.ndarray]:
     """Bit dynamic stiffness [N/m] and its phase [deg] at any surface speeds (one curve).
 
-    The single-curve kernel of :func:`bounce_for_case`: excitation ``lobes × bit speed``
+    The single-curve kernel of :func:`bounce`: excitation ``lobes × bit speed``
     (eq. 4.15, motor speed added), bit dynamic stiffness by :func:`bit_dynamic_stiffness`,
     phase by eq. 4.19.
 
@@ -573,7 +573,7 @@ def _frequencies(case: Case, rpm: np.ndarray, lobes: int) -> np.ndarray:
     return frequency
 
 
-def bounce_for_case(
+def bounce(
     case: Case,
     *,
     rpm_min: float | None = None,

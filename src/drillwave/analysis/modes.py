@@ -204,7 +204,7 @@ class ModesResult:
         return fig
 
 
-def modes_for_case(
+def modes(
     case: Case,
     *,
     motion: str = "axial",

@@ -238,7 +238,7 @@ def normal_force_for_damping(case: Case, grid: Grid) -> np.ndarray:
     ndarray, shape (n,)
         Wall contact force of each element (a total per element) [N].
     """
-    from drillwave.mechanics.torque_drag import torque_drag_for_case
+    from drillwave.analysis.torque_drag import torque_drag as torque_drag_for_case
 
     mode = operating_mode(case)
     result = torque_drag_for_case(case, grid, modes=(mode,))

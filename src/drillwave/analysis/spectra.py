@@ -642,7 +642,7 @@ def _bit_source(grid: Grid, force: complex):
     return Source(node=grid.n_elements, amplitude=force, kind="force")
 
 
-def spectra_for_case(
+def spectra(
     case: Case,
     *,
     sensor: str | float = "bit",
@@ -772,7 +772,7 @@ def default_formation_stiffnesses(case: Case) -> dict[str, float]:
     return {name: scale * base for name, scale in FORMATION_SCALES.items()}
 
 
-def formation_spectra_for_case(
+def formation_spectra(
     case: Case,
     *,
     stiffnesses_n_per_m: Mapping[str, float] | None = None,
@@ -799,7 +799,7 @@ def formation_spectra_for_case(
     bit_depth_m : float, optional
         [m]; default the case's.
     sensor, sensor_from_bit_m, frequency_hz, quantity, force, top
-        As :func:`spectra_for_case` (axial motion).
+        As :func:`spectra` (axial motion).
 
     Returns
     -------
@@ -868,8 +868,8 @@ __all__ = [
     "SpectraResult",
     "default_formation_stiffnesses",
     "default_frequencies_hz",
-    "formation_spectra_for_case",
+    "formation_spectra",
     "sensor_quantity",
-    "spectra_for_case",
+    "spectra",
     "uniform_rod_bit_displacement",
 ]

@@ -136,11 +136,9 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         p.add_argument("--count", type=int, default=5, help="number of modes (default 5)")
 
     def modes_run(case, args):
-        from drillwave.analysis.modes import modes_for_case
+        from drillwave.analysis.modes import modes
 
-        result = modes_for_case(
-            case, motion=args.motion, top=args.top, bit=args.bit, count=args.count
-        )
+        result = modes(case, motion=args.motion, top=args.top, bit=args.bit, count=args.count)
         freqs = result.to_json()["frequencies_hz"]
         return result, lambda: "\n".join(
             [f"{case.name}: {args.motion} natural frequencies [Hz]"]
@@ -173,9 +171,9 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         )
 
     def bounce_run(case, args):
-        from drillwave.analysis.bounce import bounce_for_case
+        from drillwave.analysis.bounce import bounce
 
-        result = bounce_for_case(
+        result = bounce(
             case,
             rpm_min=args.rpm_min,
             rpm_max=args.rpm_max,
@@ -254,13 +252,13 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         frequency_grid(p)
 
     def spectra_run(case, args):
-        from drillwave.analysis.spectra import formation_spectra_for_case, spectra_for_case
+        from drillwave.analysis.spectra import formation_spectra, spectra
 
         sensor: object = args.sensor
         if args.sensor_md is not None:
             sensor = _length(case, args.sensor_md, "--sensor-md")
         if args.formations is not None:
-            result = formation_spectra_for_case(
+            result = formation_spectra(
                 case,
                 stiffnesses_n_per_m=_stiffnesses(case, args.formations),
                 sensor=sensor,
@@ -276,7 +274,7 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
                     f"{', '.join(str(k) for k in data.get('stiffness_n_per_m', {}))}"
                 ),
             )
-        result = spectra_for_case(
+        result = spectra(
             case,
             sensor=sensor,
             sensor_from_bit_m=_length(case, args.sensor_from_bit, "--sensor-from-bit"),
@@ -328,9 +326,9 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         )
 
     def aot_run(case, args):
-        from drillwave.analysis.aot import aot_placement_for_case
+        from drillwave.analysis.aot import aot
 
-        result = aot_placement_for_case(
+        result = aot(
             case,
             bit_depths_m=_lengths(case, args.bit_depths, "--bit-depths"),
             aot_distances_m=_lengths(case, args.aot_distances, "--aot-distances"),
@@ -368,10 +366,10 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         top_bit(p)
 
     def attenuation_run(case, args):
-        from drillwave.analysis.attenuation import DEFAULT_FRICTION_SCALES, attenuation_for_case
+        from drillwave.analysis.attenuation import DEFAULT_FRICTION_SCALES, attenuation
 
         scales = _numbers(args.friction_scales, "--friction-scales")
-        result = attenuation_for_case(
+        result = attenuation(
             case,
             upper_sensor_from_bit_m=_length(case, args.upper_sensor, "--upper-sensor"),
             lower_sensor_from_bit_m=_length(case, args.lower_sensor, "--lower-sensor"),
@@ -410,9 +408,9 @@ def register(sub, common, emit, save_figure, case_and_grid) -> None:
         top_bit(p)
 
     def recorder_run(case, args):
-        from drillwave.analysis.attenuation import recorder_acceleration_for_case
+        from drillwave.analysis.attenuation import recorder
 
-        result = recorder_acceleration_for_case(
+        result = recorder(
             case,
             recorder_from_aot_m=_length(case, args.recorder_from_aot, "--recorder-from-aot"),
             bit_depths_m=_lengths(case, args.bit_depths, "--bit-depths"),
@@ -454,31 +452,31 @@ def report_analyses(not_applicable: type[Exception]) -> list:
     from drillwave.report import Analysis
 
     def modes(case):
-        from drillwave.analysis.modes import modes_for_case
+        from drillwave.analysis.modes import modes
 
-        return modes_for_case(case, motion="axial")
+        return modes(case, motion="axial")
 
     def torsional_modes(case):
-        from drillwave.analysis.modes import modes_for_case
+        from drillwave.analysis.modes import modes
 
-        return modes_for_case(case, motion="torsional")
+        return modes(case, motion="torsional")
 
     def bounce(case):
-        from drillwave.analysis.bounce import bounce_for_case
+        from drillwave.analysis.bounce import bounce
 
         if case.rig is None or case.bit is None or case.bit.lobes is None:
             raise not_applicable("bit bounce needs a rig section and a bit with lobes")
-        return bounce_for_case(case)
+        return bounce(case)
 
     def spectra(case):
-        from drillwave.analysis.spectra import spectra_for_case
+        from drillwave.analysis.spectra import spectra
 
-        return spectra_for_case(case, sensor="bit")
+        return spectra(case, sensor="bit")
 
     def formations(case):
-        from drillwave.analysis.spectra import formation_spectra_for_case
+        from drillwave.analysis.spectra import formation_spectra
 
-        return formation_spectra_for_case(case)
+        return formation_spectra(case)
 
     def has_aot(case):
         from drillwave.analysis.setup import aot_components
@@ -487,22 +485,22 @@ def report_analyses(not_applicable: type[Exception]) -> list:
             raise not_applicable("the case has no AOT")
 
     def aot_response(case):
-        from drillwave.analysis.aot import aot_response_for_case
+        from drillwave.analysis.aot import aot_response
 
         has_aot(case)
-        return aot_response_for_case(case)
+        return aot_response(case)
 
     def aot_placement(case):
-        from drillwave.analysis.aot import aot_placement_for_case
+        from drillwave.analysis.aot import aot
 
         has_aot(case)
-        return aot_placement_for_case(case)
+        return aot(case)
 
     def aot_benefit(case):
-        from drillwave.analysis.aot import aot_benefit_for_case
+        from drillwave.analysis.aot import aot_benefit
 
         has_aot(case)
-        return aot_benefit_for_case(case)
+        return aot_benefit(case)
 
     entries: list[tuple[str, str, Callable]] = [
         ("modes-axial", "Axial natural frequencies and mode shapes", modes),

@@ -1,0 +1,261 @@
+"""What an AOT buys while sliding: hookload and WOB with and without the tool (Shor 2016 §4.9)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from drillwave.analysis.aot.criterion import (
+    _friction,
+)
+from drillwave.analysis.aot.response import AotResponse, aot_response
+from drillwave.case import Case
+from drillwave.errors import InputError
+from drillwave.string.builder import build_grid
+from drillwave.string.grid import GRAVITY, Grid
+
+
+@dataclass(frozen=True, eq=False)
+class AotBenefit:
+    """What the AOT buys while sliding: WOB and hookload with and without the tool.
+
+    Attributes
+    ----------
+    bit_depth_m : float
+        [m].
+    free_weight_n : float
+        Off-bottom hookload without axial friction (the string rotating off bottom) [N].
+    wob_case_n : float
+        The case's WOB [N].
+    hookload_without_n, hookload_with_n : float
+        Surface hookload for the case's WOB, sliding, without the tool (static friction on
+        every element) and with it (kinetic where the tool makes friction dynamic) [N].
+    slack_off_n : float
+        The case's surface slack-off ``free_weight − hookload_without`` [N]: what the driller
+        slacks off to put the case's WOB on the bit without the tool.
+    wob_without_n, wob_with_n : float
+        WOB transferred to the bit for that slack-off, without and with the tool [N]
+        (``wob_without_n`` is the case's WOB by construction).
+    dynamic_fraction : float
+        Of the AOT response [-].
+    friction_with, friction_without : ndarray (n,)
+        Friction factors used per element [-].
+    """
+
+    bit_depth_m: float
+    free_weight_n: float
+    wob_case_n: float
+    hookload_without_n: float
+    hookload_with_n: float
+    slack_off_n: float
+    wob_without_n: float
+    wob_with_n: float
+    dynamic_fraction: float
+    friction_with: np.ndarray
+    friction_without: np.ndarray
+
+    def to_json(self) -> dict:
+        """Plain JSON, SI unit-suffixed keys."""
+        return {
+            "bit_depth_m": self.bit_depth_m,
+            "free_weight_n": self.free_weight_n,
+            "wob_case_n": self.wob_case_n,
+            "hookload_n": {
+                "without_aot": self.hookload_without_n,
+                "with_aot": self.hookload_with_n,
+            },
+            "slack_off_n": self.slack_off_n,
+            "wob_n": {"without_aot": self.wob_without_n, "with_aot": self.wob_with_n},
+            "dynamic_fraction": self.dynamic_fraction,
+        }
+
+    def plot(self, ax=None, units: str = "si"):
+        """Bars of WOB at the bit and surface hookload, without and with the tool.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display unit of the forces (kN or klbf); the data stay SI.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        import matplotlib.pyplot as plt
+
+        from drillwave.units import display_units, from_si
+
+        if units not in ("si", "oilfield"):
+            raise InputError(f"units '{units}' is not one of si, oilfield", where="--units")
+        fu = display_units(units)["force"]
+        if ax is None:
+            fig, ax = plt.subplots(figsize=(6, 4))
+        else:
+            fig = ax.figure
+        labels = ["WOB (same slack-off)", "hookload (case WOB)"]
+        without = from_si(np.array([self.wob_without_n, self.hookload_without_n]), "force", fu)
+        with_ = from_si(np.array([self.wob_with_n, self.hookload_with_n]), "force", fu)
+        x = np.arange(2)
+        ax.bar(x - 0.2, without, 0.4, label="without AOT")
+        ax.bar(x + 0.2, with_, 0.4, label="with AOT")
+        ax.set_xticks(x, labels)
+        ax.set_ylabel(f"force [{fu}]")
+        ax.legend()
+        ax.set_title(f"AOT benefit while sliding ({100 * self.dynamic_fraction:.0f} % dynamic)")
+        return fig
+
+
+def sliding_hookload(grid: Grid, buoyed_weight_n_per_m, friction, wob_n) -> np.ndarray:
+    """Sliding soft-string hookload [N] for friction rows ``(..., n)`` and one WOB [N].
+
+    Johancsik et al. (1984), :func:`drillwave.mechanics.torque_drag.soft_string` in mode
+    ``sliding`` with ``F = −WOB`` at the bit.
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string (inclination, azimuth, element lengths, contact OD).
+    buoyed_weight_n_per_m : array_like, shape (n,)
+        Buoyed weight per length of each element [N/m].
+    friction : array_like, shape (..., n)
+        Friction factor of each element [-]; leading axes are separate friction sets (e.g.
+        without and with the tool), solved at once.
+    wob_n : float
+        Weight on bit [N], ≥ 0 (compression at the bit).
+
+    Returns
+    -------
+    ndarray, shape (...)
+        Axial force at the top of the string [N], one per friction row.
+    """
+    from drillwave.mechanics.torque_drag import soft_string
+
+    tension, _, _ = soft_string(
+        grid.inclination_rad,
+        grid.azimuth_rad,
+        grid.length_m,
+        buoyed_weight_n_per_m,
+        friction,
+        0.5 * np.asarray(grid.contact_od_m, dtype=float),
+        mode="sliding",
+        bit_force_n=float(wob_n),
+    )
+    return tension[..., 0]
+
+
+def _buoyed_weight(case: Case, grid: Grid) -> np.ndarray:
+    from drillwave.mechanics.torque_drag import buoyancy_factor
+
+    return (
+        np.asarray(grid.mass_per_length_kg_m, dtype=float)
+        * GRAVITY
+        * buoyancy_factor(case.fluid.density, np.asarray(grid.density_kg_m3, dtype=float))
+    )
+
+
+def wob_for_hookload(grid: Grid, buoyed_weight_n_per_m, friction, hookload_n: float) -> float:
+    """The WOB [N] at which the sliding hookload equals ``hookload_n`` (bisection/brentq).
+
+    The sliding hookload decreases with WOB; raises InputError if ``hookload_n`` exceeds the
+    hookload at zero WOB (the string would not reach bottom).
+
+    Parameters
+    ----------
+    grid : Grid
+        The discretised string.
+    buoyed_weight_n_per_m : array_like, shape (n,)
+        Buoyed weight per length of each element [N/m].
+    friction : array_like, shape (n,)
+        Friction factor of each element [-].
+    hookload_n : float
+        Target sliding hookload [N].
+
+    Returns
+    -------
+    float
+        WOB [N], ≥ 0, to an absolute tolerance of 1e-6 N.
+    """
+    from scipy.optimize import brentq
+
+    def residual(w):
+        return float(sliding_hookload(grid, buoyed_weight_n_per_m, friction, w)) - hookload_n
+
+    at_zero = residual(0.0)
+    if at_zero < 0:
+        raise InputError(
+            "the hookload asked for is above the sliding hookload at zero WOB", where="hookload"
+        )
+    if at_zero == 0:
+        return 0.0
+    hi = max(1.0, hookload_n, at_zero)
+    while residual(hi) > 0:
+        hi *= 2.0
+        if hi > 1e12:
+            raise InputError("no WOB gives the hookload asked for", where="hookload")
+    return float(brentq(residual, 0.0, hi, xtol=1e-6, rtol=1e-12))
+
+
+def aot_benefit(
+    case: Case, *, bit_depth_m: float | None = None, response: AotResponse | None = None
+) -> AotBenefit:
+    """WOB transfer and hookload while sliding, with and without the AOT.
+
+    Sliding soft-string torque and drag (:func:`~drillwave.mechanics.torque_drag.soft_string`,
+    which takes a per-element friction array) with the elements in dynamic friction at the
+    kinetic factor (``friction.cased`` / ``open_hole``) and the rest at the static factor
+    (``friction.static_cased`` / ``static_open_hole``, default the kinetic one); without the
+    tool every element is at the static factor. Reported: the hookload for the case's WOB
+    (``operation.wob``) with and without the tool, and the WOB transferred for the case's
+    surface slack-off (the slack-off from the free off-bottom weight that gives the case's WOB
+    without the tool).
+
+    Parameters
+    ----------
+    case : Case
+    bit_depth_m : float, optional
+        [m]; default the case's.
+    response : AotResponse, optional
+        A response already computed for the same case and depth (saves the solve).
+
+    Returns
+    -------
+    AotBenefit
+    """
+    from drillwave.mechanics.torque_drag import soft_string
+
+    response = response or aot_response(case, bit_depth_m=bit_depth_m)
+    grid = build_grid(case, response.bit_depth_m)
+    mu_k = _friction(case, grid, static=False)
+    mu_s = _friction(case, grid, static=True)
+    with_tool = np.where(response.dynamic, mu_k, mu_s)
+    weight = _buoyed_weight(case, grid)
+    wob = float(case.operation.wob)
+    hook = sliding_hookload(grid, weight, np.stack([mu_s, with_tool]), wob)
+    tension, _, _ = soft_string(
+        grid.inclination_rad,
+        grid.azimuth_rad,
+        grid.length_m,
+        weight,
+        mu_k,
+        0.5 * np.asarray(grid.contact_od_m, dtype=float),
+        mode="rotating",
+    )
+    free = float(tension[0])
+    slack = free - float(hook[0])
+    wob_with = wob_for_hookload(grid, weight, with_tool, float(hook[0]))
+    return AotBenefit(
+        bit_depth_m=float(grid.bit_depth_m),
+        free_weight_n=free,
+        wob_case_n=wob,
+        hookload_without_n=float(hook[0]),
+        hookload_with_n=float(hook[1]),
+        slack_off_n=slack,
+        wob_without_n=wob,
+        wob_with_n=wob_with,
+        dynamic_fraction=response.dynamic_fraction,
+        friction_with=with_tool,
+        friction_without=mu_s,
+    )
