@@ -40,6 +40,7 @@ from drillwave.analysis.spectra import (
 )
 from drillwave.case import Case
 from drillwave.errors import InputError
+from drillwave.results import Result
 from drillwave.string.grid import GRAVITY, Grid
 from drillwave.units import from_si
 
@@ -108,7 +109,7 @@ def _label(scale: float) -> str:
 
 
 @dataclass(frozen=True, eq=False)
-class AttenuationResult:
+class AttenuationResult(Result):
     """Attenuation between two sensors against bit depth (Shor 2016 Fig. 4.20).
 
     Attributes
@@ -196,7 +197,7 @@ class AttenuationResult:
 
 
 @dataclass(frozen=True, eq=False)
-class RecorderResult:
+class RecorderResult(Result):
     """Acceleration the AOT produces at a recorder as the tool moves (Shor 2016 Fig. 4.24).
 
     Attributes

@@ -46,6 +46,7 @@ import numpy as np
 
 from drillwave.case import Case
 from drillwave.errors import InputError
+from drillwave.results import Result
 
 DEFAULT_RPM_MIN = 20.0
 """Lowest surface rotary speed of the default bounce diagram [rpm]."""
@@ -235,7 +236,7 @@ def bit_dynamic_stiffness(
 
 
 @dataclass(frozen=True, eq=False)
-class BounceResult:
+class BounceResult(Result):
     """A bit-bounce phase diagram (Shor 2016 Fig. 4.7 / 4.8).
 
     Attributes

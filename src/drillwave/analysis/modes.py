@@ -25,6 +25,7 @@ import numpy as np
 from drillwave.analysis import setup
 from drillwave.case import Case
 from drillwave.errors import InputError
+from drillwave.results import Result
 
 _OPTION = "<command line>"
 _COARSE_PER_MODE = 400
@@ -106,7 +107,7 @@ def refine_peaks(response, coarse_hz: np.ndarray, peaks_hz: np.ndarray) -> np.nd
 
 
 @dataclass(frozen=True, eq=False)
-class ModesResult:
+class ModesResult(Result):
     """Natural frequencies and mode shapes of a string.
 
     Attributes

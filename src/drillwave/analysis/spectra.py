@@ -40,6 +40,7 @@ import numpy as np
 from drillwave.analysis import setup
 from drillwave.case import Case
 from drillwave.errors import InputError
+from drillwave.results import Result
 from drillwave.string.builder import shallowest_bit_depth_m
 from drillwave.string.grid import Grid
 from drillwave.units import convert, from_si
@@ -422,7 +423,7 @@ def sensor_node(grid: Grid, mode: str, value: float) -> int:
 
 
 @dataclass(frozen=True, eq=False)
-class SpectraResult:
+class SpectraResult(Result):
     """A frequency intensity map (Shor 2016 Fig. 4.12–4.14).
 
     Attributes
@@ -535,7 +536,7 @@ class SpectraResult:
 
 
 @dataclass(frozen=True, eq=False)
-class FormationSpectraResult:
+class FormationSpectraResult(Result):
     """Response against frequency for several bit–rock stiffnesses (Shor 2016 §4.8.1).
 
     Attributes

@@ -79,6 +79,7 @@ from drillwave.frequency.elements import (
     sweep_down,
     sweep_up,
 )
+from drillwave.results import Result
 
 _WHERE = "<argument>"
 SOURCE_KINDS = ("force", "displacement")
@@ -138,7 +139,7 @@ class LumpedLoad:
 
 
 @dataclass(frozen=True, eq=False)
-class Response:
+class Response(Result):
     """Steady harmonic response at every node.
 
     Attributes

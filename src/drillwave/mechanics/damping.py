@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.results import Result
 from drillwave.string.grid import Grid
 
 MOTIONS = ("axial", "torsional")
@@ -485,7 +486,7 @@ class DampingModel:
 
 
 @dataclass(frozen=True, eq=False)
-class DampingBreakdown:
+class DampingBreakdown(Result):
     """Damping per unit length along the string, by source.
 
     Attributes

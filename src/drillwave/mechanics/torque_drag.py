@@ -62,6 +62,7 @@ from numba import njit
 
 from drillwave.errors import InputError
 from drillwave.mechanics.buckling import BucklingResult, buckling_check
+from drillwave.results import Result
 from drillwave.string.grid import GRAVITY, Grid
 
 MODES = ("trip_out", "trip_in", "rotating", "rotating_on_bottom", "sliding")
@@ -295,7 +296,7 @@ def node_normal_force(normal_force_n) -> np.ndarray:
 
 
 @dataclass(frozen=True, eq=False)
-class TorqueDragResult:
+class TorqueDragResult(Result):
     """Soft-string torque and drag along the string for one bit depth.
 
     Attributes
@@ -592,7 +593,7 @@ def torque_drag(
 
 
 @dataclass(frozen=True, eq=False)
-class BroomstickResult:
+class BroomstickResult(Result):
     """Hookload against bit depth per friction factor and mode (a broomstick chart).
 
     Attributes

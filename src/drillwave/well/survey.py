@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.results import Result
 from drillwave.units import from_si
 
 _SERIES_BELOW = 1e-4
@@ -251,7 +252,7 @@ class SurveyPoints:
 
 
 @dataclass(frozen=True, eq=False)
-class Survey:
+class Survey(Result):
     """A directional survey and its minimum-curvature well path.
 
     Build it with :func:`survey_from_stations`, :func:`drillwave.io.surveys.read_survey` or a

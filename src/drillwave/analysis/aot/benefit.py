@@ -12,12 +12,13 @@ from drillwave.analysis.aot.criterion import (
 from drillwave.analysis.aot.response import AotResponse, aot_response
 from drillwave.case import Case
 from drillwave.errors import InputError
+from drillwave.results import Result
 from drillwave.string.builder import build_grid
 from drillwave.string.grid import GRAVITY, Grid
 
 
 @dataclass(frozen=True, eq=False)
-class AotBenefit:
+class AotBenefit(Result):
     """What the AOT buys while sliding: WOB and hookload with and without the tool.
 
     Attributes

@@ -25,12 +25,13 @@ from drillwave.case import Case
 from drillwave.errors import InputError
 from drillwave.frequency.elements import LineParameters, line_parameters
 from drillwave.frequency.greens import greens_function
+from drillwave.results import Result
 from drillwave.string.builder import build_grid, well_survey
 from drillwave.string.grid import Grid
 
 
 @dataclass(frozen=True, eq=False)
-class AotPlacementResult:
+class AotPlacementResult(Result):
     """Dynamic fraction over bit depth × AOT-to-bit distance (Shor 2016 Fig. 4.4, 4.23).
 
     Attributes

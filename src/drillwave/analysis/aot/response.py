@@ -18,12 +18,13 @@ from drillwave.analysis.coulomb import self_consistent_response
 from drillwave.case import Case
 from drillwave.errors import InputError
 from drillwave.frequency.solve import Source, solve
+from drillwave.results import Result
 from drillwave.string.builder import build_grid
 from drillwave.string.grid import Grid
 
 
 @dataclass(frozen=True, eq=False)
-class AotResponse:
+class AotResponse(Result):
     """The string's response to its AOTs at one bit depth (Shor 2016 Fig. 4.3, 4.21–4.22).
 
     Attributes
