@@ -14,12 +14,10 @@ import time
 import numpy as np
 
 from benchmarks.harness import Benchmark
-from drillwave.analysis import setup
 from drillwave.analysis.aot import aot, dynamic_fraction, dynamic_friction
-from drillwave.analysis.setup import normal_force_for_damping
 from drillwave.case import load_case
 from drillwave.frequency.solve import Source, solve
-from drillwave.string.builder import build_grid
+from drillwave.model import build_model
 
 DEPTHS = 40
 POSITIONS = 60
@@ -38,14 +36,14 @@ def _map(case, depths, distances):
 
 
 def _baseline_one_depth(case, depth, distances):
-    grid = build_grid(case, depth)
-    normal = normal_force_for_damping(case, grid)
-    mu_s = setup.friction_per_element(case, grid, static=True)
-    index, comp = setup.aot_components(case)[0]
-    force = setup.aot_force_n(case, comp)
-    f = [setup.aot_frequency_hz(case, comp)]
-    damping = setup.damping_for(case, grid, "axial", f, normal_force_n=normal)
-    top, bit = setup.top_boundary(case, "axial"), setup.bit_boundary(case, "axial")
+    model = build_model(case, bit_depth_m=depth)
+    grid = model.grid
+    normal, mu_s = model.wall.normal_force_n, model.wall.static
+    (tool,) = model.aots
+    force = tool.force_n
+    f = [tool.frequency_hz]
+    damping = model.damping_per_length(f)
+    top, bit = model.top, model.bit
     out = []
     for d in distances:
         node = grid.node_at(grid.bit_depth_m - d)

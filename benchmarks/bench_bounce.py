@@ -19,12 +19,11 @@ LEVELS = (25.0, 50.0, 100.0)
 
 
 def _setup():
-    from drillwave.analysis.setup import bit_rock_stiffness, top_boundary
     from drillwave.case import load_case
-    from drillwave.string.builder import build_grid
+    from drillwave.model import build_model
 
-    case = load_case("vibounce")
-    return case, build_grid(case), top_boundary(case, "axial", "rig"), bit_rock_stiffness(case)
+    model = build_model(load_case("vibounce"), top="rig", bit="rock")
+    return model.case, model.grid, model.top, model.bit.spring
 
 
 def _baseline(grid, top, rock, rpm, levels):

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from benchmarks.harness import Benchmark
-from drillwave.frequency.boundaries import rig_boundary, rock_boundary
+from drillwave.attachments import rig_boundary, rock_boundary
 from drillwave.frequency.elements import LineParameters
 from drillwave.frequency.solve import Source, solve
 

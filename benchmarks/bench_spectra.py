@@ -19,17 +19,15 @@ N_DEPTHS = 40
 
 
 def benchmarks() -> list[Benchmark]:
-    from drillwave.analysis import setup
-    from drillwave.analysis.spectra import case_damping, spectra
+    from drillwave.analysis.spectra import spectra
     from drillwave.case import load_case
     from drillwave.frequency.solve import Source, solve
-    from drillwave.string.builder import build_grid
+    from drillwave.model import build_model
 
     case = load_case("horizontal-aot")
     depths = np.linspace(0.3 * case.bit_depth_m, case.bit_depth_m, N_DEPTHS)
-    grid = build_grid(case)
-    top = setup.top_boundary(case, "axial")
-    bit = setup.bit_boundary(case, "axial")
+    model = build_model(case)
+    grid, top, bit = model.grid, model.top, model.bit
     source = (Source(grid.n_elements, 1.0),)
 
     def full_map():
@@ -39,7 +37,7 @@ def benchmarks() -> list[Benchmark]:
         return spectra(case, bit_depths_m=[case.bit_depth_m], frequency_hz=FREQUENCIES_HZ)
 
     def one_depth_loop():
-        damping = case_damping(case, grid, "axial", FREQUENCIES_HZ)
+        damping = model.damping_per_length(FREQUENCIES_HZ)
         damping = np.broadcast_to(damping, (grid.n_elements, FREQUENCIES_HZ.size))
         out = np.empty(FREQUENCIES_HZ.size)
         for k, f in enumerate(FREQUENCIES_HZ):

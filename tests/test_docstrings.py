@@ -1,7 +1,7 @@
 """Every public function and method of drillwave documents every one of its arguments.
 
 Source: python-control's practice ("every argument is documented", its
-``doc/test_docstrings.py``) and DESIGN.md's numpydoc convention. The check is structural, so
+``doc/test_docstrings.py``) and the package's numpydoc convention. The check is structural, so
 there is no tolerance: every public callable must have a docstring, and every parameter name of
 its signature (except ``self``/``cls``) must appear in it as a word, preferably as a numpydoc
 ``name : type`` line in its ``Parameters`` section. Every public frozen dataclass must have a
@@ -94,9 +94,20 @@ def _failures() -> tuple[list[str], int]:
 
 def test_the_walk_finds_the_package():
     # Guard against a vacuous pass: the walk must reach the subpackages and their callables.
-    # Source: the package layout in DESIGN.md (well, string, mechanics, frequency, analysis).
+    # Source: the package layout (README.md: well, string, mechanics, frequency, analysis).
     names = {m.__name__ for m in _modules()}
-    for sub in ("well.survey", "string.grid", "mechanics.torque_drag", "frequency.solve"):
+    for sub in (
+        "well.survey",
+        "string.grid",
+        "mechanics.torque_drag",
+        "frequency.solve",
+        "results",
+        "cli.command",
+        "cli.table",
+        "cli.parse",
+        "analysis.check",
+        "report",
+    ):
         assert f"drillwave.{sub}" in names
     count = sum(1 for m in _modules() for _ in _callables(m))
     assert count > 100, count

@@ -25,7 +25,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.integrate import solve_ivp  # noqa: E402
 
-from drillwave.frequency.boundaries import Boundary  # noqa: E402
+from drillwave.attachments import Attachment  # noqa: E402
 from drillwave.frequency.elements import LineParameters, transfer_matrices  # noqa: E402
 from drillwave.frequency.modes import natural_frequencies  # noqa: E402
 from drillwave.frequency.solve import Source, solve  # noqa: E402
@@ -42,9 +42,11 @@ FIGSIZE = (7, 4)
 
 # The long-string and uniform-rod set-ups are the tests' own (one definition of each).
 sys.dont_write_bytecode = True  # leave no __pycache__ in tests/
-sys.path.insert(0, str(ROOT / "tests"))
+for _folder in ("", "analysis", "frequency", "mechanics"):
+    sys.path.insert(0, str(ROOT / "tests" / _folder))
+import conftest as tc  # noqa: E402  (the shared builders behind the tests' fixtures)
 import test_bounce as tb  # noqa: E402
-import test_frequency_stability as ts  # noqa: E402
+import test_stability as ts  # noqa: E402
 import test_torque_drag as ttd  # noqa: E402
 
 
@@ -60,7 +62,7 @@ def _save(fig, name):
 
 
 def _iscwsa_listed(name):
-    """MD, inc, azi, TVD columns in file units (as tests/test_survey_io.py parses them)."""
+    """MD, inc, azi, TVD columns in file units (as tests/io/test_survey_io.py parses them)."""
     text = (REFERENCE / name).read_text().replace(",", ".")
     return np.loadtxt(text.splitlines(), delimiter="\t")
 
@@ -76,7 +78,7 @@ def _vendor_listed():
 
 
 def fig_surveys():
-    """tests/test_survey_io.py: ISCWSA #1–#3 and the vendor report, TVD ours − listed."""
+    """tests/io/test_survey_io.py: ISCWSA #1–#3 and the vendor report, TVD ours − listed."""
     fig, (ax1, ax2) = plt.subplots(2, 1, figsize=FIGSIZE, sharex=False)
     worst = {}
     for name, unit, style in [
@@ -124,7 +126,8 @@ def fig_surveys():
 
 def _ode_profiles(mode, md_out, bit_md, shoe, mu_cased, mu_open, w, r):
     """solve_ivp (DOP853, rtol 1e-10) of the continuous soft-string ODE of
-    tests/test_torque_drag.py::_ode_reference, from the bit up, evaluated at ``md_out``."""
+    tests/mechanics/test_torque_drag.py::_ode_reference, from the bit up, evaluated at
+    ``md_out``."""
     sign = {"trip_out": 1.0, "trip_in": -1.0, "rotating": 0.0}[mode]
     rot = 1.0 if mode == "rotating" else 0.0
     _, _, eob = ttd._well(0.0)
@@ -149,8 +152,9 @@ def _ode_profiles(mode, md_out, bit_md, shoe, mu_cased, mu_open, w, r):
 
 
 def fig_torque_drag():
-    """tests/test_torque_drag.py::test_against_accurate_ode_integration: vertical → 3°/30 m
-    build → 60° tangent, shoe at 800 m (μ 0.2 cased / 0.35 open), 30 ft elements, bit 3000 m."""
+    """tests/mechanics/test_torque_drag.py::test_against_accurate_ode_integration: vertical →
+    3°/30 m build → 60° tangent, shoe at 800 m (μ 0.2 cased / 0.35 open), 30 ft elements,
+    bit 3000 m."""
     bit_md, shoe, mu_c, mu_o = 3000.0, 800.0, 0.2, 0.35
     rho_mud, mass, r = 1200.0, 29.02, 0.1651 / 2
     md = ttd.joints(bit_md)
@@ -207,7 +211,7 @@ def fig_torque_drag():
 
 
 def fig_modes():
-    """tests/test_frequency_modes.py::test_uniform_rod_modes: 2500 m rod of 83 elements."""
+    """tests/frequency/test_modes.py::test_uniform_rod_modes: 2500 m rod of 83 elements."""
     E, G, RHO, INCH = 2.07e11, 7.93e10, 7850.0, 0.0254
     length = 2500.0
     jp = np.pi / 32 * ((5 * INCH) ** 4 - (4.276 * INCH) ** 4)
@@ -224,10 +228,10 @@ def fig_modes():
         )
         v = math.sqrt(modulus / RHO)
         for bit, closed, marker, bname in [
-            (Boundary.free(), (2 * n - 1) * v / (4 * length), "o", "fixed–free"),
-            (Boundary.fixed(), n * v / (2 * length), "s", "fixed–fixed"),
+            (Attachment.free(), (2 * n - 1) * v / (4 * length), "o", "fixed–free"),
+            (Attachment.fixed(), n * v / (2 * length), "s", "fixed–fixed"),
         ]:
-            f = natural_frequencies(p, motion="axial", top=Boundary.fixed(), bit=bit)
+            f = natural_frequencies(p, motion="axial", top=Attachment.fixed(), bit=bit)
             rel = np.abs(f - closed) / closed
             worst = max(worst, rel.max())
             label = f"{motion}, {bname}"
@@ -257,7 +261,7 @@ def fig_modes():
 
 def _naive_float64_bit_displacement(p, f, c, loads, amplitude):
     """U at the bit for a force at the bit by the plain float64 product top → bit (the
-    algorithm of the mpmath reference in tests/test_frequency_stability.py, in float64)."""
+    algorithm of the mpmath reference in tests/frequency/test_stability.py, in float64)."""
     w = 2 * np.pi * f
     n = p.n_elements
     kap = np.zeros((n + 1, f.size), dtype=complex)
@@ -287,7 +291,7 @@ def _naive_float64_bit_displacement(p, f, c, loads, amplitude):
 
 
 def fig_stability():
-    """tests/test_frequency_stability.py: 11 627 m, 406 elements, force 1e4 N at the bit."""
+    """tests/frequency/test_stability.py: 11 627 m, 406 elements, force 1e4 N at the bit."""
     p, lateral = ts.long_string()
     n = p.n_elements
     loads = ts.loads_for(n)
@@ -377,11 +381,11 @@ def fig_stability():
 
 
 def fig_bounce():
-    """tests/test_bounce.py::test_bit_stiffness_matches_closed_form_uniform_rod_on_rig: 2000 m
-    uniform 5 in pipe in air under a 15 t rig, undamped, 400 RPMs 20–250."""
+    """tests/analysis/test_bounce.py::test_bit_stiffness_matches_closed_form_uniform_rod_on_rig:
+    2000 m uniform 5 in pipe in air under a 15 t rig, undamped, 400 RPMs 20–250."""
     from drillwave.analysis.bounce import bounce
 
-    case = tb.uniform_case()
+    case = tc.build_uniform_pipe_case(**tb.UNIFORM_CASE)
     res = bounce(case, levels=[0.0], n_rpm=400)
     k_cf = tb.closed_form_bit_stiffness(case, res.frequency_hz)
     k = res.bit_dynamic_stiffness_n_per_m[0]

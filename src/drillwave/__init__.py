@@ -5,10 +5,69 @@ design on the transmission of axial and torsional vibrations from the bit and mi
 control strategies* (PhD dissertation, UT Austin), and goes beyond it.
 
 SI units inside (m, kg, s, N, N·m, rad, Pa); oilfield units at the edges.
+
+The public API has one function per command-line verb, named after it::
+
+    import drillwave as dw
+
+    case = dw.load_case("horizontal-aot")          # an embedded case, or a case file
+    td = dw.torque_drag(case)                      # drillwave torque-drag
+    print(td.summary())                            # what the command line prints
+    td.to_dataframe()                              # the numbers, SI columns
+    td.plot()                                      # a matplotlib Figure
+    deeper = case.replace(operation={"bit_depth": "9000 ft"})
+    dw.modes(deeper, motion="torsional", count=3)  # drillwave modes --motion torsional
+
+Every function that takes a case also takes an embedded case name or a case file path. Its
+arguments are SI numbers (``bit_depths_m=[2500.0, 3000.0]``); a bad argument raises
+:class:`InputError` with ``parameter`` naming it. Every result has ``to_json()``,
+``to_dataframe()``, ``summary(units=None)``, ``plot()`` and a notebook view
+(:class:`drillwave.results.Result`).
+
+Verbs: :func:`survey` (a survey file), :func:`check`, :func:`torque_drag`, :func:`modes`,
+:func:`bounce`, :func:`spectra`, :func:`aot`, :func:`attenuation`, :func:`recorder`,
+:func:`report`, :func:`demo`; and :func:`broomstick`, :func:`formation_spectra`,
+:func:`aot_response`, :func:`aot_benefit` (in the report). Note that ``drillwave.report`` is
+the function; the report module's other contents import with ``from drillwave.report import``.
 """
 
+from drillwave.analysis.aot import aot, aot_benefit, aot_response
+from drillwave.analysis.attenuation import attenuation, recorder
+from drillwave.analysis.bounce import bounce
+from drillwave.analysis.check import check
+from drillwave.analysis.modes import modes
+from drillwave.analysis.spectra import formation_spectra, spectra
+from drillwave.analysis.torque_drag import broomstick, torque_drag
+from drillwave.case import Case, as_case, embedded_case_names, load_case
 from drillwave.errors import InputError
+from drillwave.io.surveys import read_survey as survey
+from drillwave.report import demo, demo_cases, report
+from drillwave.results import Result
 
 __version__ = "0.1.0"
 
-__all__ = ["InputError", "__version__"]
+__all__ = [
+    "Case",
+    "InputError",
+    "Result",
+    "__version__",
+    "aot",
+    "aot_benefit",
+    "aot_response",
+    "as_case",
+    "attenuation",
+    "bounce",
+    "broomstick",
+    "check",
+    "demo",
+    "demo_cases",
+    "embedded_case_names",
+    "formation_spectra",
+    "load_case",
+    "modes",
+    "recorder",
+    "report",
+    "spectra",
+    "survey",
+    "torque_drag",
+]

@@ -1,6 +1,6 @@
 """Case files: everything the user states about a well, a string and an operating point.
 
-A case is YAML (see CONTRACT.md), validated once at load into frozen models whose quantities
+A case is YAML (docs/interface.md), validated once at load into frozen models whose quantities
 are SI floats. A quantity is a bare number, taken in the case's unit system (``units:
 oilfield`` or ``si``; per-field defaults in :data:`drillwave.units.DEFAULT_UNITS`), or a string
 with its unit (``"5 in"``, ``"19.5 lb/ft"``, ``"10 ppg"``). Relative paths are relative to the
@@ -17,6 +17,7 @@ them refuses a case without a ``friction`` section.
 from __future__ import annotations
 
 from importlib import resources
+from os import PathLike
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -43,10 +44,17 @@ COMPONENT_KINDS = (
 """Component kinds a ``string`` entry may have."""
 
 
+class _SI(float):
+    """A value already in SI (a field of a validated case that :meth:`Case.replace` keeps):
+    the quantity validators take it as it is, whatever the unit system."""
+
+
 def _quantity(kind: str):
     """A pydantic before-validator converting a case quantity of ``kind`` to SI."""
 
     def convert(value: Any, info: ValidationInfo) -> float:
+        if isinstance(value, _SI):
+            return float(value)
         system = (info.context or {}).get("units", "si")
         try:
             return to_si(value, kind, system)
@@ -438,6 +446,126 @@ class Case(_Model):
             )
         return self.friction
 
+    def replace(self, **sections: Any) -> Case:
+        """A validated copy with some top-level sections replaced or merged.
+
+        Each keyword names a top-level field of the case (``operation``, ``friction``,
+        ``string``, ``well``, ``damping``, ``units``, ``name`` ...). A mapping given for a
+        section that is a mapping is merged into it key by key (``operation={"bit_depth":
+        "9000 ft"}`` changes the bit depth and keeps the rest of the operation); any other value
+        (a list for ``string``, ``None`` to remove an optional section, a section model)
+        replaces the section. New quantities are written as in a case file: strings with a
+        unit or bare numbers in the case's unit system; the copy is validated exactly as a
+        loaded case is. The case itself is not changed (it is frozen).
+
+        Parameters
+        ----------
+        **sections
+            Section name → new value or mapping to merge.
+
+        Returns
+        -------
+        Case
+            The new case, with the same ``source`` and ``base_dir``.
+
+        Raises
+        ------
+        InputError
+            For an unknown section (``parameter`` the keyword), or a value that breaks a rule
+            of the case schema: ``parameter`` is the section and ``where`` the field path
+            (``operation.bit_depth``).
+
+        Examples
+        --------
+        >>> deeper = case.replace(operation={"bit_depth": "9000 ft"})  # doctest: +SKIP
+        """
+        allowed = [name for name in type(self).model_fields if name not in ("source", "base_dir")]
+        data = _as_si_mapping(self)
+        for key, value in sections.items():
+            if key not in allowed:
+                raise InputError(
+                    f"'{key}' is not a section of a case; sections are {', '.join(allowed)}",
+                    parameter=key,
+                )
+            value = _as_si_value(value)
+            current = data.get(key)
+            if isinstance(value, dict) and isinstance(current, dict) and key != "string":
+                value = {**current, **value}
+            data[key] = value
+        try:
+            case = _validated(data, source=self.source)
+        except InputError as exc:
+            top = (exc.where or "").split(".")[0].split("[")[0]
+            if top in sections:
+                raise InputError(exc.message, parameter=top, where=exc.where) from None
+            raise
+        return case.model_copy(update={"source": self.source, "base_dir": self.base_dir})
+
+
+_KEPT_AS_WRITTEN = frozenset({"stations", "plan"})
+"""Fields a case keeps as written (converted where used), not as SI values."""
+
+
+def _as_si_value(value: Any) -> Any:
+    """A section value for :meth:`Case.replace`: models become mappings of SI-marked values."""
+    if isinstance(value, BaseModel):
+        return _as_si_mapping(value)
+    if isinstance(value, list | tuple):
+        return [_as_si_value(v) for v in value]
+    return value
+
+
+def _as_si_mapping(model: BaseModel) -> dict[str, Any]:
+    """A validated model as a mapping whose numbers are marked as SI (:class:`_SI`)."""
+    out: dict[str, Any] = {}
+    for name in type(model).model_fields:
+        if name in ("source", "base_dir"):
+            continue
+        value = getattr(model, name)
+        if name in _KEPT_AS_WRITTEN:
+            out[name] = value
+        elif isinstance(value, BaseModel):
+            out[name] = _as_si_mapping(value)
+        elif isinstance(value, list):
+            out[name] = [_as_si_mapping(v) if isinstance(v, BaseModel) else _mark(v) for v in value]
+        else:
+            out[name] = _mark(value)
+    return out
+
+
+def _mark(value: Any) -> Any:
+    return _SI(value) if type(value) is float else value
+
+
+def as_case(case: Case | str | Path) -> Case:
+    """The case to analyse: a :class:`Case` as it is, or one loaded by name or path.
+
+    Parameters
+    ----------
+    case : Case, str or Path
+        A validated case, the name of an embedded case (``"vibounce"``), or a case file. An
+        object built from a case that carries it as ``.case`` (a
+        :class:`drillwave.model.StringModel`, which some analyses take instead of a case) is
+        returned unchanged.
+
+    Returns
+    -------
+    Case
+
+    Raises
+    ------
+    InputError
+        For anything else (``parameter="case"``), or what :func:`load_case` raises.
+    """
+    if isinstance(case, Case) or isinstance(getattr(case, "case", None), Case):
+        return case
+    if isinstance(case, str | PathLike):
+        return load_case(case)
+    raise InputError(
+        f"expected a Case, an embedded case name or a case file, got {type(case).__name__}",
+        parameter="case",
+    )
+
 
 # ---------------------------------------------------------------------------------------------
 # Loading
@@ -511,6 +639,12 @@ def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None
     InputError
         Naming ``source``, the field path and the rule broken.
     """
+    case = _validated(data, source=source)
+    return case.model_copy(update={"source": source, "base_dir": base_dir})
+
+
+def _validated(data: Any, *, source: str) -> Case:
+    """The schema check of a case mapping (loading and :meth:`Case.replace` alike)."""
     if not isinstance(data, dict):
         raise InputError(
             "a case file must be a YAML mapping (name:, well:, string:, ...)", file=source
@@ -521,10 +655,9 @@ def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None
             f"'{units}' is not allowed: units must be oilfield or si", file=source, where="units"
         )
     try:
-        case = Case.model_validate(data, context={"units": units})
+        return Case.model_validate(data, context={"units": units})
     except pydantic.ValidationError as exc:
         _raise_validation(exc, source)
-    return case.model_copy(update={"source": source, "base_dir": base_dir})
 
 
 def embedded_case_names() -> list[str]:

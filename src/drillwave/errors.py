@@ -59,8 +59,11 @@ class InputError(ValueError):
         """A copy with the file and/or a place prefix filled in where missing.
 
         ``where`` is prefixed to an existing place: ``located(where="string[2]")`` on an
-        error at ``od`` gives ``string[2].od``.
+        error at ``od`` gives ``string[2].od``. An error about a function argument
+        (:attr:`parameter` set) is returned as it is.
         """
+        if self.parameter is not None:  # an argument's error stays the argument's
+            return self
         new_where = self.where
         if where:
             new_where = f"{where}.{self.where}" if self.where else where

@@ -1,8 +1,14 @@
 """An HTML report with every analysis that applies to a case (``drillwave report``/``demo``).
 
 Each analysis writes a figure (PNG) and its JSON next to ``index.html``. An analysis applies
-when the case has what it needs (a rig for the axial rig boundary, an AOT for the placement
-map, ...); the report says which were skipped and why.
+when the case has what it needs (a friction section for torque and drag, a rig and a bit with
+lobes for bit bounce, an AOT for the AOT analyses); the report says which were skipped and why.
+
+:func:`report` and :func:`demo` are the functions behind the verbs (``drillwave.report`` and
+``drillwave.demo`` at the package top); :func:`write_report` and :func:`write_demo` are the
+same returning the JSON summary as a dict. Note that ``import drillwave`` binds the name
+``drillwave.report`` to the *function*; import this module's contents with ``from
+drillwave.report import ...``.
 """
 
 from __future__ import annotations
@@ -10,18 +16,37 @@ from __future__ import annotations
 import html
 import json
 import sys
-from collections.abc import Callable
-from dataclasses import dataclass
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
 from pathlib import Path
 
-from drillwave.case import Case, load_case
+from drillwave.case import Case, as_case
 from drillwave.errors import InputError
+from drillwave.io.json import jsonable
+from drillwave.results import Result
+
+DEMO_CASES = ("horizontal-aot", "vibounce")
+"""Cases ``drillwave demo`` runs: the default (a horizontal well with an AOT) and the
+bit-bounce case of Shor (2016) Tables 4.1-4.2."""
+
+DEMO_FOLDER = "drillwave-demo"
+"""Folder ``drillwave demo`` writes to by default."""
 
 
 @dataclass(frozen=True)
 class Analysis:
     """One report entry: ``run(case)`` returns a result with ``.plot()`` and ``.to_json()``,
-    or ``None`` with ``why`` when it does not apply."""
+    or raises :class:`NotApplicable` saying why it does not apply.
+
+    Attributes
+    ----------
+    name : str
+        File stem of its figure and JSON (``torque-drag``).
+    title : str
+        Heading in ``index.html``.
+    run : callable
+        ``run(case) -> Result``.
+    """
 
     name: str
     title: str
@@ -32,75 +57,309 @@ class NotApplicable(Exception):
     """Raised by an analysis that does not apply to a case (the message says why)."""
 
 
+# ---------------------------------------------------------------------------------------------
+# The analyses of a report, each through the public function of its verb
+
+
 def _survey(case: Case):
     from drillwave.string.builder import well_survey
 
     return well_survey(case)
 
 
-def _torque_drag(case: Case):
-    from drillwave.analysis.torque_drag import torque_drag as torque_drag_for_case
-    from drillwave.string.builder import build_grid
-
+def _needs_friction(case: Case) -> None:
     if case.friction is None:
         raise NotApplicable("the case has no friction section")
-    return torque_drag_for_case(case, build_grid(case))
+
+
+def _torque_drag(case: Case):
+    from drillwave.analysis.torque_drag import torque_drag
+
+    _needs_friction(case)
+    return torque_drag(case)
 
 
 def _broomstick(case: Case):
     from drillwave.analysis.torque_drag import broomstick
 
-    if case.friction is None:
-        raise NotApplicable("the case has no friction section")
+    _needs_friction(case)
     return broomstick(case)
 
 
-ANALYSES: list[Analysis] = [
+def _axial_modes(case: Case):
+    from drillwave.analysis.modes import modes
+
+    return modes(case, motion="axial")
+
+
+def _torsional_modes(case: Case):
+    from drillwave.analysis.modes import modes
+
+    return modes(case, motion="torsional")
+
+
+def _bounce(case: Case):
+    from drillwave.analysis.bounce import bounce
+
+    if case.rig is None or case.bit is None or case.bit.lobes is None:
+        raise NotApplicable("bit bounce needs a rig section and a bit with lobes")
+    return bounce(case)
+
+
+def _spectra(case: Case):
+    from drillwave.analysis.spectra import spectra
+
+    return spectra(case, sensor="bit")
+
+
+def _formations(case: Case):
+    from drillwave.analysis.spectra import formation_spectra
+
+    return formation_spectra(case)
+
+
+def _needs_aot(case: Case) -> None:
+    if not any(c.kind == "aot" for c in case.string):
+        raise NotApplicable("the case has no AOT")
+
+
+def _aot_response(case: Case):
+    from drillwave.analysis.aot import aot_response
+
+    _needs_aot(case)
+    return aot_response(case)
+
+
+def _aot_placement(case: Case):
+    from drillwave.analysis.aot import aot
+
+    _needs_aot(case)
+    return aot(case)
+
+
+def _aot_benefit(case: Case):
+    from drillwave.analysis.aot import aot_benefit
+
+    _needs_aot(case)
+    return aot_benefit(case)
+
+
+ANALYSES: tuple[Analysis, ...] = (
     Analysis("survey", "Well path: plan view, vertical section, dogleg severity", _survey),
     Analysis("torque-drag", "Soft-string torque and drag", _torque_drag),
     Analysis(
         "broomstick", "Hookload against bit depth by friction factor (broomstick)", _broomstick
     ),
-]
-"""The analyses a report runs, in order. Later modules append theirs."""
+    Analysis("modes-axial", "Axial natural frequencies and mode shapes", _axial_modes),
+    Analysis("modes-torsional", "Torsional natural frequencies and mode shapes", _torsional_modes),
+    Analysis(
+        "bounce", "Bit-bounce phase diagram against surface RPM (Shor 2016 Fig. 4.7)", _bounce
+    ),
+    Analysis(
+        "spectra", "Response near the bit against frequency and bit depth (Fig. 4.12)", _spectra
+    ),
+    Analysis(
+        "formations", "Response near the bit by formation stiffness (Fig. 4.13-4.14)", _formations
+    ),
+    Analysis("aot-response", "AOT response along the string (Fig. 4.3/4.21)", _aot_response),
+    Analysis("aot-placement", "AOT placement map (Fig. 4.4/4.23)", _aot_placement),
+    Analysis(
+        "aot-benefit",
+        "What the AOT buys: sliding hookload and WOB with and without it",
+        _aot_benefit,
+    ),
+)
+"""The analyses a report runs, in order."""
 
 
-def _extra_analyses() -> list[Analysis]:
-    try:
-        from drillwave.analysis.verbs import report_analyses
-    except ImportError:
-        return []
-    return report_analyses(NotApplicable)
+# ---------------------------------------------------------------------------------------------
+# Results
 
 
-def write_report(
-    case_name: str, folder: Path, *, units: str | None = None, progress: bool = True
-) -> dict:
+@dataclass(frozen=True, eq=False)
+class ReportResult(Result):
+    """What :func:`report` wrote.
+
+    Attributes
+    ----------
+    case : str
+        The case's name.
+    folder : str
+        The report's folder (``index.html`` inside).
+    analyses : tuple of dict
+        Per analysis written: ``name``, ``title``, ``figure`` and ``json`` (file names).
+    skipped : dict of str to str
+        Analyses that do not apply to the case → why.
+    """
+
+    case: str
+    folder: str
+    analyses: tuple
+    skipped: dict = field(default_factory=dict)
+
+    @property
+    def index(self) -> Path:
+        """Path of the report's ``index.html``."""
+        return Path(self.folder) / "index.html"
+
+    def to_json(self) -> dict:
+        """``{"case", "folder", "analyses": [names], "skipped": {name: why}}``."""
+        return {
+            "case": self.case,
+            "folder": self.folder,
+            "analyses": [a["name"] for a in self.analyses],
+            "skipped": dict(self.skipped),
+        }
+
+    def to_dataframe(self):
+        """One row per analysis, written or skipped (``name, title, figure, json, skipped``).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        rows = [{**a, "skipped": None} for a in self.analyses]
+        rows += [
+            {"name": k, "title": None, "figure": None, "json": None, "skipped": v}
+            for k, v in self.skipped.items()
+        ]
+        columns = ["name", "title", "figure", "json", "skipped"]
+        return pd.DataFrame(rows, columns=columns).assign(case=self.case)
+
+    def summary(self, units: str | None = None) -> str:
+        """``wrote FOLDER/index.html (N analyses)``.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol; the line has no quantities.
+        """
+        self.display_units(units)
+        return f"wrote {self.index} ({len(self.analyses)} analyses)"
+
+
+@dataclass(frozen=True, eq=False)
+class DemoResult(Result):
+    """What :func:`demo` wrote: one report per case and an ``index.html`` linking them.
+
+    Attributes
+    ----------
+    folder : str
+        The demo's folder.
+    reports : tuple of ReportResult
+        One per case, in ``folder/<case>/``.
+    """
+
+    folder: str
+    reports: tuple
+
+    def to_json(self) -> dict:
+        """``{"folder", "cases": [each report's JSON]}``."""
+        return {"folder": self.folder, "cases": [r.to_json() for r in self.reports]}
+
+    def to_dataframe(self):
+        """One row per case and analysis (:meth:`ReportResult.to_dataframe` stacked).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        return pd.concat([r.to_dataframe() for r in self.reports], ignore_index=True)
+
+    def summary(self, units: str | None = None) -> str:
+        """``wrote FOLDER/index.html (N analyses)``, N over all cases.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol; the line has no quantities.
+        """
+        self.display_units(units)
+        count = sum(len(r.analyses) for r in self.reports)
+        return f"wrote {Path(self.folder) / 'index.html'} ({count} analyses)"
+
+
+@dataclass(frozen=True, eq=False)
+class CaseNames(Result):
+    """The embedded cases (``drillwave demo --list``).
+
+    Attributes
+    ----------
+    names : tuple of str
+        Names, sorted; each loads with :func:`drillwave.load_case`.
+    """
+
+    names: tuple
+
+    def to_json(self) -> dict:
+        """``{"cases": [names]}``."""
+        return {"cases": list(self.names)}
+
+    def to_dataframe(self):
+        """One row per case (column ``case``).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        return pd.DataFrame({"case": list(self.names)})
+
+    def summary(self, units: str | None = None) -> str:
+        """One name per line.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol; the lines have no quantities.
+        """
+        self.display_units(units)
+        return "\n".join(self.names)
+
+
+# ---------------------------------------------------------------------------------------------
+# The verbs
+
+
+def report(
+    case: Case | str, folder: str | Path, *, units: str | None = None, progress: bool = False
+) -> ReportResult:
     """Run every analysis that applies to a case; write figures, JSON and ``index.html``.
 
     Parameters
     ----------
-    case_name : str
-        Case file path or embedded case name (:func:`drillwave.case.load_case`).
-    folder : Path
+    case : Case, str or Path
+        A case, an embedded case name or a case file (:func:`drillwave.case.as_case`).
+    folder : str or Path
         Output folder, created if needed.
     units : {'si', 'oilfield'}, optional
-        Units of the figures; the JSON files are SI either way. Default: each case's own.
+        Units of the figures; the JSON files are SI either way. Default: the case's own.
     progress : bool
-        Print each analysis name on stderr as it runs; default True.
+        Print each analysis name on stderr as it runs; default False.
 
     Returns
     -------
-    dict
-        Summary ``{"case", "folder", "analyses": [...], "skipped": {name: why}}``.
+    ReportResult
+
+    Raises
+    ------
+    InputError
+        A bad case, units or folder, or an analysis refusing the case.
     """
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    case = load_case(case_name)
+    case = as_case(case)
     units = units or case.units  # each case in its own unit system by default
+    if units not in ("si", "oilfield"):
+        raise InputError(f"units '{units}' is not one of si, oilfield", parameter="units")
     folder = Path(folder)
     try:
         folder.mkdir(parents=True, exist_ok=True)
@@ -108,7 +367,7 @@ def write_report(
         raise InputError(f"cannot create the output folder ({exc})", file=str(folder)) from None
     done: list[dict] = []
     skipped: dict[str, str] = {}
-    for analysis in ANALYSES + _extra_analyses():
+    for analysis in ANALYSES:
         if progress:
             print(f"  {analysis.name} ...", file=sys.stderr)
         try:
@@ -116,8 +375,6 @@ def write_report(
         except NotApplicable as why:
             skipped[analysis.name] = str(why)
             continue
-        from drillwave.cli import jsonable
-
         (folder / f"{analysis.name}.json").write_text(json.dumps(jsonable(result.to_json())))
         fig = result.plot(units=units)
         fig.savefig(folder / f"{analysis.name}.png", dpi=110, bbox_inches="tight")
@@ -131,12 +388,126 @@ def write_report(
             }
         )
     _write_index(folder, case, done, skipped)
-    return {
-        "case": case.name,
-        "folder": str(folder),
-        "analyses": [d["name"] for d in done],
-        "skipped": skipped,
-    }
+    return ReportResult(
+        case=case.name,
+        folder=str(folder),
+        analyses=tuple(done),
+        skipped=skipped,
+        case_units=case.units,
+        case_label=case.name,
+    )
+
+
+def demo(
+    case: Case | str | Sequence[Case | str] | None = None,
+    folder: str | Path = DEMO_FOLDER,
+    *,
+    units: str | None = None,
+    progress: bool = False,
+) -> DemoResult:
+    """The reports of the demo cases (or of the given cases) and an ``index.html`` of them.
+
+    Parameters
+    ----------
+    case : Case, str, Path or a sequence of them, optional
+        The case or cases to report on (embedded names, files or cases); default
+        :data:`DEMO_CASES`. Each report goes to ``folder/<case file stem>/``.
+    folder : str or Path
+        Output folder; default :data:`DEMO_FOLDER`.
+    units : {'si', 'oilfield'}, optional
+        Units of the figures; default each case's own.
+    progress : bool
+        Print each case and analysis name on stderr as it runs; default False.
+
+    Returns
+    -------
+    DemoResult
+    """
+    if case is None:
+        cases: list = list(DEMO_CASES)
+    elif isinstance(case, Case | str | Path):
+        cases = [case]
+    else:
+        cases = list(case)
+    folder = Path(folder)
+    reports = []
+    for item in cases:
+        label = Path(item.source if isinstance(item, Case) else str(item))
+        if progress:
+            print(f"{item.name if isinstance(item, Case) else item}:", file=sys.stderr)
+        reports.append(report(item, folder / label.stem, units=units, progress=progress))
+    links = "\n".join(
+        f"<li><a href='{Path(r.folder).name}/index.html'>{html.escape(r.case)}</a>: "
+        f"{html.escape(', '.join(a['name'] for a in r.analyses))}</li>"
+        for r in reports
+    )
+    (folder / "index.html").write_text(
+        "<!doctype html><html><head><meta charset='utf-8'><title>drillwave demo</title>"
+        f"</head><body><h1>drillwave demo</h1><ul>{links}</ul></body></html>",
+        encoding="utf-8",
+    )
+    return DemoResult(folder=str(folder), reports=tuple(reports))
+
+
+def demo_cases() -> CaseNames:
+    """The embedded cases, by name (``drillwave demo --list``).
+
+    Returns
+    -------
+    CaseNames
+    """
+    from drillwave.case import embedded_case_names
+
+    return CaseNames(names=tuple(embedded_case_names()))
+
+
+def write_report(
+    case_name: str | Case, folder: Path, *, units: str | None = None, progress: bool = True
+) -> dict:
+    """:func:`report`, returning its JSON summary.
+
+    Parameters
+    ----------
+    case_name : str, Path or Case
+        Case file path, embedded case name, or a case.
+    folder : Path
+        Output folder, created if needed.
+    units : {'si', 'oilfield'}, optional
+        Units of the figures; default the case's own.
+    progress : bool
+        Print each analysis name on stderr as it runs; default True.
+
+    Returns
+    -------
+    dict
+        ``{"case", "folder", "analyses": [...], "skipped": {name: why}}``.
+    """
+    return report(case_name, folder, units=units, progress=progress).to_json()
+
+
+def write_demo(
+    cases: Sequence[str | Case], folder: Path, *, units: str | None = None, progress: bool = True
+) -> dict:
+    """:func:`demo` for ``cases``, returning its JSON summary.
+
+    Parameters
+    ----------
+    cases : sequence of str, Path or Case
+        Case file paths, embedded case names or cases; each report goes to
+        ``folder/<stem>/``.
+    folder : Path
+        Output folder.
+    units : {'si', 'oilfield'}, optional
+        Units of the figures; default each case's own.
+    progress : bool
+        Print each analysis name on stderr as it runs; default True.
+
+    Returns
+    -------
+    dict
+        ``{"folder", "cases": [summary of each report]}``.
+    """
+    return demo(list(cases), folder, units=units, progress=progress).to_json()
 
 
 def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, str]) -> None:
@@ -160,42 +531,17 @@ def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, 
     (folder / "index.html").write_text("\n".join(parts), encoding="utf-8")
 
 
-def write_demo(
-    cases: list[str], folder: Path, *, units: str | None = None, progress: bool = True
-) -> dict:
-    """One report per case in ``folder/<case>/`` and an ``index.html`` linking them.
-
-    Parameters
-    ----------
-    cases : list of str
-        Case file paths or embedded case names; each report goes to ``folder/<stem>/``.
-    folder : Path
-        Output folder.
-    units : {'si', 'oilfield'}, optional
-        Units of the figures; the JSON files are SI either way. Default: each case's own.
-    progress : bool
-        Print each analysis name on stderr as it runs; default True.
-
-    Returns
-    -------
-    dict
-        ``{"folder", "cases": [summary of :func:`write_report` per case]}``.
-    """
-    folder = Path(folder)
-    summaries = []
-    for name in cases:
-        if progress:
-            print(f"{name}:", file=sys.stderr)
-        sub = folder / Path(name).stem
-        summaries.append(write_report(name, sub, units=units, progress=progress))
-    links = "\n".join(
-        f"<li><a href='{Path(s['folder']).name}/index.html'>{html.escape(s['case'])}</a>: "
-        f"{html.escape(', '.join(s['analyses']))}</li>"
-        for s in summaries
-    )
-    (folder / "index.html").write_text(
-        "<!doctype html><html><head><meta charset='utf-8'><title>drillwave demo</title>"
-        f"</head><body><h1>drillwave demo</h1><ul>{links}</ul></body></html>",
-        encoding="utf-8",
-    )
-    return {"folder": str(folder), "cases": summaries}
+__all__ = [
+    "ANALYSES",
+    "DEMO_CASES",
+    "Analysis",
+    "CaseNames",
+    "DemoResult",
+    "NotApplicable",
+    "ReportResult",
+    "demo",
+    "demo_cases",
+    "report",
+    "write_demo",
+    "write_report",
+]

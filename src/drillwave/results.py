@@ -1,17 +1,27 @@
 """The protocol every analysis result follows.
 
-Each result is a frozen dataclass derived from :class:`Result`: ``to_json()`` (the command
-line's ``--json`` object, a dict of plain values, SI with unit-suffixed keys),
-``to_dataframe()`` (pandas; long/tidy where the result is a map), ``summary(units=None)`` (the
-lines the command line prints), ``plot(ax=None, units=None)`` (a matplotlib Figure) and
-``_repr_html_()`` for notebooks. ``units=None`` means the unit system of the case the result
-came from (:attr:`Result.case_units`).
+Each result is a frozen dataclass derived from :class:`Result`:
+
+- ``to_json()``: the command line's ``--json`` object, a dict of plain values (lists, floats,
+  str, bool, None), SI with unit-suffixed keys (``md_m``, ``tension_n``, ``frequency_hz``);
+- ``to_dataframe()``: the same numbers as a :class:`pandas.DataFrame`, long (tidy) where the
+  result is a map (one row per bit depth × frequency, per curve × RPM, ...), with the column
+  names of ``to_json``;
+- ``summary(units=None)``: the lines ``drillwave <verb>`` prints for it;
+- ``plot(ax=None, units=None)``: a matplotlib Figure;
+- ``_repr_html_()``: the summary, for notebooks.
+
+``units=None`` means the unit system of the case the result came from (:attr:`Result.case_units`).
 """
 
 from __future__ import annotations
 
+import dataclasses
 import html
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+
+import numpy as np
 
 UNIT_SYSTEMS = ("si", "oilfield")
 """Unit systems of human output and figures."""
@@ -26,9 +36,13 @@ class Result:
     case_units : {'si', 'oilfield'}
         Unit system of the case the result was computed from: the default of
         :meth:`summary` and :meth:`plot`. JSON is SI whatever it is.
+    case_label : str
+        Name of the case the result was computed from (``""`` when unknown); the summary
+        starts with it. Results that already carry a ``case_name`` field use that one.
     """
 
     case_units: str = "si"
+    case_label: str = ""
 
     def display_units(self, units: str | None = None) -> str:
         """The unit system to show: ``units``, or the case's when None.
@@ -37,6 +51,11 @@ class Result:
         ----------
         units : {'si', 'oilfield'}, optional
             Asked-for unit system; None for :attr:`case_units`.
+
+        Returns
+        -------
+        str
+            ``'si'`` or ``'oilfield'``.
         """
         from drillwave.errors import InputError
 
@@ -47,8 +66,17 @@ class Result:
             )
         return chosen
 
+    @property
+    def case_title(self) -> str:
+        """The case's name for human lines: :attr:`case_label`, else a ``case_name`` field."""
+        return self.case_label or str(getattr(self, "case_name", "") or "")
+
     def to_json(self) -> dict:  # pragma: no cover - every subclass defines it
         """The result as the command line's JSON object (a dict, SI keys)."""
+        raise NotImplementedError
+
+    def to_dataframe(self):  # pragma: no cover - every subclass defines it
+        """The result as a :class:`pandas.DataFrame` (SI columns named as in :meth:`to_json`)."""
         raise NotImplementedError
 
     def summary(self, units: str | None = None) -> str:  # pragma: no cover - per subclass
@@ -64,3 +92,90 @@ class Result:
     def _repr_html_(self) -> str:
         """Notebook view: the summary as preformatted text."""
         return f"<pre>{html.escape(self.summary())}</pre>"
+
+
+def for_case(result: Result, case) -> Result:
+    """A copy of ``result`` that knows the case it came from (unit system and name).
+
+    For results built below the case level (torque and drag of a grid, a broomstick sweep of
+    grids) that the case-level analysis returns.
+
+    Parameters
+    ----------
+    result : Result
+        Any result.
+    case : drillwave.case.Case
+        The case: its ``units`` become :attr:`Result.case_units`, its ``name``
+        :attr:`Result.case_label`.
+
+    Returns
+    -------
+    Result
+        Of the same class.
+    """
+    return dataclasses.replace(result, case_units=case.units, case_label=case.name)
+
+
+def heading(result: Result, text: str) -> str:
+    """``"<case>: <text>"``, or ``text`` alone when the result does not know its case.
+
+    Parameters
+    ----------
+    result : Result
+        Whose :attr:`Result.case_title` starts the line.
+    text : str
+        The rest of the line.
+    """
+    title = result.case_title
+    return f"{title}: {text}" if title else text
+
+
+def length_unit(units: str) -> str:
+    """Display unit of lengths in a unit system (``ft`` or ``m``).
+
+    Parameters
+    ----------
+    units : {'si', 'oilfield'}
+        A unit system, as :meth:`Result.display_units` returns it.
+    """
+    from drillwave.units import display_units
+
+    return display_units(units)["length"]
+
+
+def long_frame(index: Mapping[str, Sequence], values: Mapping[str, np.ndarray], constants=None):
+    """A long (tidy) DataFrame of a map: one row per combination of the ``index`` axes.
+
+    Parameters
+    ----------
+    index : mapping of str to sequence
+        Axis name → its values, outermost first (``{"bit_depth_m": depths, "frequency_hz":
+        f}``); the rows run through the last axis fastest, as ``numpy.ravel`` does.
+    values : mapping of str to ndarray
+        Column name → array shaped by the axes (``(len(axis0), len(axis1), ...)``), or
+        shaped like one leading axis (broadcast over the others).
+    constants : mapping of str to object, optional
+        Columns with one value for every row.
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    import pandas as pd
+
+    axes = [np.asarray(v) for v in index.values()]
+    shape = tuple(a.size for a in axes)
+    grids = np.meshgrid(*axes, indexing="ij") if axes else []
+    data = {name: grid.ravel() for name, grid in zip(index, grids, strict=True)}
+    for name, array in values.items():
+        array = np.asarray(array)
+        if array.shape != shape:
+            array = array.reshape(array.shape + (1,) * (len(shape) - array.ndim))
+            array = np.broadcast_to(array, shape)
+        data[name] = array.ravel()
+    for name, value in (constants or {}).items():
+        data[name] = [value] * int(np.prod(shape))
+    return pd.DataFrame(data)
+
+
+__all__ = ["UNIT_SYSTEMS", "Result", "for_case", "heading", "length_unit", "long_frame"]

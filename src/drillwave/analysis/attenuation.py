@@ -3,7 +3,7 @@
 Shor (2016) §4.9.1: two downhole recorders at fixed distances above the bit; the ratio of the
 axial acceleration amplitudes they see,
 
-    Z_U/L = |a_upper| / |a_lower|,   a = −ω² U                   (eq. 4.20, DESIGN.md errata)
+    Z_U/L = |a_upper| / |a_lower|,   a = −ω² U      (eq. 4.20; sign of a per docs/models/errata.md)
 
 against bit depth, for a range of frictional damping (Fig. 4.20). At one frequency the ratio of
 RMS values of harmonic signals is the ratio of their amplitudes, so eq. 4.20 needs no time
@@ -31,18 +31,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis import setup
-from drillwave.analysis.spectra import (
-    _length_unit,
-    case_damping,
-    check_bit_depths,
-    check_frequencies,
-)
-from drillwave.case import Case
+from drillwave.analysis.spectra import check_frequencies, default_bit_depths_m
+from drillwave.case import Case, as_case
 from drillwave.errors import InputError
+from drillwave.model import aot_components, aot_frequency_hz, check_bit_depths, models_for_depths
 from drillwave.results import Result
-from drillwave.string.grid import GRAVITY, Grid
-from drillwave.units import from_si
+from drillwave.string.grid import GRAVITY
 
 SOURCES = ("bit", "aot")
 """Where the harmonic force acts: a unit force at the bit, or the case's AOTs."""
@@ -50,8 +44,6 @@ SOURCES = ("bit", "aot")
 DEFAULT_FRICTION_SCALES = (1.0, 2.0, 4.0, 8.0)
 """Multiples of the Coulomb-equivalent damping drawn by default (Fig. 4.20: "as calculated by
 Coulomb friction" and three levels of increasing friction)."""
-
-_CLI = "<command line>"
 
 
 # ------------------------------------------------------------------------------------------
@@ -164,36 +156,75 @@ class AttenuationResult(Result):
             },
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """``Z_U/L`` against bit depth, one curve per friction level (low red → high violet).
+    def to_dataframe(self):
+        """One row per (curve, bit depth): ``curve, friction_scale, bit_depth_m, attenuation,
+        upper_sensor_md_m, lower_sensor_md_m, upper_acceleration_m_s2,
+        lower_acceleration_m_s2``.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        frames = [
+            pd.DataFrame(
+                {
+                    "curve": label,
+                    "friction_scale": float(self.friction_scale[label]),
+                    "bit_depth_m": self.bit_depth_m,
+                    "attenuation": np.asarray(z),
+                    "upper_sensor_md_m": self.upper_sensor_md_m,
+                    "lower_sensor_md_m": self.lower_sensor_md_m,
+                    "upper_acceleration_m_s2": np.asarray(self.upper_acceleration_m_s2[label]),
+                    "lower_acceleration_m_s2": np.asarray(self.lower_acceleration_m_s2[label]),
+                }
+            )
+            for label, z in self.attenuation.items()
+        ]
+        return pd.concat(frames, ignore_index=True)
+
+    def summary(self, units: str | None = None) -> str:
+        """Bit depths and curves of the attenuation (``drillwave attenuation``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (the line has no lengths); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        return heading(
+            self,
+            f"attenuation Z_U/L at {self.bit_depth_m.size} bit depths, curves "
+            f"{', '.join(self.attenuation)}",
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """``Z_U/L`` against bit depth, one curve per friction level (low red → high violet)
+        (:func:`drillwave.plot.attenuation.plot_attenuation`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of the bit depth (m or ft); the data stay SI.
+            Display unit of the bit depth (m or ft); None for the case's (:attr:`case_units`).
+            The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
+        from drillwave.plot.attenuation import plot_attenuation
 
-        length_unit = _length_unit(units)
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
-        else:
-            fig = ax.figure
-        depth = from_si(self.bit_depth_m, "length", length_unit)
-        colors = plt.get_cmap("rainbow")(np.linspace(1.0, 0.0, max(len(self.attenuation), 2)))
-        for color, (label, z) in zip(colors, self.attenuation.items(), strict=False):
-            ax.plot(depth, z, color=color, label=label)
-        ax.set_xlabel(f"bit depth [{length_unit}]")
-        ax.set_ylabel("attenuation $Z_{U/L}$ = |a upper| / |a lower| [-]")
-        ax.set_title(f"{self.source} source at {self.frequency_hz:g} Hz")
-        ax.legend()
-        return fig
+        units = self.display_units(units)
+        return plot_attenuation(self, ax=ax, units=units)
 
 
 @dataclass(frozen=True, eq=False)
@@ -241,34 +272,68 @@ class RecorderResult(Result):
             "recorder_from_aot_m": self.recorder_from_aot_m,
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """Acceleration amplitude [g] at the recorder against bit depth.
+    def to_dataframe(self):
+        """One row per bit depth: ``bit_depth_m, aot_md_m, recorder_md_m,
+        acceleration_m_s2, acceleration_g``.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        return pd.DataFrame(
+            {
+                "bit_depth_m": self.bit_depth_m,
+                "aot_md_m": self.aot_md_m,
+                "recorder_md_m": self.recorder_md_m,
+                "acceleration_m_s2": self.acceleration_m_s2,
+                "acceleration_g": self.acceleration_g,
+            }
+        )
+
+    def summary(self, units: str | None = None) -> str:
+        """The largest acceleration at the recorder over the bit depths (``drillwave
+        recorder``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (the acceleration is in g); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        return heading(
+            self,
+            f"AOT acceleration at the recorder, max {float(np.max(self.acceleration_g)):.3f} g "
+            f"over {self.bit_depth_m.size} bit depths",
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """Acceleration amplitude [g] at the recorder against bit depth
+        (:func:`drillwave.plot.attenuation.plot_recorder`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of the bit depth (m or ft); the data stay SI.
+            Display unit of the bit depth (m or ft); None for the case's (:attr:`case_units`).
+            The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
+        from drillwave.plot.attenuation import plot_recorder
 
-        length_unit = _length_unit(units)
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(7, 5), constrained_layout=True)
-        else:
-            fig = ax.figure
-        ax.plot(from_si(self.bit_depth_m, "length", length_unit), self.acceleration_g)
-        ax.set_xlabel(f"bit depth [{length_unit}]")
-        ax.set_ylabel("axial acceleration amplitude at the recorder [g]")
-        ax.set_title(
-            f"AOT at {self.frequency_hz:g} Hz, recorder {self.recorder_from_aot_m:g} m above it"
-        )
-        return fig
+        units = self.display_units(units)
+        return plot_recorder(self, ax=ax, units=units)
 
 
 # ------------------------------------------------------------------------------------------
@@ -276,60 +341,44 @@ class RecorderResult(Result):
 # ------------------------------------------------------------------------------------------
 
 
-def _aots(case: Case, where: str):
-    aots = setup.aot_components(case)
+def _aots(case: Case, parameter: str | None):
+    """The case's AOTs; without any, an error about ``parameter`` (which asked for them) or,
+    when None, about the case's string."""
+    aots = aot_components(case)
     if not aots:
+        if parameter is None:
+            raise InputError(
+                "the case has no aot component in its string (kind: aot)",
+                file=case.source,
+                where="string",
+            )
         raise InputError(
             "the case has no aot component in its string; add one or use the bit source",
-            file=_CLI,
-            where=where,
+            parameter=parameter,
         )
     return aots
 
 
-def _aot_frequency(case: Case, where: str = "--frequency") -> float:
+def _aot_frequency(case: Case, where: str = "frequency_hz") -> float:
     """The common frequency of the case's AOTs [Hz]."""
-    freqs = {setup.aot_frequency_hz(case, comp) for _, comp in _aots(case, where)}
+    freqs = {aot_frequency_hz(case, comp) for _, comp in _aots(case, None)}
     if len(freqs) > 1:
         raise InputError(
             "the case's AOTs run at different frequencies "
             f"({', '.join(f'{f:g}' for f in sorted(freqs))} Hz); give the frequency",
-            file=_CLI,
-            where=where,
+            parameter=where,
         )
     return freqs.pop()
-
-
-def _aot_sources(case: Case, grid: Grid):
-    from drillwave.frequency.solve import Source
-
-    return tuple(
-        Source(
-            node=setup.aot_node(grid, index), amplitude=setup.aot_force_n(case, comp), kind="force"
-        )
-        for index, comp in setup.aot_components(case)
-    )
 
 
 def _distance(value, where: str) -> float:
     try:
         d = float(value)
     except (TypeError, ValueError):
-        raise InputError("give a distance in metres", file=_CLI, where=where) from None
+        raise InputError("give a distance in metres", parameter=where) from None
     if not np.isfinite(d):
-        raise InputError("the distance must be finite [m]", file=_CLI, where=where)
+        raise InputError("the distance must be finite [m]", parameter=where)
     return d
-
-
-def _coulomb_per_length(case: Case, grid: Grid, omega: float) -> np.ndarray:
-    """Coulomb-equivalent axial damping at scale 1 per element [N·s/m²] (eq. 4.5)."""
-    from drillwave.mechanics.damping import coulomb_equivalent_axial
-
-    normal = setup.normal_force_for_damping(case, grid)
-    friction = setup.friction_per_element(case, grid)
-    return coulomb_equivalent_axial(
-        normal / grid.length_m, friction, np.array([omega]), case.damping.axial_amplitude
-    )[:, 0]
 
 
 # ------------------------------------------------------------------------------------------
@@ -368,7 +417,7 @@ def attenuation(
     friction_scales : sequence of float
         Multiples (≥ 0) of the Coulomb-equivalent damping, one curve each (module notes).
     top, bit : str, optional
-        Boundary kinds (default the case's, see :mod:`drillwave.analysis.setup`).
+        Attachment kinds (default the case's, see :func:`drillwave.model.build_model`).
 
     Returns
     -------
@@ -382,60 +431,56 @@ def attenuation(
         without an AOT or an unknown source (``--source``), bit depths outside the well path
         (``--depths``), bad friction scales (``--friction-scales``).
     """
-    from drillwave.frequency.solve import Source, solve
-    from drillwave.string.builder import build_grid, well_survey
+    case = as_case(case)
+    from drillwave.frequency.solve import solve
+    from drillwave.string.builder import well_survey
 
     if source not in SOURCES:
         raise InputError(
-            f"source '{source}' is not one of {', '.join(SOURCES)}", file=_CLI, where="--source"
+            f"source '{source}' is not one of {', '.join(SOURCES)}", parameter="source"
         )
     if source == "aot":
-        _aots(case, "--source")
+        _aots(case, "source")
     if frequency_hz is None:
-        if not setup.aot_components(case):
+        if not aot_components(case):
             raise InputError(
                 "the case has no AOT to take the frequency from; give the frequency [Hz]",
-                file=_CLI,
-                where="--frequency",
+                parameter="frequency_hz",
             )
         frequency = _aot_frequency(case)
     else:
         frequency = float(check_frequencies(frequency_hz)[0])
         if np.size(frequency_hz) != 1:
-            raise InputError("give one frequency [Hz]", file=_CLI, where="--frequency")
+            raise InputError("give one frequency [Hz]", parameter="frequency_hz")
     scales = np.atleast_1d(np.asarray(friction_scales, dtype=float))
     if scales.ndim != 1 or scales.size == 0:
-        raise InputError("give one or more friction scales", file=_CLI, where="--friction-scales")
+        raise InputError("give one or more friction scales", parameter="friction_scales")
     if not np.all(np.isfinite(scales)) or np.any(scales < 0):
-        raise InputError(
-            "friction scales must be finite and >= 0", file=_CLI, where="--friction-scales"
-        )
-    upper = _distance(upper_sensor_from_bit_m, "--upper-sensor")
-    lower = _distance(lower_sensor_from_bit_m, "--lower-sensor")
+        raise InputError("friction scales must be finite and >= 0", parameter="friction_scales")
+    upper = _distance(upper_sensor_from_bit_m, "upper_sensor_from_bit_m")
+    lower = _distance(lower_sensor_from_bit_m, "lower_sensor_from_bit_m")
     if lower < 0:
         raise InputError(
             f"the lower sensor must be at or above the bit (distance >= 0 m), got {lower:g} m",
-            file=_CLI,
-            where="--lower-sensor",
+            parameter="lower_sensor_from_bit_m",
         )
     if upper <= lower:
         raise InputError(
             f"the upper sensor ({upper:g} m above the bit) must be farther above the bit than "
             f"the lower sensor ({lower:g} m)",
-            file=_CLI,
-            where="--upper-sensor",
+            parameter="upper_sensor_from_bit_m",
         )
     survey = well_survey(case)
-    depths = check_bit_depths(case, bit_depths_m, survey)
+    depths = check_bit_depths(
+        case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
+    )
     if upper >= float(depths.min()):
         raise InputError(
             f"the upper sensor ({upper:g} m above the bit) is outside the string at the "
             f"shallowest bit depth {depths.min():.2f} m",
-            file=_CLI,
-            where="--upper-sensor",
+            parameter="upper_sensor_from_bit_m",
         )
-    top_b = setup.top_boundary(case, "axial", top)
-    bit_b = setup.bit_boundary(case, "axial", bit)
+    models = models_for_depths(case, depths, motion="axial", top=top, bit=bit, survey=survey)
     omega = 2.0 * np.pi * frequency
     f_columns = np.full(scales.size, frequency)  # the engine's frequency axis carries the levels
     z = np.empty((depths.size, scales.size))
@@ -443,27 +488,20 @@ def attenuation(
     al = np.empty_like(z)
     upper_md = np.empty(depths.size)
     lower_md = np.empty(depths.size)
-    for i, depth in enumerate(depths):
-        grid = build_grid(case, float(depth), survey=survey)
-        base = setup.damping_for(
-            case,
-            grid,
-            "axial",
-            np.array([frequency]),
-            normal_force_n=np.zeros(grid.n_elements),
-        )[:, 0]
-        damping = friction_damping_levels(base, _coulomb_per_length(case, grid, omega), scales)
-        sources = (
-            _aot_sources(case, grid)
-            if source == "aot"
-            else (Source(node=grid.n_elements, amplitude=1.0, kind="force"),)
-        )
+    for i, model in enumerate(models):
+        grid = model.grid
+        # The case's constant and mud damping in every curve; the Coulomb equivalent of the
+        # wall friction at the case's amplitude, scaled per curve (whatever damping.coulomb).
+        parts = model.damping_breakdown(np.array([frequency]), coulomb=True)
+        base = (parts.constant + parts.mud)[:, 0]
+        damping = friction_damping_levels(base, parts.coulomb[:, 0], scales)
+        sources = model.aot_sources() if source == "aot" else (model.bit_source(1.0),)
         response = solve(
             grid,
             f_columns,
             motion="axial",
-            top=top_b,
-            bit=bit_b,
+            top=model.top,
+            bit=model.bit,
             sources=sources,
             damping_per_length=(damping),
         )
@@ -476,8 +514,7 @@ def attenuation(
             raise InputError(
                 "the lower sensor sits on a node that does not move (a fixed bit?); move it "
                 "above the bit",
-                file=_CLI,
-                where="--lower-sensor",
+                parameter="lower_sensor_from_bit_m",
             )
         z[i] = attenuation_ratio(du, dl)
         au[i] = omega**2 * np.abs(du)
@@ -495,6 +532,8 @@ def attenuation(
         attenuation={lab: z[:, k] for k, lab in enumerate(labels)},
         upper_acceleration_m_s2={lab: au[:, k] for k, lab in enumerate(labels)},
         lower_acceleration_m_s2={lab: al[:, k] for k, lab in enumerate(labels)},
+        case_units=case.units,
+        case_label=case.name,
     )
 
 
@@ -537,16 +576,18 @@ def recorder(
         No AOT in the case (``--source``), recorder outside the string
         (``--recorder-from-aot``), bit depths outside the well path (``--depths``).
     """
+    case = as_case(case)
     from drillwave.frequency.solve import solve
-    from drillwave.string.builder import build_grid, well_survey
+    from drillwave.string.builder import well_survey
 
-    aots = _aots(case, "--source")
+    aots = _aots(case, None)
     frequency = _aot_frequency(case)
-    distance = _distance(recorder_from_aot_m, "--recorder-from-aot")
+    distance = _distance(recorder_from_aot_m, "recorder_from_aot_m")
     survey = well_survey(case)
-    depths = check_bit_depths(case, bit_depths_m, survey)
-    top_b = setup.top_boundary(case, "axial", top)
-    bit_b = setup.bit_boundary(case, "axial", bit)
+    depths = check_bit_depths(
+        case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
+    )
+    models = models_for_depths(case, depths, motion="axial", top=top, bit=bit, survey=survey)
     f = np.array([frequency])
     omega = 2.0 * np.pi * frequency
     first = aots[0][0]
@@ -554,9 +595,9 @@ def recorder(
     aot_md = np.empty(depths.size)
     rec_md = np.empty(depths.size)
     force = 0.0
-    for i, depth in enumerate(depths):
-        grid = build_grid(case, float(depth), survey=survey)
-        node = setup.aot_node(grid, first)
+    for i, (depth, model) in enumerate(zip(depths, models, strict=True)):
+        grid = model.grid
+        node = next(tool.node for tool in model.aots if tool.index == first)
         target = grid.node_md_m[node] - distance
         if target < -1e-9 or target > grid.bit_depth_m + 1e-9:
             raise InputError(
@@ -564,19 +605,18 @@ def recorder(
                 f"depth {depth:.2f} m, where the AOT is at MD {grid.node_md_m[node]:.2f} m; "
                 f"allowed: {grid.node_md_m[node] - grid.bit_depth_m:.2f} m to "
                 f"{grid.node_md_m[node]:.2f} m",
-                file=_CLI,
-                where="--recorder-from-aot",
+                parameter="recorder_from_aot_m",
             )
-        sources = _aot_sources(case, grid)
+        sources = model.aot_sources()
         force = float(abs(sum(s.amplitude for s in sources)))
         response = solve(
             grid,
             f,
             motion="axial",
-            top=top_b,
-            bit=bit_b,
+            top=model.top,
+            bit=model.bit,
             sources=sources,
-            damping_per_length=case_damping(case, grid, "axial", f),
+            damping_per_length=model.damping_per_length(f),
         )
         rnode = grid.node_at(target)
         acc[i] = omega**2 * abs(response.displacement[rnode, 0])
@@ -590,4 +630,6 @@ def recorder(
         frequency_hz=frequency,
         force_n=force,
         recorder_from_aot_m=distance,
+        case_units=case.units,
+        case_label=case.name,
     )

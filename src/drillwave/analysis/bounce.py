@@ -4,7 +4,7 @@ Shor (2016) §4.6.2 and §4.7 (after ViBounce, Nicholson 1986, Kriesels et al. 1
 ``lobes`` cones (3 for a tricone) excites the string axially at ``lobes × N`` where ``N`` is the
 bit speed (eq. 4.15, ``ω = RPM · 2π · 3 / 60``); with a motor the bit speed is the surface
 speed plus the motor's rev/gal × flow rate. The string above the bit, hung from the rig (the
-surface-equipment mass on the hoisting-line spring, eq. 4.17 with the DESIGN.md erratum), has
+surface-equipment mass on the hoisting-line spring, eq. 4.17 corrected, docs/models/errata.md), has
 at the bit the dynamic stiffness
 
     z_bit(ω) = F_bit / U_bit   [N/m]                                    (eq. 4.16–4.18)
@@ -44,8 +44,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.case import Case
+from drillwave.attachments import rock_stiffness
+from drillwave.case import Case, as_case
 from drillwave.errors import InputError
+from drillwave.model import bit_speed_rad_s, build_model
 from drillwave.results import Result
 
 DEFAULT_RPM_MIN = 20.0
@@ -56,8 +58,6 @@ DEFAULT_N_RPM = 500
 """Number of rotary speeds of the default bounce diagram [-]."""
 DEFAULT_THRESHOLD_DEG = 90.0
 """Phase above which a rotary speed is bounce-prone [deg] (Shor 2016 Fig. 4.6)."""
-
-_OPTION = "<command line>"
 
 
 # ---------------------------------------------------------------------------------------------
@@ -199,7 +199,7 @@ def bit_dynamic_stiffness(
 
     One vectorised engine call (:func:`drillwave.frequency.solve.end_dynamic_stiffness`),
     then the bit–rock spring in series (:func:`series_rock_spring`); Shor (2016)
-    eq. 4.16–4.18 (rig term per DESIGN.md errata).
+    eq. 4.16–4.18 (rig term ``k + iωc − mω²``, see docs/models/errata.md).
 
     Parameters
     ----------
@@ -207,7 +207,7 @@ def bit_dynamic_stiffness(
         The axial line.
     frequency_hz : array_like, shape (nf,)
         Excitation frequencies [Hz], > 0.
-    top : drillwave.frequency.boundaries.Boundary
+    top : drillwave.attachments.Attachment
         The top boundary (the rig).
     damping_per_length : float or array broadcastable to (n, nf)
         Viscous damping per length [N·s/m²].
@@ -284,7 +284,7 @@ class BounceResult(Result):
     case_name: str = ""
 
     def to_json(self) -> dict:
-        """Plain-JSON form (CONTRACT.md ``bounce``)."""
+        """Plain-JSON form, as ``drillwave bounce --json`` prints it."""
         out = {
             "rpm": self.rpm.tolist(),
             "frequency_hz": self.frequency_hz.tolist(),
@@ -315,8 +315,54 @@ class BounceResult(Result):
             }
         return out
 
-    def plot(self, ax=None, units: str = "si"):
-        """Phase against surface RPM, threshold line and shaded unsafe windows.
+    def to_dataframe(self):
+        """One row per (curve, RPM): ``curve`` (its label), ``rpm``, ``frequency_hz``,
+        ``phase_deg``, ``bit_stiffness_magnitude_n_per_m``, ``damping_per_length_n_s_per_m2``,
+        ``collar_below_shock_sub_m`` (with collar lengths) and ``unsafe`` (phase above the
+        threshold).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        from drillwave.results import long_frame
+
+        values = {
+            "frequency_hz": np.broadcast_to(self.frequency_hz, self.phase_deg.shape),
+            "phase_deg": self.phase_deg,
+            "bit_stiffness_magnitude_n_per_m": np.abs(self.bit_dynamic_stiffness_n_per_m),
+            "damping_per_length_n_s_per_m2": self.damping_levels_n_s_per_m2,
+        }
+        if self.collar_below_shock_sub_m is not None:
+            values["collar_below_shock_sub_m"] = self.collar_below_shock_sub_m
+        values["unsafe"] = self.phase_deg > self.threshold_deg
+        return long_frame({"curve": np.asarray(self.labels, dtype=object), "rpm": self.rpm}, values)
+
+    def summary(self, units: str | None = None) -> str:
+        """RPM points, curves and the bounce-prone surface RPM windows (``drillwave bounce``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (the curve labels are SI); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        windows = ", ".join(f"{lo:.0f}-{hi:.0f}" for lo, hi in self.unsafe_rpm) or "none"
+        return heading(
+            self,
+            f"{self.rpm.size} RPM points, curves {', '.join(dict.fromkeys(self.labels))}; "
+            f"bounce-prone surface RPM: {windows}",
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """Phase against surface RPM, threshold line and shaded unsafe windows
+        (:func:`drillwave.plot.bounce.plot_bounce`).
 
         Parameters
         ----------
@@ -324,7 +370,7 @@ class BounceResult(Result):
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
             Units of the legend (damping per length, collar length); RPM and degrees
-            either way.
+            either way. None for the case's (:attr:`case_units`).
 
         Returns
         -------
@@ -332,6 +378,7 @@ class BounceResult(Result):
         """
         from drillwave.plot.bounce import plot_bounce
 
+        units = self.display_units(units)
         return plot_bounce(self, ax=ax, units=units)
 
 
@@ -374,8 +421,7 @@ def case_with_collar_below_shock_sub(case: Case, length_m: float) -> Case:
     if not math.isfinite(length_m) or length_m < 0:
         raise InputError(
             f"collar length below the shock sub must be finite and >= 0 m, got {length_m}",
-            file=_OPTION,
-            where=where,
+            parameter=where,
         )
     subs = [i for i, c in enumerate(case.string) if c.kind == "shock_sub"]
     if len(subs) != 1:
@@ -410,8 +456,7 @@ def case_with_collar_below_shock_sub(case: Case, length_m: float) -> Case:
             f"{length_m:.4g} m of collar below the shock sub leaves none above it: the collars "
             f"around the shock sub are {upper.length + current:.4g} m long in total; give "
             "lengths below that",
-            file=_OPTION,
-            where=where,
+            parameter=where,
         )
     string = list(case.string)
     string[s - 1] = upper.model_copy(update={"length": new_upper})
@@ -430,14 +475,12 @@ def _check_levels(levels) -> np.ndarray:
     if arr.ndim != 1 or arr.size == 0:
         raise InputError(
             "damping levels must be a non-empty list of numbers [N·s/m²]",
-            file=_OPTION,
-            where="levels",
+            parameter="levels",
         )
     if not np.all(np.isfinite(arr)) or np.any(arr < 0):
         raise InputError(
             f"damping levels must be finite and >= 0 N·s/m², got {arr.tolist()}",
-            file=_OPTION,
-            where="levels",
+            parameter="levels",
         )
     return arr
 
@@ -445,9 +488,7 @@ def _check_levels(levels) -> np.ndarray:
 def _lobes(case: Case, lobes: int | None) -> int:
     if lobes is not None:
         if isinstance(lobes, bool) or int(lobes) != lobes or lobes < 1:
-            raise InputError(
-                f"lobes must be a whole number >= 1, got {lobes!r}", file=_OPTION, where="lobes"
-            )
+            raise InputError(f"lobes must be a whole number >= 1, got {lobes!r}", parameter="lobes")
         return int(lobes)
     bit = case.bit
     if bit is None:
@@ -471,21 +512,16 @@ def _rpm_grid(rpm_min, rpm_max, n_rpm) -> np.ndarray:
     lo = DEFAULT_RPM_MIN if rpm_min is None else float(rpm_min)
     hi = DEFAULT_RPM_MAX if rpm_max is None else float(rpm_max)
     if not (math.isfinite(lo) and lo >= 0):
-        raise InputError(
-            f"rpm_min must be finite and >= 0, got {lo}", file=_OPTION, where="--rpm-min"
-        )
+        raise InputError(f"rpm_min must be finite and >= 0, got {lo}", parameter="rpm_min")
     if not math.isfinite(hi):
-        raise InputError(f"rpm_max must be finite, got {hi}", file=_OPTION, where="--rpm-max")
+        raise InputError(f"rpm_max must be finite, got {hi}", parameter="rpm_max")
     if lo >= hi:
         raise InputError(
             f"rpm_min ({lo:g}) must be smaller than rpm_max ({hi:g})",
-            file=_OPTION,
-            where="--rpm-min",
+            parameter="rpm_min",
         )
     if isinstance(n_rpm, bool) or int(n_rpm) != n_rpm or n_rpm < 2:
-        raise InputError(
-            f"n_rpm must be a whole number >= 2, got {n_rpm!r}", file=_OPTION, where="--n-rpm"
-        )
+        raise InputError(f"n_rpm must be a whole number >= 2, got {n_rpm!r}", parameter="n_rpm")
     return np.linspace(lo, hi, int(n_rpm))
 
 
@@ -534,10 +570,6 @@ def bit_phase(
     phase_deg : ndarray, shape of ``rpm``
         Its phase [deg] (:func:`phase_deg`).
     """
-    from drillwave.analysis.setup import bit_rock_stiffness, damping_for, top_boundary
-    from drillwave.frequency.elements import line_parameters
-    from drillwave.string.builder import build_grid
-
     n_lobes = _lobes(case, lobes)
     rpm = np.asarray(rpm, dtype=float)
     c = float(_check_levels(case.damping.constant if level is None else level)[0])
@@ -546,30 +578,26 @@ def bit_phase(
         if collar_below_shock_sub_m is None
         else case_with_collar_below_shock_sub(case, float(collar_below_shock_sub_m))
     )
-    boundary = top_boundary(variant, "axial", top)
-    grid = build_grid(variant, bit_depth_m)
+    model = build_model(variant, bit_depth_m=bit_depth_m, motion="axial", top=top)
     frequency = _frequencies(variant, rpm.ravel(), n_lobes)
-    k_rock = bit_rock_stiffness(variant) if rock_spring else None
+    k_rock = rock_stiffness(variant, "axial") if rock_spring else None
     z = bit_dynamic_stiffness(
-        line_parameters(grid, "axial"),
+        model.line,
         frequency,
-        top=boundary,
-        damping_per_length=damping_for(variant, grid, "axial", frequency, constant=c),
+        top=model.top,
+        damping_per_length=model.damping_per_length(frequency, constant=c),
         rock_stiffness_n_per_m=k_rock,
     )
     return z.reshape(rpm.shape), phase_deg(z).reshape(rpm.shape)
 
 
 def _frequencies(case: Case, rpm: np.ndarray, lobes: int) -> np.ndarray:
-    from drillwave.analysis.setup import bit_speed_rad_s
-
     frequency = excitation_frequency_hz(bit_speed_rad_s(case, rpm_to_rad_s(rpm)), lobes)
     if np.any(frequency <= 0):
         raise InputError(
             "the bit must turn at every rotary speed of the diagram (bit speed > 0): raise "
             "rpm_min above 0 or give a motor with flow",
-            file=_OPTION,
-            where="--rpm-min",
+            parameter="rpm_min",
         )
     return frequency
 
@@ -629,17 +657,13 @@ def bounce(
         ``rpm_min >= rpm_max``, ``n_rpm < 2``, negative levels, a threshold outside (0, 180),
         no rig for the rig boundary, a bit without lobes, a bad collar length.
     """
-    from drillwave.analysis.setup import bit_rock_stiffness, damping_for, top_boundary
-    from drillwave.frequency.elements import line_parameters
-    from drillwave.string.builder import build_grid
-
+    case = as_case(case)
     rpm = _rpm_grid(rpm_min, rpm_max, n_rpm)
     thr = float(threshold_deg)
     if not (math.isfinite(thr) and 0.0 < thr < 180.0):
         raise InputError(
             f"threshold_deg must be in (0, 180) degrees, got {threshold_deg!r}",
-            file=_OPTION,
-            where="--threshold",
+            parameter="threshold_deg",
         )
     n_lobes = _lobes(case, lobes)
     if levels is not None:
@@ -656,8 +680,7 @@ def bounce(
         if lengths.ndim != 1 or lengths.size == 0:
             raise InputError(
                 "shock_sub_collar_lengths_m must be a non-empty list of lengths [m]",
-                file=_OPTION,
-                where="shock_sub_collar_lengths_m",
+                parameter="shock_sub_collar_lengths_m",
             )
         variants = [(float(x), case_with_collar_below_shock_sub(case, float(x))) for x in lengths]
 
@@ -667,12 +690,11 @@ def bounce(
     curve_levels: list[float] = []
     curve_lengths: list[float] = []
     for length, variant in variants:
-        boundary = top_boundary(variant, "axial", top)
-        grid = build_grid(variant, bit_depth_m)
-        params = line_parameters(grid, "axial")
-        k_rock = bit_rock_stiffness(variant) if rock_spring else None
+        model = build_model(variant, bit_depth_m=bit_depth_m, motion="axial", top=top)
+        boundary, params = model.top, model.line
+        k_rock = rock_stiffness(variant, "axial") if rock_spring else None
         # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
-        other = damping_for(variant, grid, "axial", frequency, constant=0.0)
+        other = model.damping_per_length(frequency, constant=0.0)
         for level in level_values:
             damping = other + float(level)
             zs.append(
@@ -711,6 +733,7 @@ def bounce(
         if shock_sub_collar_lengths_m is None
         else np.asarray(curve_lengths),
         lobes=n_lobes,
-        rock_stiffness_n_per_m=(bit_rock_stiffness(case) if rock_spring else None),
+        rock_stiffness_n_per_m=(rock_stiffness(case, "axial") if rock_spring else None),
         case_name=case.name,
+        case_units=case.units,
     )

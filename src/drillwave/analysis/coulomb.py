@@ -35,10 +35,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from drillwave.analysis import setup
-from drillwave.case import Case
 from drillwave.errors import InputError
-from drillwave.string.grid import Grid
 
 DEFAULT_TOLERANCE = 1e-3
 """Relative fixed-point residual at which the iteration stops [-]."""
@@ -78,15 +75,11 @@ def _positive(value, where: str, *, integer: bool = False) -> float:
 
 
 def self_consistent_response(
-    case: Case,
-    grid: Grid,
+    model,
     frequency_hz,
     sources: Sequence,
     *,
-    top=None,
-    bit=None,
     loads: Sequence = (),
-    normal_force_n: np.ndarray | None = None,
     tol: float = DEFAULT_TOLERANCE,
     max_iterations: int = DEFAULT_MAX_ITERATIONS,
     amplitude_floor_m: float = DEFAULT_AMPLITUDE_FLOOR_M,
@@ -99,21 +92,14 @@ def self_consistent_response(
 
     Parameters
     ----------
-    case : Case
-        Damping, friction, fluid and boundaries come from it (``drillwave.analysis.setup``).
-    grid : Grid
-        The string at the bit depth of interest.
+    model : drillwave.model.StringModel
+        The string (axial), its attachments, damping sources and wall friction.
     frequency_hz : array_like (nf,)
         Frequencies [Hz], each > 0.
-    sources : sequence of drillwave.frequency.solve.Source
+    sources : sequence of drillwave.model.Source
         Harmonic sources (their amplitudes set the amplitude the damping follows).
-    top, bit : Boundary, optional
-        Default: :func:`~drillwave.analysis.setup.top_boundary` /
-        :func:`~drillwave.analysis.setup.bit_boundary` of the case for axial motion.
     loads : sequence of LumpedLoad
         Lumped loads, as for :func:`~drillwave.frequency.solve.solve`.
-    normal_force_n : ndarray (n,), optional
-        Element normal force [N]; default from torque and drag in the case's operating mode.
     tol : float
         Relative residual ``max |(|U| − X)/X|`` to stop at [-] (default 1e-3).
     max_iterations : int
@@ -136,11 +122,13 @@ def self_consistent_response(
     Raises
     ------
     InputError
-        A frequency ≤ 0 (``frequency_hz``), bad ``tol``/``max_iterations``/
-        ``amplitude_floor_m``, no sources.
+        A model that is not axial, a frequency ≤ 0 (``frequency_hz``), bad ``tol``/
+        ``max_iterations``/``amplitude_floor_m``, no sources.
     """
     from drillwave.frequency.solve import solve
 
+    if model.motion != "axial":
+        raise InputError("self-consistent Coulomb damping is axial", parameter="model")
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError(
@@ -153,36 +141,28 @@ def self_consistent_response(
     sources = tuple(sources)
     if not sources:
         raise InputError("at least one source is needed", where="sources")
-    top = setup.top_boundary(case, "axial") if top is None else top
-    bit = setup.bit_boundary(case, "axial") if bit is None else bit
-    n, nf = grid.n_elements, f.size
-    coulomb = bool(case.damping.coulomb)
-    if coulomb and normal_force_n is None:
-        normal_force_n = setup.normal_force_for_damping(case, grid)
+    n, nf = model.n_elements, f.size
+    coulomb = model.damping.coulomb
 
     def run(amplitude):
-        damping = setup.damping_for(
-            case,
-            grid,
-            "axial",
-            f,
-            normal_force_n=normal_force_n,
-            displacement_amplitude_m=amplitude,
-        )
         return solve(
-            grid,
+            model.grid,
             f,
             motion="axial",
-            top=top,
-            bit=bit,
+            top=model.top,
+            bit=model.bit,
             sources=sources,
             loads=loads,
-            damping_per_length=damping,
+            damping_per_length=model.damping_per_length(f, displacement_amplitude_m=amplitude),
         )
 
     if not coulomb:
         return run(None), 1, True
-    start = case.damping.axial_amplitude if initial_amplitude_m is None else initial_amplitude_m
+    start = (
+        model.damping.displacement_amplitude_m
+        if initial_amplitude_m is None
+        else initial_amplitude_m
+    )
     x = np.maximum(np.broadcast_to(np.asarray(start, dtype=float), (n, nf)).copy(), floor)
     if not np.all(np.isfinite(x)):
         raise InputError("initial_amplitude_m must be finite", where="initial_amplitude_m")

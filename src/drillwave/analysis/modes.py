@@ -4,13 +4,13 @@ The undamped natural frequencies come from the engine's root finding on the real
 characteristic function of the chain (:func:`drillwave.frequency.modes.natural_frequencies`;
 Shor 2016 §4.6.1 checks them against eq. 4.14, ``ω_n = (n + ½) π v / l`` for a rod fixed at
 the top and free at the bit). The mode shapes are the undamped shapes along MD. With the case's
-damping (constant, mud, Coulomb as the case says; :func:`drillwave.analysis.setup.damping_for`)
-the resonance frequencies actually seen are the peaks of the damped driving-point mobility
-``|V/F|``: at the bit, or — when the bit is fixed and cannot be driven — at the top (or, with
-both ends fixed, at the node where the first mode is largest). A mode with a node at the driving
-point shows no peak there.
+damping (constant, mud, Coulomb as the case says;
+:meth:`drillwave.model.StringModel.damping_per_length`) the resonance frequencies actually seen
+are the peaks of the damped driving-point mobility ``|V/F|``: at the bit, or — when the bit is
+fixed and cannot be driven — at the top (or, with both ends fixed, at the node where the first
+mode is largest). A mode with a node at the driving point shows no peak there.
 
-Boundaries (as in :mod:`drillwave.analysis.setup`): ``top`` is ``fixed``, ``free`` or ``rig``
+Boundaries (:data:`drillwave.attachments.KINDS`): ``top`` is ``fixed``, ``free`` or ``rig``
 (default: ``rig`` for axial motion when the case has a rig section, else ``fixed``); ``bit`` is
 ``free``, ``fixed`` or ``rock`` (default: ``rock`` for axial motion when the bit has an
 ``axial_stiffness``, else ``free``).
@@ -22,12 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis import setup
-from drillwave.case import Case
 from drillwave.errors import InputError
+from drillwave.model import as_model
 from drillwave.results import Result
 
-_OPTION = "<command line>"
 _COARSE_PER_MODE = 400
 """Frequency samples per mode spacing for the damped-peak scan [-]."""
 _FINE_POINTS = 201
@@ -88,7 +86,7 @@ def refine_peaks(response, coarse_hz: np.ndarray, peaks_hz: np.ndarray) -> np.nd
     ndarray
         Refined peak frequencies [Hz], ascending, duplicates removed.
     """
-    from drillwave.frequency.solve import peak_frequencies
+    from drillwave.frequency.modes import peak_frequencies
 
     if peaks_hz.size == 0:
         return peaks_hz
@@ -149,7 +147,7 @@ class ModesResult(Result):
         return 1.0 / self.frequencies_hz
 
     def to_json(self) -> dict:
-        """Plain-JSON form (CONTRACT.md ``modes``)."""
+        """Plain-JSON form, as ``drillwave modes --json`` prints it."""
         return {
             "frequencies_hz": self.frequencies_hz.tolist(),
             "motion": self.motion,
@@ -162,51 +160,66 @@ class ModesResult(Result):
             "bit_depth_m": float(self.bit_depth_m),
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """Mode shapes against MD (MD downwards), one line per mode.
+    def to_dataframe(self):
+        """One row per (mode, node): ``mode`` (1 = lowest), ``frequency_hz``, ``md_m`` and
+        ``mode_shape`` (the normalised displacement or twist).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        from drillwave.results import long_frame
+
+        frame = long_frame(
+            {"mode": np.arange(1, self.frequencies_hz.size + 1), "md_m": self.md_m},
+            {"frequency_hz": self.frequencies_hz, "mode_shape": self.mode_shapes},
+        )
+        return frame[["mode", "frequency_hz", "md_m", "mode_shape"]]
+
+    def summary(self, units: str | None = None) -> str:
+        """The natural frequencies, one line each (``drillwave modes``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (frequencies are in Hz either way); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        return "\n".join(
+            [heading(self, f"{self.motion} natural frequencies [Hz]")]
+            + [f"  {i + 1:3d}  {f:10.4f}" for i, f in enumerate(self.frequencies_hz.tolist())]
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """Mode shapes against MD (MD downwards), one line per mode
+        (:func:`drillwave.plot.modes.plot_modes`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of MD (m or ft); the data stay SI.
+            Display unit of MD (m or ft); None for the case's (:attr:`case_units`). The data
+            stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        from drillwave.units import display_units, from_si
+        from drillwave.plot.modes import plot_modes
 
-        if units not in ("si", "oilfield"):
-            raise InputError(f"units '{units}' is not one of si, oilfield", where="units")
-        length_unit = display_units(units)["length"]
-        if ax is None:
-            import matplotlib.pyplot as plt
-
-            fig, ax = plt.subplots(figsize=(6, 7), constrained_layout=True)
-        else:
-            fig = ax.figure
-        md = from_si(self.md_m, "length", length_unit)
-        for i, (f, shape) in enumerate(zip(self.frequencies_hz, self.mode_shapes, strict=True)):
-            ax.plot(shape, md, lw=1.3, label=f"mode {i + 1}: {f:.4g} Hz")
-        ax.axvline(0.0, color="0.5", lw=0.8)
-        ax.set_xlim(-1.05, 1.05)
-        ax.set_xlabel("normalised " + ("axial displacement" if self.motion == "axial" else "twist"))
-        ax.set_ylabel(f"MD [{length_unit}]")
-        if not ax.yaxis_inverted():
-            ax.invert_yaxis()
-        ax.grid(True, alpha=0.3)
-        ax.legend(loc="best", fontsize="small")
-        title = f"{self.motion.capitalize()} modes (top {self.top}, bit {self.bit})"
-        if self.case_name:
-            title = f"{self.case_name}: {title}"
-        ax.set_title(title)
-        return fig
+        units = self.display_units(units)
+        return plot_modes(self, ax=ax, units=units)
 
 
 def modes(
-    case: Case,
+    case,
     *,
     motion: str = "axial",
     top: str | None = None,
@@ -218,7 +231,9 @@ def modes(
 
     Parameters
     ----------
-    case : Case
+    case : Case, str or drillwave.model.StringModel
+        The case (or an embedded case's name, or a case file), or a model of it
+        (:func:`drillwave.model.build_model`) to reuse.
     motion : {'axial', 'torsional'}
     top : {'fixed', 'free', 'rig'}, optional
         Top boundary; default ``rig`` for axial motion with a rig section, else ``fixed``.
@@ -240,33 +255,23 @@ def modes(
         An unknown motion or boundary kind, ``count < 1``, a rig boundary without a rig
         section or for torsion, a rock boundary without a bit–rock spring.
     """
-    from drillwave.analysis.setup import bit_boundary, damping_for, top_boundary
-    from drillwave.frequency.elements import line_parameters
-    from drillwave.frequency.solve import (
-        driving_point_mobility,
-        mode_shapes,
-        natural_frequencies,
-        peak_frequencies,
-    )
-    from drillwave.string.builder import build_grid
+    from drillwave.frequency.modes import mode_shapes, natural_frequencies, peak_frequencies
+    from drillwave.frequency.solve import driving_point_mobility
 
     if motion not in ("axial", "torsional"):
-        raise InputError(
-            f"motion '{motion}' is not one of axial, torsional", file=_OPTION, where="--motion"
-        )
+        raise InputError(f"motion '{motion}' is not one of axial, torsional", parameter="motion")
     if isinstance(count, bool) or int(count) != count or not 1 <= count <= MAX_MODES:
         raise InputError(
             f"count must be a whole number from 1 to {MAX_MODES}, got {count!r}",
-            file=_OPTION,
-            where="--count",
+            parameter="count",
         )
     count = int(count)
-    top_kind = setup.resolved_top_kind(case, motion, top)
-    bit_kind = setup.resolved_bit_kind(case, motion, bit)
-    top_b = top_boundary(case, motion, top_kind)
-    bit_b = bit_boundary(case, motion, bit_kind)
-    grid = build_grid(case, bit_depth_m)
-    params = line_parameters(grid, motion)
+    model = as_model(case, bit_depth_m=bit_depth_m, motion=motion, top=top, bit=bit)
+    case = model.case
+    top_kind, bit_kind = model.top_kind, model.bit_kind
+    top_b, bit_b = model.top, model.bit
+    grid = model.grid
+    params = model.line
 
     freqs = natural_frequencies(params, motion=motion, top=top_b, bit=bit_b, count=count)
     if freqs.size == 0:
@@ -298,7 +303,7 @@ def modes(
                 motion=motion,
                 top=top_b,
                 bit=bit_b,
-                damping_per_length=(damping_for(case, grid, motion, part)),
+                damping_per_length=model.damping_per_length(part),
             )
         return out
 
@@ -315,4 +320,5 @@ def modes(
         driving_node=node,
         bit_depth_m=float(grid.bit_depth_m),
         case_name=case.name,
+        case_units=case.units,
     )

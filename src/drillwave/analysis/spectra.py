@@ -26,7 +26,8 @@ harmonics (spacing ``c / 2L`` ≈ 0.8 Hz for 3 km of pipe). Default bit depths: 
 30 % of the case's bit depth (TD) to TD, raised where needed so that at least one element of
 top drill pipe remains (the builder adds or removes pipe at the top).
 
-Damping is the case's (:func:`drillwave.analysis.setup.damping_for`) at every frequency;
+Damping is the case's (:meth:`drillwave.model.StringModel.damping_per_length`) at every
+frequency;
 Coulomb wall friction (eq. 4.5) uses the torque-and-drag normal force of each bit depth.
 """
 
@@ -37,13 +38,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis import setup
-from drillwave.case import Case
+from drillwave.attachments import rock_stiffness
+from drillwave.case import Case, as_case
 from drillwave.errors import InputError
+from drillwave.model import check_bit_depths, models_for_depths
 from drillwave.results import Result
 from drillwave.string.builder import shallowest_bit_depth_m
 from drillwave.string.grid import Grid
-from drillwave.units import convert, from_si
+from drillwave.units import convert
 
 QUANTITIES = ("acceleration", "displacement", "force")
 """Response quantities of a map."""
@@ -71,7 +73,6 @@ _UNITS = {
     ("torsional", "displacement"): "rad",
     ("torsional", "force"): "N.m",
 }
-_CLI = "<command line>"
 
 
 # ------------------------------------------------------------------------------------------
@@ -97,7 +98,7 @@ def sensor_quantity(displacement, force, frequency_hz, quantity: str) -> np.ndar
     frequency_hz : array_like, shape (nf,)
         [Hz].
     quantity : {'acceleration', 'displacement', 'force'}
-        Acceleration is ``−ω² U`` (Shor 2016 eq. 4.10 with the DESIGN.md errata).
+        Acceleration is ``−ω² U`` (Shor 2016 eq. 4.10 prints ``+ω² U``; docs/models/errata.md).
 
     Returns
     -------
@@ -161,7 +162,7 @@ MAX_FREQUENCIES = 100_000
 """Most frequencies one map or spectrum takes."""
 
 
-def check_frequencies(frequency_hz, where: str = "--frequency") -> np.ndarray:
+def check_frequencies(frequency_hz, where: str = "frequency_hz") -> np.ndarray:
     """Frequencies [Hz] as a 1-D array, finite and > 0, or an InputError at ``where``.
 
     Parameters
@@ -177,19 +178,17 @@ def check_frequencies(frequency_hz, where: str = "--frequency") -> np.ndarray:
     """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0:
-        raise InputError("give one or more frequencies [Hz]", file=_CLI, where=where)
+        raise InputError("give one or more frequencies [Hz]", parameter=where)
     if f.size > MAX_FREQUENCIES:
         raise InputError(
             f"{f.size} frequencies is more than the {MAX_FREQUENCIES} allowed; use a coarser "
             "step or a narrower band",
-            file=_CLI,
-            where=where,
+            parameter=where,
         )
     if not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError(
             f"frequencies must be finite and > 0 Hz, got {f[~(np.isfinite(f) & (f > 0))][0]}",
-            file=_CLI,
-            where=where,
+            parameter=where,
         )
     return f
 
@@ -216,87 +215,9 @@ def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.nda
     return np.linspace(start, td, count)
 
 
-def check_bit_depths(case: Case, bit_depths_m, survey, where: str = "--bit-depths") -> np.ndarray:
-    """Bit depths [m] inside the well path and reachable by the string, or InputError.
-
-    Parameters
-    ----------
-    case : Case
-    bit_depths_m : array_like or None
-        Bit depths [m]; None for :func:`default_bit_depths_m`. Each must lie deeper than the
-        components below the top drill pipe and not beyond the well path's last MD (a string
-        whose top is not drill pipe has its own length as its only depth).
-    survey : Survey
-        The case's well path (:func:`drillwave.string.builder.well_survey`).
-    where : str
-        Option named in the error.
-
-    Returns
-    -------
-    ndarray, shape (nd,)
-    """
-    if bit_depths_m is None:
-        depths = default_bit_depths_m(case)
-    else:
-        depths = np.atleast_1d(np.asarray(bit_depths_m, dtype=float))
-    if depths.ndim != 1 or depths.size == 0:
-        raise InputError("give one or more bit depths [m]", file=_CLI, where=where)
-    if not np.all(np.isfinite(depths)):
-        raise InputError("bit depths must be finite numbers [m]", file=_CLI, where=where)
-    last = float(survey.md_m[-1])
-    fixed = case.string[0].kind != "drill_pipe"
-    lowest = case.string_length_m if fixed else sum(c.length for c in case.string[1:])
-    for d in depths:
-        if d > last + 1e-6:
-            raise InputError(
-                f"bit depth {d:.2f} m is beyond the well path, which ends at {last:.2f} m",
-                file=_CLI,
-                where=where,
-            )
-        if fixed and abs(d - lowest) > 1e-6 * max(1.0, lowest):
-            raise InputError(
-                f"bit depth {d:.2f} m: the string's top component is not drill pipe, so the "
-                f"only bit depth is the string length {lowest:.2f} m",
-                file=_CLI,
-                where=where,
-            )
-        if not fixed and d <= lowest:
-            raise InputError(
-                f"bit depth {d:.2f} m is outside the reach of the string: bit depths must be "
-                f"above {lowest:.2f} m (the components below the top drill pipe) and at most "
-                f"{last:.2f} m (the end of the well path)",
-                file=_CLI,
-                where=where,
-            )
-    return depths
-
-
-def case_damping(case: Case, grid: Grid, motion: str, frequency_hz) -> np.ndarray:
-    """The case's damping per length ``(n, nf)`` for one grid (normal force from T&D).
-
-    Parameters
-    ----------
-    case : Case
-    grid : Grid
-        The discretised string for one bit depth.
-    motion : {'axial', 'torsional'}
-    frequency_hz : array_like, shape (nf,)
-        Frequencies [Hz].
-
-    Returns
-    -------
-    ndarray, shape (n, nf)
-        [N·s/m²] (axial) or [N·m·s/m] (torsional).
-    """
-    normal = setup.normal_force_for_damping(case, grid) if setup.needs_normal_force(case) else None
-    return setup.damping_for(case, grid, motion, frequency_hz, normal_force_n=normal)
-
-
 def _check_motion(motion: str) -> str:
     if motion not in ("axial", "torsional"):
-        raise InputError(
-            f"motion '{motion}' is not one of axial, torsional", file=_CLI, where="--motion"
-        )
+        raise InputError(f"motion '{motion}' is not one of axial, torsional", parameter="motion")
     return motion
 
 
@@ -304,8 +225,7 @@ def _check_quantity(quantity: str) -> str:
     if quantity not in QUANTITIES:
         raise InputError(
             f"quantity '{quantity}' is not one of {', '.join(QUANTITIES)}",
-            file=_CLI,
-            where="--quantity",
+            parameter="quantity",
         )
     return quantity
 
@@ -314,14 +234,11 @@ def _check_force(force) -> complex:
     try:
         value = complex(force)
     except (TypeError, ValueError):
-        raise InputError(
-            "the force amplitude must be a number", file=_CLI, where="--force"
-        ) from None
+        raise InputError("the force amplitude must be a number", parameter="force") from None
     if not np.isfinite(value) or value == 0:
         raise InputError(
             "the force amplitude must be finite and non-zero [N or N·m]",
-            file=_CLI,
-            where="--force",
+            parameter="force",
         )
     return value
 
@@ -356,16 +273,14 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
         if sensor not in (None, "bit"):
             raise InputError(
                 "give the sensor either as an MD or as a distance above the bit, not both",
-                file=_CLI,
-                where="--sensor-from-bit",
+                parameter="sensor_from_bit_m",
             )
         d = float(sensor_from_bit_m)
         if not np.isfinite(d) or d < 0 or d >= shallowest:
             raise InputError(
                 f"the sensor must be inside the string: its distance above the bit must be "
                 f">= 0 and below the shallowest bit depth {shallowest:.2f} m, got {d}",
-                file=_CLI,
-                where="--sensor-from-bit",
+                parameter="sensor_from_bit_m",
             )
         return "from_bit", d, f"{d:g} m above the bit"
     if sensor is None or sensor == "bit":
@@ -378,16 +293,14 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
         except ValueError:
             raise InputError(
                 f"sensor '{sensor}' is not bit, surface or an MD [m]",
-                file=_CLI,
-                where="--sensor-md",
+                parameter="sensor",
             ) from None
     md = float(sensor)
     if not np.isfinite(md) or md < 0 or md > shallowest:
         raise InputError(
             f"sensor MD {md} m is outside the string: it must be between 0 m and the "
             f"shallowest bit depth {shallowest:.2f} m (or give --sensor-from-bit)",
-            file=_CLI,
-            where="--sensor-md",
+            parameter="sensor",
         )
     return "md", md, f"MD {md:g} m"
 
@@ -478,6 +391,44 @@ class SpectraResult(Result):
             "natural_frequencies_hz": [np.asarray(f).tolist() for f in self.natural_frequencies_hz],
         }
 
+    def to_dataframe(self):
+        """One row per (bit depth, frequency): ``bit_depth_m, frequency_hz, magnitude,
+        sensor_md_m`` (``magnitude`` in :attr:`unit`, also in the frame's ``attrs``).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        from drillwave.results import long_frame
+
+        frame = long_frame(
+            {"bit_depth_m": self.bit_depth_m, "frequency_hz": self.frequency_hz},
+            {"magnitude": self.magnitude, "sensor_md_m": self.sensor_md_m},
+        )
+        frame.attrs.update(quantity=self.quantity, unit=self.unit, sensor=self.sensor)
+        return frame
+
+    def summary(self, units: str | None = None) -> str:
+        """Size of the map and what it shows where (``drillwave spectra``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (the sensor label is SI); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        return heading(
+            self,
+            f"{self.bit_depth_m.size} bit depths × {self.frequency_hz.size} frequencies, "
+            f"{self.quantity} at {self.sensor}",
+        )
+
     def peak_frequencies_hz(self, depth_index: int) -> np.ndarray:
         """Local maxima of the map at one bit depth [Hz] (interior points only).
 
@@ -490,8 +441,9 @@ class SpectraResult(Result):
         inner = (row[1:-1] > row[:-2]) & (row[1:-1] > row[2:])
         return self.frequency_hz[1:-1][inner]
 
-    def plot(self, ax=None, units: str = "si"):
-        """Intensity map: frequency (x) against bit depth (y, down), log colour scale.
+    def plot(self, ax=None, units: str | None = None):
+        """Intensity map: frequency (x) against bit depth (y, down), log colour scale
+        (:func:`drillwave.plot.spectra.plot_spectra`).
 
         Natural frequencies, where computed, are drawn as white dots.
 
@@ -500,39 +452,17 @@ class SpectraResult(Result):
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of the bit depth (m or ft); the data stay SI.
+            Display unit of the bit depth (m or ft); None for the case's (:attr:`case_units`).
+            The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
-        from matplotlib.colors import LogNorm
+        from drillwave.plot.spectra import plot_spectra
 
-        length_unit = _length_unit(units)
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
-        else:
-            fig = ax.figure
-        depth = from_si(self.bit_depth_m, "length", length_unit)
-        mag = np.where(self.magnitude > 0, self.magnitude, np.nan)
-        finite = mag[np.isfinite(mag)]
-        norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size else None
-        if depth.size > 1:
-            mesh = ax.pcolormesh(self.frequency_hz, depth, mag, norm=norm, shading="nearest")
-            ax.invert_yaxis()
-        else:
-            ax.semilogy(self.frequency_hz, mag[0])
-            mesh = None
-        if mesh is not None:
-            for d, f in zip(depth, self.natural_frequencies_hz, strict=True):
-                f = np.asarray(f)
-                ax.plot(f, np.full(f.shape, d), ".", color="white", markersize=2)
-            fig.colorbar(mesh, ax=ax, label=f"|{self.quantity}| [{self.unit}]")
-        ax.set_xlabel("frequency [Hz]")
-        ax.set_ylabel(f"bit depth [{length_unit}]")
-        ax.set_title(f"{self.motion} {self.quantity} at the {self.sensor}")
-        return fig
+        units = self.display_units(units)
+        return plot_spectra(self, ax=ax, units=units)
 
 
 @dataclass(frozen=True, eq=False)
@@ -593,54 +523,77 @@ class FormationSpectraResult(Result):
             "force_amplitude": self.force_amplitude,
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """One curve per formation, magnitude (log) against frequency.
+    def to_dataframe(self):
+        """One row per (formation, frequency): ``formation, stiffness_n_per_m, frequency_hz,
+        magnitude`` (in :attr:`unit`, also in the frame's ``attrs``).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        frames = [
+            pd.DataFrame(
+                {
+                    "formation": name,
+                    "stiffness_n_per_m": float(self.stiffness_n_per_m[name]),
+                    "frequency_hz": self.frequency_hz,
+                    "magnitude": np.asarray(values),
+                }
+            )
+            for name, values in self.magnitude.items()
+        ]
+        frame = pd.concat(frames, ignore_index=True)
+        frame.attrs.update(quantity=self.quantity, unit=self.unit, sensor=self.sensor)
+        return frame
+
+    def summary(self, units: str | None = None) -> str:
+        """What is shown where, for which formations (``drillwave spectra --formations``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (the sensor label is SI); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        return heading(
+            self,
+            f"{self.quantity} at {self.sensor} for formations "
+            f"{', '.join(str(k) for k in self.stiffness_n_per_m)}",
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """One curve per formation, magnitude (log) against frequency
+        (:func:`drillwave.plot.spectra.plot_formation_spectra`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Unit of the stiffnesses in the legend (N/m or lbf/in); the data stay SI.
+            Unit of the stiffnesses in the legend (N/m or lbf/in); None for the case's
+            (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
+        from drillwave.plot.spectra import plot_formation_spectra
 
-        _length_unit(units)
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(8, 5), constrained_layout=True)
-        else:
-            fig = ax.figure
-        for label, mag in self.magnitude.items():
-            k = self.stiffness_n_per_m[label]
-            shown = from_si(k, "stiffness", "lbf/in") if units == "oilfield" else k
-            unit = "lbf/in" if units == "oilfield" else "N/m"
-            ax.semilogy(self.frequency_hz, mag, label=f"{label} ({shown:.3g} {unit})")
-        ax.set_xlabel("frequency [Hz]")
-        ax.set_ylabel(f"|{self.quantity}| [{self.unit}]")
-        ax.set_title(f"{self.motion} {self.quantity} at the {self.sensor}")
-        ax.legend()
-        return fig
-
-
-def _length_unit(units: str) -> str:
-    if units not in ("si", "oilfield"):
-        raise InputError(f"units '{units}' is not one of si, oilfield", where="--units")
-    return "ft" if units == "oilfield" else "m"
+        units = self.display_units(units)
+        return plot_formation_spectra(self, ax=ax, units=units)
 
 
 # ------------------------------------------------------------------------------------------
 # Case entry points
 # ------------------------------------------------------------------------------------------
-
-
-def _bit_source(grid: Grid, force: complex):
-    from drillwave.frequency.solve import Source
-
-    return Source(node=grid.n_elements, amplitude=force, kind="force")
 
 
 def spectra(
@@ -684,7 +637,7 @@ def spectra(
     force : complex
         Amplitude of the harmonic force [N] (torque [N·m]) at the bit; default 1.
     top, bit : str, optional
-        Boundary kinds (:func:`drillwave.analysis.setup.top_boundary`, ``bit_boundary``);
+        Attachment kinds (:func:`drillwave.model.build_model`);
         default the case's.
     rock_stiffness_n_per_m : float, optional
         Bit–rock spring [N/m] overriding the case's.
@@ -703,26 +656,38 @@ def spectra(
         (``--frequency``), bit depths outside the well path (``--depths``), unknown motion
         or quantity.
     """
-    from drillwave.frequency.solve import natural_frequencies, solve
-    from drillwave.string.builder import build_grid, well_survey
+    case = as_case(case)
+    from drillwave.frequency.modes import natural_frequencies
+    from drillwave.frequency.solve import solve
+    from drillwave.string.builder import well_survey
 
     motion = _check_motion(motion)
     quantity = _check_quantity(quantity)
     amplitude = _check_force(force)
     f = default_frequencies_hz() if frequency_hz is None else check_frequencies(frequency_hz)
     if natural_frequency_count < 0:
-        raise InputError("the mode count must be >= 0", file=_CLI, where="--count")
+        raise InputError("the mode count must be >= 0", parameter="natural_frequency_count")
     survey = well_survey(case)
-    depths = check_bit_depths(case, bit_depths_m, survey)
+    depths = check_bit_depths(
+        case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
+    )
     mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, depths)
-    top_b = setup.top_boundary(case, motion, top)
-    bit_b = setup.bit_boundary(case, motion, bit, rock_stiffness_n_per_m)
+    models = models_for_depths(
+        case,
+        depths,
+        motion=motion,
+        top=top,
+        bit=bit,
+        rock_stiffness_n_per_m=rock_stiffness_n_per_m,
+        survey=survey,
+    )
 
     rows = np.empty((depths.size, f.size))
     sensor_md = np.empty(depths.size)
     modes: list[np.ndarray] = []
-    for i, depth in enumerate(depths):
-        grid = build_grid(case, float(depth), survey=survey)
+    for i, model in enumerate(models):
+        grid = model.grid
+        top_b, bit_b = model.top, model.bit
         node = sensor_node(grid, mode, value)
         response = solve(
             grid,
@@ -730,8 +695,8 @@ def spectra(
             motion=motion,
             top=top_b,
             bit=bit_b,
-            sources=(_bit_source(grid, amplitude),),
-            damping_per_length=case_damping(case, grid, motion, f),
+            sources=(model.bit_source(amplitude),),
+            damping_per_length=model.damping_per_length(f),
         )
         rows[i] = np.abs(
             sensor_quantity(response.displacement[node], response.force[node], f, quantity)
@@ -763,13 +728,15 @@ def spectra(
         motion=motion,
         force_amplitude=float(abs(amplitude)),
         natural_frequencies_hz=tuple(modes),
+        case_units=case.units,
+        case_label=case.name,
     )
 
 
 def default_formation_stiffnesses(case: Case) -> dict[str, float]:
     """Soft / medium / hard bit–rock springs [N/m]: :data:`FORMATION_SCALES` times the case's
     bit stiffness, or times Shor (2016) Table 4.2's 2.85e6 lbf/in when the bit has none."""
-    base = setup.bit_rock_stiffness(case) or SHOR_BIT_STIFFNESS_N_PER_M
+    base = rock_stiffness(case, "axial") or SHOR_BIT_STIFFNESS_N_PER_M
     return {name: scale * base for name, scale in FORMATION_SCALES.items()}
 
 
@@ -806,9 +773,10 @@ def formation_spectra(
     -------
     FormationSpectraResult
     """
-    from drillwave.frequency.boundaries import rock_boundary
+    case = as_case(case)
+    from drillwave.attachments import rock_boundary
     from drillwave.frequency.solve import solve
-    from drillwave.string.builder import build_grid, well_survey
+    from drillwave.string.builder import well_survey
 
     quantity = _check_quantity(quantity)
     amplitude = _check_force(force)
@@ -819,23 +787,27 @@ def formation_spectra(
         else dict(stiffnesses_n_per_m)
     )
     if not springs:
-        raise InputError("give at least one formation stiffness", file=_CLI, where="--stiffness")
+        raise InputError("give at least one formation stiffness", parameter="stiffnesses_n_per_m")
     for name, k in springs.items():
         if not np.isfinite(k) or k <= 0:
             raise InputError(
                 f"the bit-rock stiffness of '{name}' must be finite and > 0 N/m, got {k}",
-                file=_CLI,
-                where="--stiffness",
+                parameter="stiffnesses_n_per_m",
             )
     survey = well_survey(case)
     depth = float(
-        check_bit_depths(case, case.bit_depth_m if bit_depth_m is None else bit_depth_m, survey)[0]
+        check_bit_depths(
+            case, case.bit_depth_m if bit_depth_m is None else bit_depth_m, survey, "bit_depth_m"
+        )[0]
     )
     mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, np.array([depth]))
-    grid = build_grid(case, depth, survey=survey)
+    (model,) = models_for_depths(
+        case, [depth], motion="axial", top=top, bit="free", survey=survey, parameter="bit_depth_m"
+    )
+    grid = model.grid
     node = sensor_node(grid, mode, value)
-    top_b = setup.top_boundary(case, "axial", top)
-    damping = case_damping(case, grid, "axial", f)
+    top_b = model.top
+    damping = model.damping_per_length(f)
     magnitude = {}
     for name, k in springs.items():
         response = solve(
@@ -844,7 +816,7 @@ def formation_spectra(
             motion="axial",
             top=top_b,
             bit=rock_boundary(float(k)),
-            sources=(_bit_source(grid, amplitude),),
+            sources=(model.bit_source(amplitude),),
             damping_per_length=damping,
         )
         magnitude[name] = np.abs(
@@ -861,6 +833,8 @@ def formation_spectra(
         unit=_UNITS[("axial", quantity)],
         motion="axial",
         force_amplitude=float(abs(amplitude)),
+        case_units=case.units,
+        case_label=case.name,
     )
 
 

@@ -11,6 +11,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from drillwave.case import as_case
 from drillwave.errors import InputError
 from drillwave.mechanics.torque_drag import (
     MODES,
@@ -18,8 +19,8 @@ from drillwave.mechanics.torque_drag import (
     TorqueDragResult,
     friction_sweep,
 )
-from drillwave.mechanics.torque_drag import torque_drag as torque_drag_of_grid
-from drillwave.string.grid import Grid
+from drillwave.model import FrictionFactors, as_model
+from drillwave.results import for_case
 
 BROOMSTICK_FACTORS = (0.1, 0.2, 0.3, 0.4, 0.5)
 """Open-hole friction factors of the case broomstick chart, with the case's own factor added."""
@@ -29,17 +30,18 @@ BROOMSTICK_DEPTHS = 20
 
 
 def torque_drag(
-    case, grid: Grid | None = None, *, modes: Sequence[str] = MODES
+    case, *, bit_depth_m: float | None = None, modes: Sequence[str] = MODES
 ) -> TorqueDragResult:
     """Torque and drag of a case at its operating point, for ``modes`` (default all).
 
     Parameters
     ----------
-    case : drillwave.case.Case
-        A validated case with a ``friction`` section; mud density from ``fluid.density``,
-        WOB and bit torque from ``operation``.
-    grid : Grid, optional
-        The case's grid; built with :func:`drillwave.string.builder.build_grid` when omitted.
+    case : Case, str or drillwave.model.StringModel
+        A validated case (or an embedded case's name, or a case file) with a ``friction``
+        section — mud density from ``fluid.density``, WOB and bit torque from
+        ``operation`` — or a model of it at the bit depth of interest.
+    bit_depth_m : float, optional
+        Bit depth [m]; default the case's operating point (or the model's).
     modes : sequence of str, optional
         Modes to compute (subset of :data:`MODES`); default all.
 
@@ -50,26 +52,11 @@ def torque_drag(
     Raises
     ------
     InputError
-        Without a friction section, or on inputs :func:`torque_drag` refuses (located in the
-        case file).
+        Without a friction section, or on inputs the soft-string model refuses (located in
+        the case file).
     """
-    friction = case.require_friction()
-    if grid is None:
-        from drillwave.string.builder import build_grid
-
-        grid = build_grid(case)
-    try:
-        return torque_drag_of_grid(
-            grid,
-            mud_density_kg_m3=case.fluid.density,
-            friction_cased=friction.cased,
-            friction_open_hole=friction.open_hole,
-            wob_n=case.operation.wob,
-            bit_torque_nm=case.operation.bit_torque,
-            modes=tuple(modes),
-        )
-    except InputError as exc:
-        raise exc.located(file=case.source) from None
+    model = as_model(case, bit_depth_m=bit_depth_m)
+    return for_case(model.torque_drag(modes), model.case)
 
 
 def broomstick(
@@ -98,7 +85,8 @@ def broomstick(
     -------
     BroomstickResult (modes ``trip_out``, ``trip_in``, ``rotating``)
     """
-    friction = case.require_friction()
+    case = as_case(case)
+    friction = FrictionFactors.from_case(case)
     from drillwave.string.builder import grids_for_depths, shallowest_bit_depth_m
 
     bit = case.bit_depth_m
@@ -109,7 +97,7 @@ def broomstick(
         friction_factors = sorted({*BROOMSTICK_FACTORS, float(friction.open_hole)})
     grids = grids_for_depths(case, bit_depths_m)
     try:
-        return friction_sweep(
+        result = friction_sweep(
             grids,
             friction_factors,
             mud_density_kg_m3=case.fluid.density,
@@ -117,3 +105,4 @@ def broomstick(
         )
     except InputError as exc:
         raise exc.located(file=case.source) from None
+    return for_case(result, case)

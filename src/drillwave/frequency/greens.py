@@ -39,8 +39,8 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from drillwave.attachments import Attachment
 from drillwave.errors import InputError
-from drillwave.frequency.boundaries import Boundary
 from drillwave.frequency.elements import as_line_parameters, damping_array
 from drillwave.frequency.solve import NodeStiffness, Response, node_dynamic_stiffness
 
@@ -166,8 +166,8 @@ def greens_function(
     source_nodes,
     *,
     motion: str = "axial",
-    top: Boundary,
-    bit: Boundary,
+    top: Attachment,
+    bit: Attachment,
     loads: Sequence = (),
     damping_per_length=0.0,
     moving_spring: float | None = None,

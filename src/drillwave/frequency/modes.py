@@ -33,6 +33,7 @@ from scipy.optimize import brentq
 
 from drillwave.errors import InputError
 from drillwave.frequency.elements import as_line_parameters, check_frequency
+from drillwave.frequency.solve import prepare_chain
 
 _WHERE = "<argument>"
 _SCAN_PER_SPACING = 32
@@ -53,7 +54,7 @@ def characteristic(params, frequency_hz, *, motion: str, top, bit, loads: Sequen
     frequency_hz : array_like, shape (nf,)
         Frequencies [Hz], > 0.
     motion : {'axial', 'torsional'}
-    top, bit : Boundary
+    top, bit : Attachment
         End attachments; their damping is dropped (``k − mω²``, or ``Re K(ω)``).
     loads : sequence of LumpedLoad
         Lumped masses and springs (their dampers are dropped).
@@ -63,8 +64,6 @@ def characteristic(params, frequency_hz, *, motion: str, top, bit, loads: Sequen
     ndarray, shape (nf,)
         ``χ = t_F b_U − t_U b_F`` at the bit [-] (scaled; only its sign and zeros matter).
     """
-    from drillwave.frequency.solve import prepare_chain
-
     chain = prepare_chain(
         params, frequency_hz, motion=motion, top=top, bit=None, loads=loads, undamped=True
     )
@@ -105,7 +104,7 @@ def natural_frequencies(
     ----------
     params : LineParameters or Grid
     motion : {'axial', 'torsional'}
-    top, bit : Boundary
+    top, bit : Attachment
         Damping in the boundaries is dropped (``k − mω²``, or ``Re K(ω)`` for a callable).
     count : int or None
         Number of lowest natural frequencies wanted; None for all up to ``fmax_hz``.
@@ -191,17 +190,15 @@ def mode_shapes(
     frequencies_hz : array_like, shape (count,)
         Natural frequencies [Hz], > 0.
     motion : {'axial', 'torsional'}
-    top : Boundary
+    top : Attachment
         Top attachment (damping dropped).
-    bit : Boundary
+    bit : Attachment
         Not used: the shape is built from the top condition alone (at a natural frequency it
         satisfies the bit's as well); accepted for a signature like
         :func:`natural_frequencies`.
     loads : sequence of LumpedLoad
         Lumped masses and springs (their dampers are dropped).
     """
-    from drillwave.frequency.solve import prepare_chain
-
     chain = prepare_chain(
         params, frequencies_hz, motion=motion, top=top, bit=None, loads=loads, undamped=True
     )

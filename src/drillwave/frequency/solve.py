@@ -64,8 +64,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.attachments import Attachment
 from drillwave.errors import InputError
-from drillwave.frequency.boundaries import Boundary
 from drillwave.frequency.elements import (
     LineParameters,
     ScaledChain,
@@ -79,39 +79,10 @@ from drillwave.frequency.elements import (
     sweep_down,
     sweep_up,
 )
+from drillwave.model.sources import SOURCE_KINDS, Source  # noqa: F401  (engine input)
 from drillwave.results import Result
 
 _WHERE = "<argument>"
-SOURCE_KINDS = ("force", "displacement")
-
-
-@dataclass(frozen=True)
-class Source:
-    """A harmonic source at a node.
-
-    Attributes
-    ----------
-    node : int
-        Node index (0 = surface, n = bit).
-    amplitude : complex or array of shape (nf,)
-        ``kind="force"``: external force [N] / torque [N·m] on the node, positive towards the
-        bit; the internal force jumps by it, ``F_above − F_below = amplitude`` (Shor 2016
-        §4.4.3, eq. 3.36), displacement continuous. ``kind="displacement"``: imposed nodal
-        displacement [m] / twist [rad].
-    kind : {'force', 'displacement'}
-    """
-
-    node: int
-    amplitude: complex
-    kind: str = "force"
-
-    def __post_init__(self):
-        if self.kind not in SOURCE_KINDS:
-            raise InputError(
-                f"source kind '{self.kind}' is not one of force, displacement",
-                file=_WHERE,
-                where="sources.kind",
-            )
 
 
 @dataclass(frozen=True)
@@ -197,21 +168,91 @@ class Response(Result):
             f"{fu[0]}_phase_deg": np.degrees(np.angle(self.force)).tolist(),
         }
 
-    def plot(self, ax=None, units: str = "si", quantity: str = "displacement"):
-        """Amplitude along MD (see :func:`drillwave.plot.frequency.plot_response`).
+    def to_dataframe(self):
+        """One row per (node, frequency): ``md_m, frequency_hz`` and the amplitudes and phases
+        named as in :meth:`to_json` (``displacement_amplitude_m`` ... or ``twist_...``).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        from drillwave.results import long_frame
+
+        if self.motion == "axial":
+            du, fu = ("displacement", "m"), ("force", "n")
+        else:
+            du, fu = ("twist", "rad"), ("torque", "nm")
+        return long_frame(
+            {"md_m": self.node_md_m, "frequency_hz": self.frequency_hz},
+            {
+                f"{du[0]}_amplitude_{du[1]}": np.abs(self.displacement),
+                f"{du[0]}_phase_deg": np.degrees(np.angle(self.displacement)),
+                f"{fu[0]}_amplitude_{fu[1]}": np.abs(self.force),
+                f"{fu[0]}_phase_deg": np.degrees(np.angle(self.force)),
+            },
+            {"motion": self.motion},
+        )
+
+    def summary(self, units: str | None = None) -> str:
+        """Size of the response and its largest amplitudes.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of MD; None for :attr:`case_units` (amplitudes are per unit source,
+            in SI).
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading, length_unit
+        from drillwave.units import from_si
+
+        lu = length_unit(self.display_units(units))
+        u = np.abs(self.displacement)
+        node, k = np.unravel_index(int(np.argmax(u)), u.shape)
+        what, unit = ("displacement", "m") if self.motion == "axial" else ("twist", "rad")
+        md = from_si(float(self.node_md_m[node]), "length", lu)
+        return heading(
+            self,
+            f"{self.motion} response at {self.node_md_m.size} nodes × {self.frequency_hz.size} "
+            f"frequencies; largest {what} amplitude {u[node, k]:.4g} {unit} at MD {md:.1f} "
+            f"{lu}, {self.frequency_hz[k]:g} Hz",
+        )
+
+    def plot(
+        self,
+        ax=None,
+        units: str | None = None,
+        quantity: str = "displacement",
+        frequency_index=None,
+    ):
+        """Amplitude along MD, one curve per frequency
+        (:func:`drillwave.plot.frequency.plot_response`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display units (MD in ft and force in lbf for ``oilfield``); the data stay SI.
+            Display units (MD in m or ft, force in kN or klbf); None for the case's
+            (:attr:`case_units`). The data stay SI.
         quantity : {'displacement', 'force'}, optional
             Which amplitude to draw; default ``'displacement'``.
+        frequency_index : int, sequence of int or None, optional
+            Frequencies to draw; default all when there are at most 8, else 8 spread evenly.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
         """
         from drillwave.plot.frequency import plot_response
 
-        return plot_response(self, ax=ax, units=units, quantity=quantity)
+        units = self.display_units(units)
+        return plot_response(
+            self, ax=ax, units=units, quantity=quantity, frequency_index=frequency_index
+        )
 
 
 # --------------------------------------------------------------------------------------------
@@ -219,10 +260,10 @@ class Response(Result):
 # --------------------------------------------------------------------------------------------
 
 
-def _check_boundary(b, name: str) -> Boundary:
-    if not isinstance(b, Boundary):
+def _check_boundary(b, name: str) -> Attachment:
+    if not isinstance(b, Attachment):
         raise InputError(
-            f"{name} must be a Boundary (Boundary.fixed(), .free(), "
+            f"{name} must be an Attachment (Attachment.fixed(), .free(), "
             ".spring_mass_damper(...), .impedance(...))",
             file=_WHERE,
             where=name,
@@ -343,8 +384,8 @@ def prepare_chain(
     frequency_hz,
     *,
     motion: str,
-    top: Boundary | None,
-    bit: Boundary | None,
+    top: Attachment | None,
+    bit: Attachment | None,
     loads: Sequence = (),
     damping_per_length=0.0,
     undamped: bool = False,
@@ -364,7 +405,7 @@ def prepare_chain(
     frequency_hz : array_like, shape (nf,)
         Frequencies [Hz], > 0.
     motion : {'axial', 'torsional'}
-    top, bit : Boundary or None
+    top, bit : Attachment or None
         End attachments; None skips that end's sweep.
     loads : sequence of LumpedLoad
         Lumped masses, springs and dampers to ground.
@@ -535,8 +576,8 @@ def node_dynamic_stiffness(
     frequency_hz,
     *,
     motion: str,
-    top: Boundary,
-    bit: Boundary,
+    top: Attachment,
+    bit: Attachment,
     loads: Sequence[LumpedLoad] = (),
     damping_per_length=0.0,
 ) -> NodeStiffness:
@@ -553,7 +594,7 @@ def node_dynamic_stiffness(
     frequency_hz : array_like (nf,)
         [Hz], > 0.
     motion : {'axial', 'torsional'}
-    top, bit : Boundary
+    top, bit : Attachment
     loads : sequence of LumpedLoad
     damping_per_length : float or array broadcastable to (n, nf)
         [N·s/m²] or [N·m·s/m].
@@ -597,8 +638,8 @@ def solve(
     frequency_hz,
     *,
     motion: str = "axial",
-    top: Boundary,
-    bit: Boundary,
+    top: Attachment,
+    bit: Attachment,
     sources: Sequence[Source] = (),
     loads: Sequence[LumpedLoad] = (),
     damping_per_length=0.0,
@@ -612,7 +653,7 @@ def solve(
     frequency_hz : array_like (nf,)
         Frequencies [Hz], > 0.
     motion : {'axial', 'torsional'}
-    top, bit : Boundary
+    top, bit : Attachment
         Attachments at node 0 and node n.
     sources : sequence of Source
         Harmonic sources (superposed). Without sources the response is zero.
@@ -719,8 +760,8 @@ def driving_point_mobility(
     node,
     *,
     motion: str,
-    top: Boundary,
-    bit: Boundary,
+    top: Attachment,
+    bit: Attachment,
     loads: Sequence[LumpedLoad] = (),
     damping_per_length=0.0,
 ) -> np.ndarray:
@@ -737,7 +778,7 @@ def driving_point_mobility(
     motion : {'axial', 'torsional'}
     node : int
         Node of the force and the velocity, 0 (surface) to n (bit).
-    top, bit : Boundary
+    top, bit : Attachment
         Attachments at node 0 and node n.
     loads : sequence of LumpedLoad
         Lumped masses, springs and dampers to ground.
@@ -772,8 +813,8 @@ def transfer_mobility(
     node_force,
     *,
     motion: str,
-    top: Boundary,
-    bit: Boundary,
+    top: Attachment,
+    bit: Attachment,
     loads: Sequence[LumpedLoad] = (),
     damping_per_length=0.0,
 ) -> np.ndarray:
@@ -792,7 +833,7 @@ def transfer_mobility(
         Node whose velocity is taken, 0 to n.
     node_force : int
         Node of the external force (positive towards the bit), 0 to n.
-    top, bit : Boundary
+    top, bit : Attachment
         Attachments at node 0 and node n.
     loads : sequence of LumpedLoad
         Lumped masses, springs and dampers to ground.
@@ -821,11 +862,11 @@ def end_dynamic_stiffness(
     frequency_hz,
     *,
     motion: str,
-    top: Boundary | None = None,
+    top: Attachment | None = None,
     loads: Sequence[LumpedLoad] = (),
     damping_per_length=0.0,
     at: str = "bit",
-    bit: Boundary | None = None,
+    bit: Attachment | None = None,
 ) -> np.ndarray:
     """Dynamic stiffness of the string seen from one end [N/m or N·m/rad], shape (nf,).
 
@@ -846,7 +887,7 @@ def end_dynamic_stiffness(
     frequency_hz : array_like, shape (nf,)
         Frequencies [Hz], > 0.
     motion : {'axial', 'torsional'}
-    top : Boundary, optional
+    top : Attachment, optional
         Top attachment; needed for ``at="bit"``.
     loads : sequence of LumpedLoad
         Lumped masses, springs and dampers to ground.
@@ -854,7 +895,7 @@ def end_dynamic_stiffness(
         Viscous damping per length [N·s/m²] (axial) or [N·m·s/m] (torsional).
     at : {'bit', 'top'}
         The end the string is seen from; default ``'bit'``.
-    bit : Boundary, optional
+    bit : Attachment, optional
         Bit attachment; needed for ``at="top"``.
     """
     if at == "bit":
@@ -892,12 +933,6 @@ def end_dynamic_stiffness(
     return _require_finite(z, chain.frequency_hz, "end dynamic stiffness")
 
 
-from drillwave.frequency.modes import (  # noqa: E402  (re-export; modes imports this module lazily)
-    mode_shapes,
-    natural_frequencies,
-    peak_frequencies,
-)
-
 __all__ = [
     "LumpedLoad",
     "NodeStiffness",
@@ -905,10 +940,7 @@ __all__ = [
     "Source",
     "driving_point_mobility",
     "end_dynamic_stiffness",
-    "mode_shapes",
-    "natural_frequencies",
     "node_dynamic_stiffness",
-    "peak_frequencies",
     "solve",
     "transfer_mobility",
 ]

@@ -292,7 +292,10 @@ def read_survey_table(path, *, depth_unit: str | None = None) -> SurveyTable:
     """
     name = str(path)
     if depth_unit is not None:
-        _length_factor(depth_unit, file=name, where="depth unit")
+        try:
+            _length_factor(depth_unit, file=name, where="depth unit")
+        except InputError as exc:
+            raise InputError(exc.message, parameter="depth_unit") from None
     p = Path(path)
     try:
         data = p.read_bytes()

@@ -522,37 +522,72 @@ class DampingBreakdown(Result):
             out[f"{name}_{suffix}"] = getattr(self, name).tolist()
         return out
 
-    def plot(self, ax=None, units: str = "si", frequency_index: int = 0):
-        """Damping per length against MD at one frequency, by source.
+    def to_dataframe(self):
+        """One row per (element, frequency): ``md_m, frequency_hz`` and the parts, named as in
+        :meth:`to_json` (``constant_n_s_per_m2`` ... ``total_n_s_per_m2``).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        from drillwave.results import long_frame
+
+        suffix = _UNIT_SUFFIX[self.motion]
+        return long_frame(
+            {"md_m": self.element_md_m, "frequency_hz": self.frequency_hz},
+            {
+                f"{name}_{suffix}": getattr(self, name)
+                for name in ("constant", "mud", "coulomb", "total")
+            },
+            {"motion": self.motion},
+        )
+
+    def summary(self, units: str | None = None) -> str:
+        """The parts present and the range of the total damping per length.
 
         Parameters
         ----------
-        ax : matplotlib Axes, optional
-        units : {'si', 'oilfield'}
-            Unit system of the MD axis (damping is shown in SI).
-        frequency_index : int
-            Which frequency to show.
+        units : {'si', 'oilfield'}, optional
+            Unit system (damping per length is shown in SI either way); None for the case's.
+
+        Returns
+        -------
+        str
         """
-        import matplotlib.pyplot as plt
+        from drillwave.results import heading
 
-        from drillwave.units import from_si
+        self.display_units(units)
+        parts = [n for n in ("constant", "mud", "coulomb") if np.any(getattr(self, n))]
+        total = np.asarray(self.total)
+        return heading(
+            self,
+            f"{self.motion} damping per length, {self.element_md_m.size} elements × "
+            f"{self.frequency_hz.size} frequencies; parts {', '.join(parts) or 'none'}; total "
+            f"{total.min():.4g} to {total.max():.4g} {_UNIT_LABEL[self.motion]}",
+        )
 
-        if units not in ("si", "oilfield"):
-            raise InputError(f"units {units!r} must be si or oilfield", where="units")
-        if ax is None:
-            _, ax = plt.subplots()
-        md_unit = "ft" if units == "oilfield" else "m"
-        md = from_si(self.element_md_m, "length", md_unit)
-        for name in ("constant", "mud", "coulomb", "total"):
-            values = getattr(self, name)[:, frequency_index]
-            if name == "total" or np.any(values):
-                ax.plot(values, md, label=name, lw=2.0 if name == "total" else 1.0)
-        ax.invert_yaxis()
-        ax.set_xlabel(f"{self.motion} damping per length [{_UNIT_LABEL[self.motion]}]")
-        ax.set_ylabel(f"MD [{md_unit}]")
-        ax.set_title(f"{self.frequency_hz[frequency_index]:.3g} Hz")
-        ax.legend()
-        return ax
+    def plot(self, ax=None, units: str | None = None, frequency_index: int = 0):
+        """Damping per length against MD at one frequency, by source
+        (:func:`drillwave.plot.damping.plot_damping`).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Unit system of the MD axis (m or ft; damping is shown in SI); None for the case's
+            (:attr:`case_units`).
+        frequency_index : int
+            Which frequency of :attr:`frequency_hz` to show; default the first.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from drillwave.plot.damping import plot_damping
+
+        units = self.display_units(units)
+        return plot_damping(self, ax=ax, units=units, frequency_index=frequency_index)
 
 
 def _element_array(values, n: int, where: str, *, allow_scalar: bool) -> np.ndarray:
@@ -578,6 +613,7 @@ def damping_breakdown(
     *,
     normal_force_n=None,
     friction=None,
+    displacement_amplitude_m=None,
 ) -> DampingBreakdown:
     """Damping per unit length of every element at every frequency, by source.
 
@@ -596,6 +632,10 @@ def damping_breakdown(
         Friction coefficient of each element [-] (see
         :func:`drillwave.mechanics.torque_drag.friction_per_element`); required when
         ``model.coulomb``.
+    displacement_amplitude_m : float or array_like, shape (n,) or (n, nf), optional
+        Axial displacement amplitude X for the Coulomb equivalent [m], > 0, instead of
+        ``model.displacement_amplitude_m``: one value per element, or per element and
+        frequency (the self-consistent amplitude of the computed response).
 
     Returns
     -------
@@ -662,11 +702,21 @@ def damping_breakdown(
             )
         per_length = normal / length
         if motion == "axial":
+            amplitude = model.displacement_amplitude_m
+            if displacement_amplitude_m is not None:
+                amplitude = np.asarray(displacement_amplitude_m, dtype=float)
+                if amplitude.ndim not in (0, 1, 2) or not np.all(
+                    np.isfinite(amplitude) & (amplitude > 0)
+                ):
+                    raise InputError(
+                        "displacement amplitudes must be finite and > 0 [m]",
+                        where="displacement_amplitude_m",
+                    )
             coulomb = coulomb_equivalent_axial(
                 per_length,
                 mu,
                 omega,
-                model.displacement_amplitude_m,
+                amplitude,
                 model.steady_speed_axial_m_s,
             )
         else:
@@ -703,6 +753,7 @@ def damping_per_length(
     *,
     normal_force_n=None,
     friction=None,
+    displacement_amplitude_m=None,
 ) -> np.ndarray:
     """Total viscous damping per unit length for the frequency engine.
 
@@ -723,6 +774,9 @@ def damping_per_length(
         required when ``model.coulomb``.
     friction : float or array_like, shape (n,), optional
         Friction coefficient of each element [-]; required when ``model.coulomb``.
+    displacement_amplitude_m : float or array_like, shape (n,) or (n, nf), optional
+        Axial amplitude X for the Coulomb equivalent [m] instead of the model's
+        (:func:`damping_breakdown`).
 
     Returns
     -------
@@ -730,5 +784,11 @@ def damping_per_length(
         [N·s/m²] (axial) or [N·m·s/m] (torsional).
     """
     return damping_breakdown(
-        grid, motion, frequency_hz, model, normal_force_n=normal_force_n, friction=friction
+        grid,
+        motion,
+        frequency_hz,
+        model,
+        normal_force_n=normal_force_n,
+        friction=friction,
+        displacement_amplitude_m=displacement_amplitude_m,
     ).total

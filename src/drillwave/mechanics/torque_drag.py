@@ -37,7 +37,7 @@ increase going downhole, and ``s = +1`` (trip out), ``−1`` (trip in, sliding),
 Eq. 3.124 is printed with ``+ W sin θ`` because Johancsik et al. take ``Δθ`` as the increment
 from the lower to the upper end (``α_top − α_bot``): the two forms are the same. The torque arm
 ``r`` is the contact (tool-joint) radius ``contact_od / 2`` — not the borehole radius that the
-dissertation's text names (see DESIGN.md errata).
+dissertation's text names (see docs/models/errata.md).
 
 The out-of-plane term ``Δφ sin ᾱ`` is evaluated as ``sqrt(β² − Δα²)`` with ``β`` the
 minimum-curvature dogleg between the tangents at the element's two nodes. The two agree to
@@ -379,7 +379,7 @@ class TorqueDragResult(Result):
         return node_normal_force(self.normal_force_n[mode or self.normal_force_mode])
 
     def to_json(self) -> dict:
-        """Plain-JSON dict with the CONTRACT.md ``torque-drag`` keys and more.
+        """Plain-JSON dict, as ``drillwave torque-drag --json`` prints it.
 
         ``normal_force_n`` is per node (tributary: half of each adjacent element's normal
         force) for :attr:`normal_force_mode`; ``normal_force_element_n`` gives the element
@@ -403,15 +403,87 @@ class TorqueDragResult(Result):
             "buckling": self.buckling.to_json(),
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """Tension, normal force per length and torque against MD (three panels).
+    def to_dataframe(self):
+        """One row per (mode, node): ``mode, md_m, inclination_deg, tension_n, torque_nm,
+        normal_force_n`` (tributary node normal force of that mode; torque zero while not
+        rotating).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        frames = [
+            pd.DataFrame(
+                {
+                    "mode": mode,
+                    "md_m": self.md_m,
+                    "inclination_deg": self.inclination_deg,
+                    "tension_n": self.tension_n[mode],
+                    "torque_nm": self.torque_nm[mode],
+                    "normal_force_n": self.node_normal_force_n(mode),
+                }
+            )
+            for mode in self.modes
+        ]
+        return pd.concat(frames, ignore_index=True)
+
+    def summary(self, units: str | None = None) -> str:
+        """Bit depth, hookload per mode, surface torque and buckling (``drillwave
+        torque-drag``).
 
         Parameters
         ----------
-        ax : sequence of three matplotlib Axes, optional
+        units : {'si', 'oilfield'}, optional
+            Unit system of depths, forces and torque; None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+        from drillwave.units import display_units, from_si
+
+        shown = display_units(self.display_units(units))
+        length, f, t = shown["length"], shown["force"], shown["torque"]
+        lines = [
+            heading(
+                self,
+                f"bit at {from_si(float(self.md_m[-1]), 'length', length):.1f} {length}, "
+                f"{self.length_m.size} elements",
+            )
+        ]
+        for mode, value in self.hookload_n.items():
+            lines.append(f"  hookload {mode:20s} {from_si(value, 'force', f):10.2f} {f}")
+        if self.surface_torque_nm is not None:
+            torque = from_si(self.surface_torque_nm, "torque", t)
+            lines.append(f"  surface torque             {torque:10.1f} {t}")
+        buckling = self.buckling
+        for mode in buckling.sinusoidal:
+            for label, flags in (
+                ("helical", buckling.helical[mode]),
+                ("sinusoidal", buckling.sinusoidal[mode]),
+            ):
+                if flags.any():
+                    md = from_si(buckling.element_md_m[flags], "length", length)
+                    lines.append(
+                        f"  {label} buckling while {mode}: {flags.sum()} elements between "
+                        f"{md.min():.0f} and {md.max():.0f} {length}"
+                    )
+                    break
+        return "\n".join(lines)
+
+    def plot(self, ax=None, units: str | None = None):
+        """Tension, normal force per length and torque against MD (three panels;
+        :func:`drillwave.plot.torque_drag.plot_torque_drag`).
+
+        Parameters
+        ----------
+        ax : sequence of three matplotlib.axes.Axes, optional
             Where to draw; a new figure when omitted.
-        units : {'si', 'oilfield'}
-            Display units.
+        units : {'si', 'oilfield'}, optional
+            Display units; None for the case's (:attr:`case_units`).
 
         Returns
         -------
@@ -419,19 +491,26 @@ class TorqueDragResult(Result):
         """
         from drillwave.plot.torque_drag import plot_torque_drag
 
+        units = self.display_units(units)
         return plot_torque_drag(self, ax=ax, units=units)
 
 
 def _check_number(value, where: str, *, minimum: float | None = 0.0) -> float:
-    """A finite float (``>= minimum``) or an InputError naming ``where``."""
+    """A finite float (``>= minimum``) or an InputError naming the argument at ``where``
+    (``wob_n``, ``friction_factors[2]``)."""
+    parameter = where.split("[", 1)[0]
     try:
         number = float(value)
     except (TypeError, ValueError):
-        raise InputError(f"{where} must be a number, got {value!r}", where=where) from None
+        raise InputError(
+            f"{where} must be a number, got {value!r}", parameter=parameter, where=where
+        ) from None
     if not math.isfinite(number):
-        raise InputError(f"{where} must be finite, got {value!r}", where=where)
+        raise InputError(f"{where} must be finite, got {value!r}", parameter=parameter, where=where)
     if minimum is not None and number < minimum:
-        raise InputError(f"{where} must be >= {minimum:g}, got {number:g}", where=where)
+        raise InputError(
+            f"{where} must be >= {minimum:g}, got {number:g}", parameter=parameter, where=where
+        )
     return number
 
 
@@ -457,12 +536,12 @@ def _check_mode_list(modes) -> tuple[str, ...]:
         modes = (modes,)
     modes = tuple(modes)
     if not modes:
-        raise InputError("at least one mode is needed", where="operation.mode")
+        raise InputError("at least one mode is needed", parameter="modes")
     for m in modes:
         if m not in _AXIAL_FRICTION_SIGN:
-            raise InputError(f"mode '{m}' is not one of {', '.join(MODES)}", where="operation.mode")
+            raise InputError(f"mode '{m}' is not one of {', '.join(MODES)}", parameter="modes")
     if len(set(modes)) != len(modes):
-        raise InputError(f"modes {modes} repeat a mode", where="operation.mode")
+        raise InputError(f"modes {modes} repeat a mode", parameter="modes")
     return modes
 
 
@@ -498,8 +577,8 @@ def torque_drag(
     """Soft-string torque and drag for a grid, in every requested mode, with a buckling check.
 
     Johancsik et al. (1984); Shor (2016) §3.4.4, eq. 3.124–3.126, with the torque arm the
-    contact radius ``grid.contact_od_m / 2`` (DESIGN.md errata to eq. 3.126). Buoyed weight per
-    length ``m g (1 − ρ_mud/ρ_steel)``; friction from ``grid.cased``.
+    contact radius ``grid.contact_od_m / 2`` (erratum to eq. 3.126, docs/models/errata.md).
+    Buoyed weight per length ``m g (1 − ρ_mud/ρ_steel)``; friction from ``grid.cased``.
 
     Parameters
     ----------
@@ -631,15 +710,85 @@ class BroomstickResult(Result):
             "surface_torque_nm": {m: v.tolist() for m, v in self.surface_torque_nm.items()},
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """Broomstick chart: hookload (x) against bit depth (y, down) per factor and mode.
+    def to_dataframe(self):
+        """One row per (mode, friction factor, bit depth): ``mode, friction_factor,
+        bit_depth_m, hookload_n, surface_torque_nm`` (NaN torque for non-rotating modes).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        from drillwave.results import long_frame
+
+        frames = []
+        for mode, hookload in self.hookload_n.items():
+            torque = self.surface_torque_nm.get(mode)
+            frame = long_frame(
+                {"friction_factor": self.friction_factors, "bit_depth_m": self.bit_depth_m},
+                {
+                    "hookload_n": hookload,
+                    "surface_torque_nm": np.full(np.shape(hookload), np.nan)
+                    if torque is None
+                    else torque,
+                },
+            )
+            frames.append(frame.assign(mode=mode))
+        columns = ["mode", "friction_factor", "bit_depth_m", "hookload_n", "surface_torque_nm"]
+        return pd.concat(frames, ignore_index=True)[columns]
+
+    def summary(self, units: str | None = None) -> str:
+        """Depths and factors swept, and the hookload range per mode at the deepest depth.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of depths and forces; None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+        from drillwave.units import display_units, from_si
+
+        shown = display_units(self.display_units(units))
+        length, f = shown["length"], shown["force"]
+        depth = from_si(self.bit_depth_m, "length", length)
+        factors = ", ".join(f"{x:g}" for x in self.friction_factors)
+        cased = (
+            ""
+            if self.cased_factor_fixed is None
+            else f" (cased held at {self.cased_factor_fixed:g})"
+        )
+        lines = [
+            heading(
+                self,
+                f"broomstick chart, {depth.size} bit depths {depth.min():.0f} to "
+                f"{depth.max():.0f} {length}, friction factors {factors}{cased}",
+            )
+        ]
+        deepest = int(np.argmax(self.bit_depth_m))
+        for mode, hookload in self.hookload_n.items():
+            values = from_si(np.asarray(hookload)[:, deepest], "force", f)
+            spread = f"{values.min():10.2f}"
+            if f"{values.max():.2f}" != f"{values.min():.2f}":
+                spread += f" to {values.max():.2f}"
+            lines.append(f"  hookload {mode:20s} {spread} {f} at {depth[deepest]:.0f} {length}")
+        return "\n".join(lines)
+
+    def plot(self, ax=None, units: str | None = None):
+        """Broomstick chart: hookload (x) against bit depth (y, down) per factor and mode
+        (:func:`drillwave.plot.torque_drag.plot_broomstick`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display units of hookload and depth (kN, m or klbf, ft); the data stay SI.
+            Display units of hookload and depth (kN, m or klbf, ft); None for the case's
+            (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
@@ -647,6 +796,7 @@ class BroomstickResult(Result):
         """
         from drillwave.plot.torque_drag import plot_broomstick
 
+        units = self.display_units(units)
         return plot_broomstick(self, ax=ax, units=units)
 
 

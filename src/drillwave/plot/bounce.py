@@ -4,16 +4,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from drillwave.errors import InputError
-from drillwave.units import display_units, from_si
+from drillwave.plot.axes import (
+    figure_and_axes,
+    length_unit,
+    light_grid,
+    small_legend,
+    to_display,
+)
 
 _DAMPING_UNIT = {"si": "N·s/m²", "oilfield": "lbf·s/ft²"}
 _DAMPING_UNIT_NAME = {"si": "N*s/m^2", "oilfield": "lbf*s/ft^2"}
-
-
-def _check_units(units: str) -> None:
-    if units not in ("si", "oilfield"):
-        raise InputError(f"units '{units}' is not one of si, oilfield", where="units")
 
 
 def curve_labels(result, units: str = "si") -> list[str]:
@@ -22,6 +22,7 @@ def curve_labels(result, units: str = "si") -> list[str]:
     Parameters
     ----------
     result : drillwave.analysis.bounce.BounceResult
+        The phase curves.
     units : {'si', 'oilfield'}
         Units of the damping level and the collar length in the labels.
 
@@ -30,21 +31,18 @@ def curve_labels(result, units: str = "si") -> list[str]:
     list of str
         One per curve (row of ``result.phase_deg``).
     """
-    _check_units(units)
-    length_unit = display_units(units)["length"]
+    lu = length_unit(units)
     labels = []
     for i in range(len(result.labels)):
-        c = from_si(
-            float(result.damping_levels_n_s_per_m2[i]),
-            "damping_per_length",
-            _DAMPING_UNIT_NAME[units],
+        c = to_display(
+            result.damping_levels_n_s_per_m2[i], "damping_per_length", _DAMPING_UNIT_NAME[units]
         )
         damping = f"C = {c:.3g} {_DAMPING_UNIT[units]}"
         if result.collar_below_shock_sub_m is None:
             labels.append(damping)
             continue
-        length = from_si(float(result.collar_below_shock_sub_m[i]), "length", length_unit)
-        collar = f"{length:.4g} {length_unit} collar below shock sub"
+        length = to_display(result.collar_below_shock_sub_m[i], "length", lu)
+        collar = f"{length:.4g} {lu} collar below shock sub"
         several = np.unique(result.damping_levels_n_s_per_m2).size > 1
         labels.append(f"{damping}, {collar}" if several else collar)
     return labels
@@ -59,7 +57,9 @@ def plot_bounce(result, ax=None, units: str = "si"):
     Parameters
     ----------
     result : drillwave.analysis.bounce.BounceResult
-    ax : matplotlib Axes, optional
+        The phase curves.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
         Units of the legend (damping per length, collar length); RPM and degrees either way.
 
@@ -68,12 +68,7 @@ def plot_bounce(result, ax=None, units: str = "si"):
     matplotlib.figure.Figure
     """
     labels = curve_labels(result, units)
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        fig, ax = plt.subplots(figsize=(9, 5), constrained_layout=True)
-    else:
-        fig = ax.figure
+    fig, ax = figure_and_axes(ax, figsize=(9, 5), constrained_layout=True)
     for lo, hi in result.unsafe_rpm:
         ax.axvspan(lo, hi, color="tab:red", alpha=0.12, lw=0)
     for row, label in zip(result.phase_deg, labels, strict=True):
@@ -90,8 +85,8 @@ def plot_bounce(result, ax=None, units: str = "si"):
     ax.set_yticks(np.arange(0, 181, 30))
     ax.set_xlabel("surface rotary speed [rpm]")
     ax.set_ylabel("phase of bit dynamic stiffness [deg]")
-    ax.grid(True, alpha=0.3)
-    ax.legend(loc="best", fontsize="small")
+    light_grid(ax)
+    small_legend(ax)
     title = "Bit bounce phase diagram"
     if result.case_name:
         title += f" — {result.case_name}"

@@ -3,7 +3,8 @@
 API
 ---
 ``plot_response(response, ax=None, units="si", quantity="displacement", frequency_index=None)``
-    Amplitude along MD of a :class:`drillwave.frequency.solve.Response` (Shor 2016 Fig. 4.3).
+    Amplitude along MD of a :class:`drillwave.frequency.solve.Response` (Shor 2016 Fig. 4.3);
+    returns the Figure.
 ``plot_spectrum(frequency_hz, values, ax=None, kind="magnitude", label=None)``
     Magnitude or phase [deg] of a complex spectrum (mobility, bit impedance) against frequency.
 """
@@ -13,7 +14,14 @@ from __future__ import annotations
 import numpy as np
 
 from drillwave.errors import InputError
-from drillwave.units import display_units, from_si
+from drillwave.plot.axes import (
+    axis_label,
+    depth_downwards,
+    figure_and_axes,
+    small_legend,
+    to_display,
+    unit_names,
+)
 
 _KINDS = {
     ("axial", "displacement"): ("length", "Displacement amplitude", "m"),
@@ -23,14 +31,6 @@ _KINDS = {
 }
 
 
-def _axes(ax):
-    if ax is None:
-        import matplotlib.pyplot as plt
-
-        _, ax = plt.subplots()
-    return ax
-
-
 def plot_response(
     response, ax=None, units: str = "si", quantity: str = "displacement", frequency_index=None
 ):
@@ -38,18 +38,23 @@ def plot_response(
 
     Parameters
     ----------
-    response : Response
-    ax : matplotlib Axes, optional
+    response : drillwave.frequency.solve.Response
+        The steady response along the string.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Display units (MD in ft and force in lbf for ``oilfield``; angles stay in rad).
+        Display units (MD in m or ft, force in kN or klbf, torque in N.m or ft-lbf; angles
+        stay in rad).
     quantity : {'displacement', 'force'}
+        Which amplitude to draw: ``|U|`` or ``|F|``.
     frequency_index : int, sequence of int or None
         Frequencies to draw; default: all when there are at most 8, else 8 spread evenly.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
     """
-    if units not in ("si", "oilfield"):
-        raise InputError(
-            f"units '{units}' is not one of si, oilfield", file="<argument>", where="units"
-        )
+    shown = unit_names(units)
     key = (response.motion, quantity)
     if key not in _KINDS:
         raise InputError(
@@ -64,22 +69,20 @@ def plot_response(
         idx = np.arange(nf) if nf <= 8 else np.unique(np.linspace(0, nf - 1, 8).astype(int))
     else:
         idx = np.atleast_1d(np.asarray(frequency_index, dtype=int))
-    shown = display_units(units)
     md_unit = shown["length"]
-    md = from_si(response.node_md_m, "length", md_unit)
+    md = to_display(response.node_md_m, "length", md_unit)
     unit = si_unit if kind == "angle" else shown[kind]
-    ax = _axes(ax)
+    fig, ax = figure_and_axes(ax)
     for i in idx:
         amp = np.abs(values[:, i])
         if kind != "angle":
-            amp = from_si(amp, kind, unit)
+            amp = to_display(amp, kind, unit)
         ax.plot(amp, md, label=f"{response.frequency_hz[i]:.3g} Hz")
-    ax.set_xlabel(f"{label} [{unit}]")
-    ax.set_ylabel(f"MD [{md_unit}]")
-    if not ax.yaxis_inverted():
-        ax.invert_yaxis()
-    ax.legend(fontsize="small")
-    return ax
+    ax.set_xlabel(axis_label(label, unit))
+    ax.set_ylabel(axis_label("MD", md_unit))
+    depth_downwards(ax)
+    small_legend(ax)
+    return fig
 
 
 def plot_spectrum(frequency_hz, values, ax=None, kind: str = "magnitude", label=None):
@@ -107,7 +110,7 @@ def plot_spectrum(frequency_hz, values, ax=None, kind: str = "magnitude", label=
         raise InputError(
             f"kind '{kind}' is not one of magnitude, phase", file="<argument>", where="kind"
         )
-    ax = _axes(ax)
+    _, ax = figure_and_axes(ax)
     values = np.asarray(values)
     if kind == "magnitude":
         ax.semilogy(frequency_hz, np.abs(values), label=label)

@@ -99,7 +99,8 @@ class Grid:
     contact_od_m : ndarray, shape (n,)
         Diameter that touches the wall [m]: tool-joint OD where tool joints are given, blade OD
         for stabilizers, else the body OD. Torque arm for soft-string torque is half of it
-        (Shor 2016 eq. 3.126, see DESIGN.md errata).
+        (Shor 2016 eq. 3.126 with the pipe radius, not the borehole radius its text names; see
+        docs/models/errata.md).
     area_m2 : ndarray, shape (n,)
         Steel cross-section of the body ``π/4 (od² − id²)`` [m²].
     polar_moment_m4 : ndarray, shape (n,)

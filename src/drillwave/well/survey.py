@@ -5,7 +5,7 @@ minimum curvature method takes the well path to be the circular arc that is tang
 station directions (Shor 2016 Appendix C, after Sawaryn and Thorogood 2005). Positions follow
 from the ratio factor ``RF = 2/β tan(β/2)`` (Shor 2016 eqs. C.8–C.11), and points between the
 stations lie on the same arc, found by spherical linear interpolation (slerp) of the tangent
-vectors (DESIGN.md errata for eq. C.16, which has a typo).
+vectors (eq. C.16 has a typo; see docs/models/errata.md).
 
 Frame: north, east, vertical (down); ``tvd`` positive downwards. Inclination is measured from
 the vertical (0 = straight down, 90° horizontal, > 90° pointing upwards), azimuth clockwise
@@ -161,7 +161,7 @@ def arc_interpolate(t1, t2, beta, length_m, fraction):
     The tangent is the spherical linear interpolation of the end tangents,
     ``t* = [sin((1 − s)β) t₁ + sin(sβ) t₂] / sin β``, and the displacement from the arc's start
     is the minimum-curvature step of the sub-arc, ``s L/2 · RF(sβ) · (t₁ + t*)`` — both exact on
-    the circular arc (Shor 2016 eqs. C.12–C.18; see DESIGN.md errata for eq. C.16).
+    the circular arc (Shor 2016 eqs. C.12–C.18; eq. C.16 has a typo, docs/models/errata.md).
 
     Parameters
     ----------
@@ -486,24 +486,77 @@ class Survey(Result):
 
     def to_json(self) -> dict:
         """``{"source": ..., "stations": [{"md_m", "inc_deg", "azi_deg", "tvd_m", "north_m",
-        "east_m", "dls_deg_per_30m"}, ...]}`` (CONTRACT.md, ``drillwave survey --json``)."""
+        "east_m", "dls_deg_per_30m"}, ...]}``, as ``drillwave survey --json`` prints it."""
         keys = ("md_m", "inc_deg", "azi_deg", "tvd_m", "north_m", "east_m", "dls_deg_per_30m")
         columns = [getattr(self, k).tolist() for k in keys]
         stations = [dict(zip(keys, row, strict=True)) for row in zip(*columns, strict=True)]
         return {"source": self.source, "stations": stations}
 
-    def plot(self, units: str = "si", *, azimuth_deg: float | None = None, fig=None):
+    def to_dataframe(self):
+        """One row per station: the keys of :meth:`to_json`'s ``stations``.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        keys = ("md_m", "inc_deg", "azi_deg", "tvd_m", "north_m", "east_m", "dls_deg_per_30m")
+        return pd.DataFrame({k: np.asarray(getattr(self, k)) for k in keys})
+
+    def summary(self, units: str | None = None) -> str:
+        """The station table of ``drillwave survey``: MD, inclination, azimuth, TVD, north,
+        east and DLS, with a units row.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Metres and deg/30 m, or feet and deg/100 ft; None for :attr:`case_units` (SI for
+            a survey read from a file).
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.units import display_units
+
+        shown = display_units(self.display_units(units))
+        length, dls = shown["length"], shown["dogleg"]
+        rows = [
+            f"{'MD':>10s} {'Inc':>7s} {'Azi':>7s} {'TVD':>10s} {'North':>10s} "
+            f"{'East':>10s} {'DLS':>7s}",
+            f"{'[' + length + ']':>10s} {'[deg]':>7s} {'[deg]':>7s} {'[' + length + ']':>10s} "
+            f"{'[' + length + ']':>10s} {'[' + length + ']':>10s} {'[' + dls + ']':>7s}",
+        ]
+
+        def conv(x):
+            return from_si(x, "length", length)
+
+        dls_values = from_si(self.dls_rad_per_m, "dogleg", dls)
+        for i in range(self.md_m.size):
+            rows.append(
+                f"{conv(self.md_m[i]):10.2f} {self.inc_deg[i]:7.2f} {self.azi_deg[i]:7.2f} "
+                f"{conv(self.tvd_m[i]):10.2f} {conv(self.north_m[i]):10.2f} "
+                f"{conv(self.east_m[i]):10.2f} {dls_values[i]:7.2f}"
+            )
+        return "\n".join(rows)
+
+    def plot(
+        self, ax=None, units: str | None = None, *, azimuth_deg: float | None = None, fig=None
+    ):
         """Plan view, vertical section and DLS against MD (see
         :func:`drillwave.plot.survey.plot_survey`).
 
         Parameters
         ----------
-        units : {'si', 'oilfield'}
-            Metres and deg/30 m, or feet and deg/100 ft.
+        ax : sequence of three matplotlib.axes.Axes, optional
+            Where to draw (plan view, vertical section, DLS); not with ``fig``.
+        units : {'si', 'oilfield'}, optional
+            Metres and deg/30 m, or feet and deg/100 ft; None for :attr:`case_units`.
         azimuth_deg : float, optional
             Azimuth of the vertical section [deg]; the closure azimuth when omitted.
-        fig : matplotlib Figure, optional
-            Figure to draw in (a new one when omitted).
+        fig : matplotlib.figure.Figure, optional
+            Figure to draw the three panels in (a new one when neither ``ax`` nor ``fig``).
 
         Returns
         -------
@@ -511,7 +564,8 @@ class Survey(Result):
         """
         from drillwave.plot.survey import plot_survey
 
-        return plot_survey(self, units=units, azimuth_deg=azimuth_deg, fig=fig)
+        units = self.display_units(units)
+        return plot_survey(self, ax=ax, units=units, azimuth_deg=azimuth_deg, fig=fig)
 
 
 # ---------------------------------------------------------------------------------------------

@@ -3,9 +3,9 @@
 Shor (2016) §4.3–4.5 and §4.9. An AOT is a harmonic force source inside the string
 (eq. 4.6–4.7): displacement continuous, the internal force jumps by the tool's force at the
 bottom of the tool, just above its shock sub (Fig. 4.2; node from
-:func:`drillwave.analysis.setup.aot_node`). Its amplitude is given, or the nozzle pressure drop
-times the shock sub's pump-open area (eq. 4.8–4.9, with ``C_d`` squared per DESIGN.md errata:
-``ΔP[psi] = ρ[ppg] Q[gpm]² / (12032 C_d² A[in²]²)``; :func:`drillwave.analysis.setup.aot_force_n`).
+:func:`drillwave.model.aot_node`). Its amplitude is given, or the nozzle pressure drop
+times the shock sub's pump-open area (eq. 4.8–4.9 with ``C_d`` squared, see docs/models/errata.md:
+``ΔP[psi] = ρ[ppg] Q[gpm]² / (12032 C_d² A[in²]²)``; :func:`drillwave.model.aot_force_n`).
 
 Dynamic-friction criterion (eq. 4.11)
 ------------------------------------
@@ -27,12 +27,12 @@ is the **sum of the per-frequency amplitudes**: the peak of a sum of sinusoids a
 incommensurate frequencies approaches ``Σ |F_k|`` over time, so this is the peak force the
 string sees (an upper bound for commensurate frequencies).
 
-Acceleration is ``a = −ω² U`` (eq. 4.10 with the DESIGN.md erratum's sign); the amplitude
+Acceleration is ``a = −ω² U`` (eq. 4.10 prints ``+ω² U``, docs/models/errata.md); the amplitude
 ``ω² |U|`` is reported.
 
-Damping is :func:`drillwave.analysis.setup.damping_for` with the torque-and-drag normal force
-of the case's operating mode (Coulomb at the case's assumed amplitude, Shor's default), or the
-self-consistent amplitude of :mod:`drillwave.analysis.coulomb` when
+Damping is :meth:`drillwave.model.StringModel.damping_per_length` with the torque-and-drag
+normal force of the case's operating mode (Coulomb at the case's assumed amplitude, Shor's
+default), or the self-consistent amplitude of :mod:`drillwave.analysis.coulomb` when
 ``case.damping.self_consistent`` is set.
 """
 

@@ -6,14 +6,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis.aot.criterion import (
-    _friction,
-)
 from drillwave.analysis.aot.response import AotResponse, aot_response
-from drillwave.case import Case
+from drillwave.case import Case, as_case
 from drillwave.errors import InputError
+from drillwave.model import as_model
 from drillwave.results import Result
-from drillwave.string.builder import build_grid
 from drillwave.string.grid import GRAVITY, Grid
 
 
@@ -71,42 +68,85 @@ class AotBenefit(Result):
             "dynamic_fraction": self.dynamic_fraction,
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """Bars of WOB at the bit and surface hookload, without and with the tool.
+    def to_dataframe(self):
+        """Two rows, ``without_aot`` and ``with_aot`` (column ``aot``): ``hookload_n, wob_n``,
+        and the shared ``bit_depth_m, free_weight_n, wob_case_n, slack_off_n,
+        dynamic_fraction``.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        return pd.DataFrame(
+            {
+                "aot": ["without_aot", "with_aot"],
+                "hookload_n": [self.hookload_without_n, self.hookload_with_n],
+                "wob_n": [self.wob_without_n, self.wob_with_n],
+                "bit_depth_m": self.bit_depth_m,
+                "free_weight_n": self.free_weight_n,
+                "wob_case_n": self.wob_case_n,
+                "slack_off_n": self.slack_off_n,
+                "dynamic_fraction": self.dynamic_fraction,
+            }
+        )
+
+    def summary(self, units: str | None = None) -> str:
+        """Sliding hookload and WOB transferred, without and with the tool.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of depths and forces; None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+        from drillwave.units import display_units, from_si
+
+        shown = display_units(self.display_units(units))
+        length, f = shown["length"], shown["force"]
+
+        def force(x):
+            return f"{from_si(x, 'force', f):.2f} {f}"
+
+        return "\n".join(
+            [
+                heading(
+                    self,
+                    f"sliding at bit depth {from_si(self.bit_depth_m, 'length', length):.1f} "
+                    f"{length}, dynamic fraction {self.dynamic_fraction:.2f}",
+                ),
+                f"  hookload for WOB {force(self.wob_case_n)}: {force(self.hookload_without_n)}"
+                f" without the AOT, {force(self.hookload_with_n)} with it",
+                f"  WOB for a slack-off of {force(self.slack_off_n)}: "
+                f"{force(self.wob_without_n)} without the AOT, {force(self.wob_with_n)} with it",
+            ]
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """Bars of WOB at the bit and surface hookload, without and with the tool
+        (:func:`drillwave.plot.aot.plot_aot_benefit`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of the forces (kN or klbf); the data stay SI.
+            Display unit of the forces (kN or klbf); None for the case's (:attr:`case_units`).
+            The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
+        from drillwave.plot.aot import plot_aot_benefit
 
-        from drillwave.units import display_units, from_si
-
-        if units not in ("si", "oilfield"):
-            raise InputError(f"units '{units}' is not one of si, oilfield", where="--units")
-        fu = display_units(units)["force"]
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(6, 4))
-        else:
-            fig = ax.figure
-        labels = ["WOB (same slack-off)", "hookload (case WOB)"]
-        without = from_si(np.array([self.wob_without_n, self.hookload_without_n]), "force", fu)
-        with_ = from_si(np.array([self.wob_with_n, self.hookload_with_n]), "force", fu)
-        x = np.arange(2)
-        ax.bar(x - 0.2, without, 0.4, label="without AOT")
-        ax.bar(x + 0.2, with_, 0.4, label="with AOT")
-        ax.set_xticks(x, labels)
-        ax.set_ylabel(f"force [{fu}]")
-        ax.legend()
-        ax.set_title(f"AOT benefit while sliding ({100 * self.dynamic_fraction:.0f} % dynamic)")
-        return fig
+        units = self.display_units(units)
+        return plot_aot_benefit(self, ax=ax, units=units)
 
 
 def sliding_hookload(grid: Grid, buoyed_weight_n_per_m, friction, wob_n) -> np.ndarray:
@@ -200,7 +240,7 @@ def wob_for_hookload(grid: Grid, buoyed_weight_n_per_m, friction, hookload_n: fl
 
 
 def aot_benefit(
-    case: Case, *, bit_depth_m: float | None = None, response: AotResponse | None = None
+    case, *, bit_depth_m: float | None = None, response: AotResponse | None = None
 ) -> AotBenefit:
     """WOB transfer and hookload while sliding, with and without the AOT.
 
@@ -215,9 +255,10 @@ def aot_benefit(
 
     Parameters
     ----------
-    case : Case
+    case : Case or drillwave.model.StringModel
+        The case, or its axial model at the depth of interest.
     bit_depth_m : float, optional
-        [m]; default the case's.
+        [m]; default the case's (or the model's).
     response : AotResponse, optional
         A response already computed for the same case and depth (saves the solve).
 
@@ -225,12 +266,20 @@ def aot_benefit(
     -------
     AotBenefit
     """
+    case = as_case(case)
     from drillwave.mechanics.torque_drag import soft_string
 
-    response = response or aot_response(case, bit_depth_m=bit_depth_m)
-    grid = build_grid(case, response.bit_depth_m)
-    mu_k = _friction(case, grid, static=False)
-    mu_s = _friction(case, grid, static=True)
+    model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
+    case = model.case
+    response = response or aot_response(model)
+    if abs(response.bit_depth_m - model.bit_depth_m) > 1e-9 * max(1.0, model.bit_depth_m):
+        raise InputError(
+            f"the response is for bit depth {response.bit_depth_m:.2f} m, not "
+            f"{model.bit_depth_m:.2f} m",
+            parameter="response",
+        )
+    grid = model.grid
+    mu_k, mu_s = model.wall.kinetic, model.wall.static
     with_tool = np.where(response.dynamic, mu_k, mu_s)
     weight = _buoyed_weight(case, grid)
     wob = float(case.operation.wob)
@@ -259,4 +308,6 @@ def aot_benefit(
         dynamic_fraction=response.dynamic_fraction,
         friction_with=with_tool,
         friction_without=mu_s,
+        case_units=case.units,
+        case_label=case.name,
     )

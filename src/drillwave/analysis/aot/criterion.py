@@ -3,14 +3,12 @@
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis import setup
 from drillwave.case import Case
 from drillwave.errors import InputError
-from drillwave.string.grid import Grid
+from drillwave.model import AotTool, aot_tools
 
 PLACEMENT_DEPTHS = 20
 """Default number of bit depths of the placement map."""
@@ -115,39 +113,22 @@ def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:
 # Case helpers
 
 
-@dataclass(frozen=True)
-class _Tool:
-    index: int
-    name: str
-    force_n: float
-    frequency_hz: float
+def case_tools(case: Case, force_n: float | None = None) -> tuple[AotTool, ...]:
+    """The case's AOTs (:func:`drillwave.model.aot_tools`), or InputError when it has none.
 
-
-def _tools(case: Case, force_n: float | None = None) -> list[_Tool]:
-    found = setup.aot_components(case)
-    if not found:
+    Parameters
+    ----------
+    case : Case
+    force_n : float, optional
+        One force amplitude for every tool instead of the case's [N].
+    """
+    tools = aot_tools(case, force_n=force_n)
+    if not tools:
         raise InputError(
             "the case has no aot component (kind: aot) in its string",
             file=case.source,
             where="string",
         )
-    tools = []
-    for index, comp in found:
-        force = setup.aot_force_n(case, comp) if force_n is None else force_n
-        freq = setup.aot_frequency_hz(case, comp)
-        if not math.isfinite(freq) or freq <= 0:
-            raise InputError(
-                f"the AOT frequency must be > 0 Hz, got {freq}",
-                file=case.source,
-                where=f"string[{index}].frequency",
-            )
-        if not math.isfinite(force) or force <= 0:
-            raise InputError(
-                f"the AOT force must be > 0 N, got {force}",
-                file=case.source,
-                where=f"string[{index}].force",
-            )
-        tools.append(_Tool(index, comp.label, float(force), float(freq)))
     return tools
 
 
@@ -159,21 +140,11 @@ def _check_force(force_n) -> float | None:
     except (TypeError, ValueError):
         raise InputError(
             f"the AOT force must be a number, got {force_n!r}",
-            file="<command line>",
-            where="--force",
+            parameter="force_n",
         ) from None
     if not math.isfinite(value) or value <= 0:
         raise InputError(
             f"the AOT force must be finite and > 0 N, got {force_n!r}",
-            file="<command line>",
-            where="--force",
+            parameter="force_n",
         )
     return value
-
-
-def _friction(case: Case, grid: Grid, static: bool) -> np.ndarray:
-    return np.asarray(setup.friction_per_element(case, grid, static=static), dtype=float)
-
-
-# ---------------------------------------------------------------------------------------------
-# Response

@@ -7,7 +7,6 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis import setup
 from drillwave.analysis.aot.criterion import (
     LATERAL_INCLINATION_DEG,
     MOVE_MODES,
@@ -15,19 +14,17 @@ from drillwave.analysis.aot.criterion import (
     PLACEMENT_DISTANCES,
     PLACEMENT_MAX_DISTANCE_M,
     _check_force,
-    _friction,
-    _Tool,
-    _tools,
+    case_tools,
     dynamic_fraction,
     dynamic_friction,
 )
-from drillwave.case import Case
+from drillwave.case import Case, as_case
 from drillwave.errors import InputError
-from drillwave.frequency.elements import LineParameters, line_parameters
+from drillwave.frequency.elements import LineParameters
 from drillwave.frequency.greens import greens_function
+from drillwave.model import AotTool, aot_node, check_bit_depths, models_for_depths
 from drillwave.results import Result
-from drillwave.string.builder import build_grid, well_survey
-from drillwave.string.grid import Grid
+from drillwave.string.builder import well_survey
 
 
 @dataclass(frozen=True, eq=False)
@@ -63,7 +60,7 @@ class AotPlacementResult(Result):
     move: str
 
     def to_json(self) -> dict:
-        """CONTRACT.md ``aot`` keys (fraction shaped depths × distances) and more."""
+        """The ``drillwave aot --json`` keys (fraction shaped depths × distances)."""
         return {
             "bit_depth_m": self.bit_depth_m.tolist(),
             "aot_distance_m": self.aot_distance_m.tolist(),
@@ -76,50 +73,68 @@ class AotPlacementResult(Result):
             "move": self.move,
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """The map (distance × bit depth, colour = dynamic fraction) with the best distance.
+    def to_dataframe(self):
+        """One row per (bit depth, AOT distance): ``bit_depth_m, aot_distance_m,
+        dynamic_fraction, node_distance_m, best`` (the best distance of that depth).
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        from drillwave.results import long_frame
+
+        best = self.aot_distance_m[None, :] == self.best_distance_m[:, None]
+        return long_frame(
+            {"bit_depth_m": self.bit_depth_m, "aot_distance_m": self.aot_distance_m},
+            {
+                "dynamic_fraction": self.dynamic_fraction,
+                "node_distance_m": self.node_distance_m,
+                "best": best,
+            },
+        )
+
+    def summary(self, units: str | None = None) -> str:
+        """Size of the map and its best dynamic fraction (``drillwave aot``).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol (the line has no lengths); None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+
+        self.display_units(units)
+        best = float(np.max(self.dynamic_fraction))
+        return heading(
+            self,
+            f"placement map {self.bit_depth_m.size} depths × {self.aot_distance_m.size} "
+            f"distances; best dynamic fraction {best:.2f}",
+        )
+
+    def plot(self, ax=None, units: str | None = None):
+        """The map (distance × bit depth, colour = dynamic fraction) with the best distance
+        (:func:`drillwave.plot.aot.plot_aot_placement`).
 
         Parameters
         ----------
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display units of the distances and depths (m or ft); the data stay SI.
+            Display units of the distances and depths (m or ft); None for the case's
+            (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
+        from drillwave.plot.aot import plot_aot_placement
 
-        from drillwave.units import display_units, from_si
-
-        if units not in ("si", "oilfield"):
-            raise InputError(f"units '{units}' is not one of si, oilfield", where="--units")
-        lu = display_units(units)["length"]
-        if ax is None:
-            fig, ax = plt.subplots(figsize=(7, 6))
-        else:
-            fig = ax.figure
-        dist = from_si(self.aot_distance_m, "length", lu)
-        depth = from_si(self.bit_depth_m, "length", lu)
-        mesh = ax.pcolormesh(
-            dist,
-            depth,
-            100 * self.dynamic_fraction,
-            shading="nearest",
-            cmap="viridis",
-            vmin=0,
-            vmax=100,
-        )
-        fig.colorbar(mesh, ax=ax, label="string in dynamic friction [%]")
-        ax.plot(from_si(self.best_distance_m, "length", lu), depth, "w.-", label="best")
-        ax.set_xlabel(f"AOT distance above the bit [{lu}]")
-        ax.set_ylabel(f"bit depth [{lu}]")
-        ax.invert_yaxis()
-        ax.legend(loc="lower right")
-        ax.set_title(f"AOT placement ({self.aot_frequency_hz:g} Hz, move: {self.move})")
-        return fig
+        units = self.display_units(units)
+        return plot_aot_placement(self, ax=ax, units=units)
 
 
 def _default_depths(case: Case, survey, min_depth: float) -> np.ndarray:
@@ -135,19 +150,22 @@ def _default_depths(case: Case, survey, min_depth: float) -> np.ndarray:
         raise InputError(
             f"no bit depth between {min_depth:.1f} m (needed for the AOT distances) and the end "
             f"of the well path ({td:.1f} m)",
-            file="<command line>",
-            where="--bit-depths",
+            parameter="bit_depths_m",
         )
     return np.linspace(start, td, PLACEMENT_DEPTHS)
 
 
-def _check_array(values, where: str) -> np.ndarray:
+def _check_array(values, parameter: str) -> np.ndarray:
     try:
         arr = np.atleast_1d(np.asarray(values, dtype=float))
     except (TypeError, ValueError):
-        raise InputError(f"{where} must be numbers, got {values!r}", where=where) from None
+        raise InputError(
+            f"{parameter} must be numbers, got {values!r}", parameter=parameter
+        ) from None
     if arr.ndim != 1 or arr.size == 0 or not np.all(np.isfinite(arr)):
-        raise InputError(f"{where} must be a non-empty list of finite numbers", where=where)
+        raise InputError(
+            f"{parameter} must be a non-empty list of finite numbers", parameter=parameter
+        )
     return arr
 
 
@@ -210,15 +228,15 @@ def aot(
         at/above the surface (``--aot-distances``); a bad bit depth (``--bit-depths``); a
         force ≤ 0 (``--force``); ``move='with_shock_sub'`` without a shock sub below the AOT.
     """
+    case = as_case(case)
     force_override = _check_force(force_n)
-    tools = _tools(case, force_override)
+    tools = case_tools(case, force_override)
     if aot_index is None:
         if len(tools) > 1:
             raise InputError(
                 "the string has several AOTs; choose the one to move with aot_index "
                 f"(one of {', '.join(str(t.index) for t in tools)})",
-                file="<command line>",
-                where="--aot-index",
+                parameter="aot_index",
             )
         tool = tools[0]
     else:
@@ -227,8 +245,7 @@ def aot(
             raise InputError(
                 f"string[{aot_index}] is not an aot (AOTs: "
                 f"{', '.join(str(t.index) for t in tools)})",
-                file="<command line>",
-                where="--aot-index",
+                parameter="aot_index",
             )
         tool = chosen[0]
     below = case.string[tool.index + 1] if tool.index + 1 < len(case.string) else None
@@ -236,26 +253,18 @@ def aot(
     if move is None:
         move = "with_shock_sub" if has_shock else "source"
     if move not in MOVE_MODES:
-        raise InputError(f"move '{move}' is not one of {', '.join(MOVE_MODES)}", where="--move")
+        raise InputError(f"move '{move}' is not one of {', '.join(MOVE_MODES)}", parameter="move")
     if move == "with_shock_sub" and not has_shock:
         raise InputError(
             "move 'with_shock_sub' needs a shock_sub directly below the AOT in the string",
-            file="<command line>",
-            where="--move",
+            parameter="move",
         )
     home = float(sum(c.length for c in case.string[tool.index + 1 :]))
     survey = well_survey(case)
-    td = float(survey.md_m[-1])
     if bit_depths_m is None:
         depths = _default_depths(case, survey, home + 2 * case.grid.element_length)
     else:
-        depths = _check_array(bit_depths_m, "--bit-depths")
-        if np.any(depths <= 0) or np.any(depths > td + 1e-6):
-            raise InputError(
-                f"bit depths must lie in (0, {td:.2f}] m (the well path's end)",
-                file="<command line>",
-                where="--bit-depths",
-            )
+        depths = check_bit_depths(case, bit_depths_m, survey)
     shallowest = float(depths.min())
     if aot_distances_m is None:
         top = min(PLACEMENT_MAX_DISTANCE_M, 0.9 * shallowest)
@@ -263,12 +272,11 @@ def aot(
             raise InputError(
                 f"the shallowest bit depth {shallowest:.1f} m leaves no room to move the AOT "
                 f"above its BHA ({home:.1f} m)",
-                file="<command line>",
-                where="--bit-depths",
+                parameter="bit_depths_m",
             )
         distances = np.linspace(home, top, PLACEMENT_DISTANCES)
     else:
-        distances = _check_array(aot_distances_m, "--aot-distances")
+        distances = _check_array(aot_distances_m, "aot_distances_m")
         tol = 1e-6 * max(1.0, home)
         if np.any(distances < home - tol):
             bad = float(distances[distances < home - tol][0])
@@ -276,22 +284,20 @@ def aot(
                 f"an AOT {bad:.2f} m above the bit would overlap the BHA below it "
                 f"({', '.join(c.label for c in case.string[tool.index + 1 :])}: {home:.2f} m) "
                 "or sit below the bit; distances must be at least that",
-                file="<command line>",
-                where="--aot-distances",
+                parameter="aot_distances_m",
             )
         if np.any(distances >= shallowest):
             bad = float(distances[distances >= shallowest][0])
             raise InputError(
                 f"an AOT {bad:.2f} m above the bit is above the surface for the bit depth "
                 f"{shallowest:.2f} m; distances must be below every bit depth",
-                file="<command line>",
-                where="--aot-distances",
+                parameter="aot_distances_m",
             )
     fractions = np.empty((depths.size, distances.size))
     node_dist = np.empty_like(fractions)
-    for i, depth in enumerate(depths):
-        grid = build_grid(case, float(depth), survey=survey)
-        frac, used = _placement_one_depth(case, grid, tool, distances, move)
+    models = models_for_depths(case, depths, motion="axial", survey=survey)
+    for i, model in enumerate(models):
+        frac, used = _placement_one_depth(model, tool, distances, move)
         fractions[i] = frac
         node_dist[i] = used
     best = distances[np.argmax(fractions, axis=1)]
@@ -305,16 +311,18 @@ def aot(
         aot_force_n=tool.force_n,
         aot_frequency_hz=tool.frequency_hz,
         move=move,
+        case_units=case.units,
+        case_label=case.name,
     )
 
 
-def _placement_one_depth(case: Case, grid: Grid, tool: _Tool, distances: np.ndarray, move: str):
-    """Dynamic fraction at each distance for one grid, and the node distances used."""
-    normal = setup.normal_force_for_damping(case, grid)
-    mu_s = _friction(case, grid, static=True)
+def _placement_one_depth(model, tool: AotTool, distances: np.ndarray, move: str):
+    """Dynamic fraction at each distance for one depth's model, and the node distances used."""
+    grid = model.grid
+    normal, mu_s = model.wall.normal_force_n, model.wall.static
     f = [tool.frequency_hz]
-    damping = setup.damping_for(case, grid, "axial", f, normal_force_n=normal)
-    p = line_parameters(grid, "axial")
+    damping = model.damping_per_length(f)
+    p = model.line
     kwargs = {}
     if move == "with_shock_sub":
         shock = grid.components[tool.index + 1]
@@ -330,7 +338,7 @@ def _placement_one_depth(case: Case, grid: Grid, tool: _Tool, distances: np.ndar
     md = grid.node_md_m
     target = grid.bit_depth_m - distances
     nodes = np.argmin(np.abs(md[None, :] - target[:, None]), axis=1)
-    home = setup.aot_node(grid, tool.index)
+    home = aot_node(grid, tool.index)
     nodes = np.minimum(nodes, home)  # never inside the BHA below the tool (rounding)
     nodes = np.maximum(nodes, 1)
     g = greens_function(
@@ -338,8 +346,8 @@ def _placement_one_depth(case: Case, grid: Grid, tool: _Tool, distances: np.ndar
         f,
         nodes,
         motion="axial",
-        top=setup.top_boundary(case, "axial"),
-        bit=setup.bit_boundary(case, "axial"),
+        top=model.top,
+        bit=model.bit,
         damping_per_length=damping,
         **kwargs,
     )

@@ -6,21 +6,17 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis import setup
 from drillwave.analysis.aot.criterion import (
-    _friction,
-    _tools,
+    case_tools,
     dynamic_fraction,
     dynamic_friction,
     element_force_amplitude,
 )
 from drillwave.analysis.coulomb import self_consistent_response
-from drillwave.case import Case
-from drillwave.errors import InputError
+from drillwave.case import as_case
 from drillwave.frequency.solve import Source, solve
+from drillwave.model import as_model
 from drillwave.results import Result
-from drillwave.string.builder import build_grid
-from drillwave.string.grid import Grid
 
 
 @dataclass(frozen=True, eq=False)
@@ -137,101 +133,106 @@ class AotResponse(Result):
             "converged": bool(self.converged),
         }
 
-    def plot(self, ax=None, units: str = "si"):
-        """Five panels against MD and a 3-D well-path inset (Shor 2016 Fig. 4.3 / 4.21).
+    def to_dataframe(self):
+        """One row per node: ``md_m, inclination_deg, tvd_m, displacement_m, force_n,
+        acceleration_m_s2`` and the element just below it (empty at the bit):
+        ``element_md_m, element_force_n, normal_force_n, static_friction, dynamic``.
+
+        Returns
+        -------
+        pandas.DataFrame
+        """
+        import pandas as pd
+
+        def below(values, fill=np.nan):
+            values = np.asarray(values)
+            out = np.full(values.size + 1, fill, dtype=object if fill is None else float)
+            out[:-1] = values
+            return out
+
+        return pd.DataFrame(
+            {
+                "md_m": self.md_m,
+                "inclination_deg": self.inclination_deg,
+                "tvd_m": self.tvd_m,
+                "displacement_m": self.displacement_m,
+                "force_n": self.force_n,
+                "acceleration_m_s2": self.acceleration_m_s2,
+                "element_md_m": below(self.element_md_m),
+                "element_force_n": below(self.element_force_n),
+                "normal_force_n": below(self.normal_force_n),
+                "static_friction": below(self.static_friction),
+                "dynamic": pd.array(list(np.asarray(self.dynamic).tolist()) + [None], "boolean"),
+            }
+        )
+
+    def summary(self, units: str | None = None) -> str:
+        """Dynamic fraction and the tools (``drillwave report``'s AOT response).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of depths and forces; None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.results import heading
+        from drillwave.units import display_units, from_si
+
+        shown = display_units(self.display_units(units))
+        length, f = shown["length"], shown["force"]
+        lines = [
+            heading(
+                self,
+                f"AOT response at bit depth {from_si(self.bit_depth_m, 'length', length):.1f} "
+                f"{length}: {100 * self.dynamic_fraction:.1f} % of the string in wall contact "
+                f"in dynamic friction ({100 * self.dynamic_fraction_of_string:.1f} % of the "
+                "whole string)",
+            )
+        ]
+        for name, force, freq, md in zip(
+            self.aot_names, self.aot_force_n, self.aot_frequency_hz, self.aot_md_m, strict=True
+        ):
+            lines.append(
+                f"  {name}: {from_si(force, 'force', f):.2f} {f} at {freq:g} Hz, MD "
+                f"{from_si(md, 'length', length):.1f} {length}"
+            )
+        return "\n".join(lines)
+
+    def plot(self, ax=None, units: str | None = None):
+        """Five panels against MD and a 3-D well-path inset (Shor 2016 Fig. 4.3 / 4.21;
+        :func:`drillwave.plot.aot.plot_aot_response`).
 
         Displacement amplitude; force amplitude with the static-friction limit ``μ_s F_n``
         (elements in dynamic friction shaded); OD/ID; normal force per element; inclination.
 
         Parameters
         ----------
-        ax : sequence of five Axes, optional
+        ax : sequence of five matplotlib.axes.Axes, optional
             Where to draw (no inset then); a new figure when omitted.
-        units : {'si', 'oilfield'}
+        units : {'si', 'oilfield'}, optional
+            Display units (MD in m or ft, displacement and diameters in mm or in, forces in kN
+            or klbf); None for the case's (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
         matplotlib.figure.Figure
         """
-        import matplotlib.pyplot as plt
+        from drillwave.plot.aot import plot_aot_response
 
-        from drillwave.units import display_units, from_si
-
-        if units not in ("si", "oilfield"):
-            raise InputError(f"units '{units}' is not one of si, oilfield", where="--units")
-        names = display_units(units)
-        lu, du, fu = names["length"], ("in" if units == "oilfield" else "mm"), names["force"]
-        new = ax is None
-        if new:
-            fig, axes = plt.subplots(1, 5, figsize=(15, 7), sharey=True)
-        else:
-            axes = list(ax)
-            fig = axes[0].figure
-        md = from_si(self.md_m, "length", lu)
-        emd = from_si(self.element_md_m, "length", lu)
-        limit = self.static_friction * self.normal_force_n
-        axes[0].plot(from_si(self.displacement_m, "length", du), md, color="tab:green")
-        axes[0].set_xlabel(f"|U| [{du}]")
-        axes[0].set_ylabel(f"MD [{lu}]")
-        axes[1].plot(from_si(self.element_force_n, "force", fu), emd, label="|F|")
-        axes[1].plot(from_si(limit, "force", fu), emd, "--", color="tab:red", label="μs Fn")
-        dyn = self.dynamic
-        axes[1].fill_betweenx(
-            emd,
-            0,
-            from_si(self.element_force_n, "force", fu),
-            where=dyn,
-            color="tab:blue",
-            alpha=0.2,
-            label="dynamic",
-        )
-        axes[1].set_xlabel(f"force [{fu}] (dynamic {100 * self.dynamic_fraction:.0f} %)")
-        axes[1].legend(loc="lower right", fontsize="small")
-        axes[2].step(from_si(self.od_m, "length", du), emd, where="mid", label="OD")
-        axes[2].step(from_si(self.id_m, "length", du), emd, where="mid", label="ID")
-        axes[2].set_xlabel(f"OD / ID [{du}]")
-        axes[2].legend(loc="lower right", fontsize="small")
-        axes[3].plot(from_si(self.normal_force_n, "force", fu), emd, color="tab:brown")
-        axes[3].set_xlabel(f"normal force per element [{fu}]")
-        axes[4].plot(self.inclination_deg, md, color="k")
-        axes[4].set_xlabel("inclination [deg]")
-        for a in axes:
-            for aot_md in self.aot_md_m:
-                a.axhline(from_si(aot_md, "length", lu), color="tab:green", lw=0.8, ls=":")
-            a.grid(True, alpha=0.3)
-        axes[0].invert_yaxis()
-        fig.suptitle(
-            f"AOT response, bit at {from_si(self.bit_depth_m, 'length', lu):.0f} {lu}, "
-            + ", ".join(f"{f:g} Hz" for f in self.aot_frequency_hz)
-        )
-        if new:
-            fig.subplots_adjust(left=0.2)
-            inset = fig.add_axes([0.0, 0.55, 0.17, 0.3], projection="3d")
-            east = from_si(self.east_m, "length", lu)
-            north = from_si(self.north_m, "length", lu)
-            tvd = from_si(self.tvd_m, "length", lu)
-            inset.plot(east, north, tvd, color="tab:red", lw=1)
-            for node in self.aot_nodes:
-                inset.scatter([east[node]], [north[node]], [tvd[node]], color="tab:green", s=20)
-            inset.invert_zaxis()
-            inset.set_xticks([])
-            inset.set_yticks([])
-            inset.set_zticks([])
-            inset.set_title("well path", fontsize="small")
-        return fig
+        units = self.display_units(units)
+        return plot_aot_response(self, ax=ax, units=units)
 
 
-def _build(case: Case, bit_depth_m: float | None, survey=None) -> Grid:
-    return build_grid(case, bit_depth_m, survey=survey)
-
-
-def aot_response(case: Case, *, bit_depth_m: float | None = None) -> AotResponse:
+def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
     """The axial response of the string to all AOTs of ``case`` (Shor 2016 §4.4.3–4.5).
 
     Parameters
     ----------
-    case : Case
-        With at least one ``aot`` component and a ``friction`` section.
+    case : Case or drillwave.model.StringModel
+        With at least one ``aot`` component and a ``friction`` section; or its axial model.
     bit_depth_m : float, optional
         Bit depth [m]; default the case's operating point.
 
@@ -245,13 +246,16 @@ def aot_response(case: Case, *, bit_depth_m: float | None = None) -> AotResponse
         No AOT in the string; no friction section; a bit depth the string cannot reach; an AOT
         force or frequency that is not > 0.
     """
-    tools = _tools(case)
-    grid = _build(case, bit_depth_m)
-    normal = setup.normal_force_for_damping(case, grid)
-    mu_s = _friction(case, grid, static=True)
-    top = setup.top_boundary(case, "axial")
-    bit = setup.bit_boundary(case, "axial")
-    nodes = [setup.aot_node(grid, t.index) for t in tools]
+    case = as_case(case)
+    model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
+    case = model.case
+    case_tools(case)  # a case without AOTs is refused before any work
+    tools = model.aots
+    grid = model.grid
+    wall = model.wall
+    normal, mu_s = wall.normal_force_n, wall.static
+    top, bit = model.top, model.bit
+    nodes = [t.node for t in tools]
     freqs = sorted({t.frequency_hz for t in tools})
     n = grid.n_elements
     disp = np.zeros((n + 1, len(freqs)), dtype=complex)
@@ -266,11 +270,9 @@ def aot_response(case: Case, *, bit_depth_m: float | None = None) -> AotResponse
             if t.frequency_hz == f
         ]
         if case.damping.self_consistent:
-            resp, its, ok = self_consistent_response(
-                case, grid, [f], sources, top=top, bit=bit, normal_force_n=normal
-            )
+            resp, its, ok = self_consistent_response(model, [f], sources)
         else:
-            damping = setup.damping_for(case, grid, "axial", [f], normal_force_n=normal)
+            damping = model.damping_per_length([f])
             resp = solve(
                 grid,
                 [f],
@@ -319,10 +321,12 @@ def aot_response(case: Case, *, bit_depth_m: float | None = None) -> AotResponse
         tvd_m=np.asarray(grid.tvd_m, dtype=float),
         north_m=np.asarray(grid.north_m, dtype=float),
         east_m=np.asarray(grid.east_m, dtype=float),
-        operating_mode=setup.operating_mode(case),
+        operating_mode=wall.mode,
         self_consistent=bool(case.damping.self_consistent),
         iterations=tuple(iterations),
         converged=converged,
+        case_units=case.units,
+        case_label=case.name,
     )
 
 

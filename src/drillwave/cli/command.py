@@ -1,0 +1,250 @@
+"""The ``drillwave`` command line, run from the verb table (:mod:`drillwave.cli.table`).
+
+``drillwave <verb> [ARGS] [--json] [--units si|oilfield] [-o PATH]``
+
+For a verb the command line loads its case (when it takes one), parses the options given
+(lengths in the case's units to SI), calls the verb's API function with them, writes the
+result's figure where ``-o`` says and prints ``result.summary(units)`` or, with ``--json``,
+``result.to_json()``.
+
+Exit status: 0 success; 2 bad input, with one line ``error: <file>[:<where>]: <what>`` on
+stderr and no traceback; 1 an internal failure. An error the API raises about a parameter is
+reported under the option that sets it (``error: <command line>:--count: ...``).
+"""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import json
+import os
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+
+from drillwave.cli.parse import CLI
+from drillwave.cli.table import VERBS, Verb
+from drillwave.errors import InputError
+from drillwave.io.json import jsonable
+
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+"""File types ``-o`` writes a figure as; any other path is a folder."""
+
+
+class _Parser(argparse.ArgumentParser):
+    """argparse that reports a bad command line as one ``error:`` line and exit 2."""
+
+    def error(self, message: str):  # argparse API
+        raise InputError(message, file=CLI)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The argument parser of ``drillwave``, one subcommand per verb of the table.
+
+    Returns
+    -------
+    argparse.ArgumentParser
+        ``parse_args`` gives a namespace with ``verb`` (the :class:`~drillwave.cli.table.Verb`)
+        and one attribute per option.
+    """
+    parser = _Parser(
+        prog="drillwave",
+        description="drillwave: the drillstring as a waveguide for axial and torsional waves "
+        "(surveys, torque & drag, damping, transfer-matrix dynamics after Shor 2016).",
+        epilog="CASE is a case file or an embedded case (drillwave demo --list). --json prints "
+        "SI JSON on stdout; errors are one line on stderr with exit status 2.",
+    )
+    sub = parser.add_subparsers(dest="verb_name", required=True, parser_class=_Parser)
+    for verb in VERBS:
+        p = sub.add_parser(verb.name, help=verb.help)
+        if verb.argument is not None:
+            p.add_argument(verb.argument.name, help=verb.argument.help)
+        for option in verb.all_options():
+            kwargs: dict = {"help": option.help, "dest": option.dest}
+            if option.action:
+                kwargs["action"] = option.action
+            else:
+                kwargs["default"] = None
+                if option.choices:
+                    kwargs["choices"] = option.choices
+                if option.parse is not None and not option.parses_with_case:
+                    kwargs["type"] = option.parse
+                if option.nargs:
+                    kwargs.update(nargs=option.nargs, const=option.const)
+                if option.required:
+                    kwargs["required"] = True
+                if option.metavar:
+                    kwargs["metavar"] = option.metavar
+            p.add_argument(*option.names, **kwargs)
+        p.set_defaults(verb=verb)
+    return parser
+
+
+def _given(verb: Verb, args) -> set[str]:
+    """Flags of the verb's options given on the command line."""
+    given = set()
+    for option in verb.options:
+        value = getattr(args, option.dest, None)
+        if value is not None and value is not False:
+            given.add(option.flag)
+    return given
+
+
+def call(verb: Verb, args):
+    """Run one verb: the API call with the options given, errors under their options.
+
+    Parameters
+    ----------
+    verb : drillwave.cli.table.Verb
+        The verb.
+    args : argparse.Namespace
+        From :func:`build_parser`.
+
+    Returns
+    -------
+    drillwave.results.Result
+    """
+    from drillwave.case import load_case
+
+    given = _given(verb, args)
+    for option in verb.options:
+        if option.missing and option.flag not in given:
+            raise InputError(option.missing, file=CLI)
+    case = None
+    kwargs: dict = {}
+    if verb.argument is not None:
+        value = getattr(args, verb.argument.name)
+        if verb.argument.is_case:
+            case = value = load_case(value)
+        kwargs[verb.argument.parameter] = value
+    by_parameter: dict[str, dict[str, object]] = {}
+    for option in verb.options:
+        if option.parameter is None or option.flag not in given:
+            continue
+        value = getattr(args, option.dest)
+        if option.parses_with_case:
+            try:
+                value = option.parse(value, case)
+            except InputError as exc:
+                if exc.file is not None:
+                    raise
+                raise exc.for_option(option.flag) from None
+        by_parameter.setdefault(option.parameter, {})[option.flag] = value
+    for parameter, values in by_parameter.items():
+        if parameter in verb.combine:
+            value = verb.combine[parameter](values)
+        else:
+            value = list(values.values())[-1]
+        if value is not None:
+            kwargs[parameter] = value
+    if verb.keywords is not None:
+        kwargs.update(verb.keywords(args))
+    api = verb.api_for(given)
+    accepted = inspect.signature(api).parameters
+    kwargs = {k: v for k, v in kwargs.items() if k in accepted}
+    try:
+        return api(**kwargs)
+    except InputError as exc:
+        flag = verb.flag_for(exc.parameter, given) if exc.parameter else None
+        if flag is None:
+            raise
+        raise exc.for_option(flag) from None
+
+
+def _check_figure_path(verb: Verb, args) -> None:
+    """Refuse a figure type ``-o`` cannot write, before any work."""
+    if "-o" in verb.flags or not getattr(args, "output", None):
+        return
+    suffix = Path(args.output).suffix.lower()
+    if suffix and suffix not in FIGURE_SUFFIXES:
+        raise InputError(
+            f"cannot write a figure as '{suffix}'; give a {', '.join(FIGURE_SUFFIXES)} file "
+            "or a folder",
+            file=args.output,
+            where="-o",
+        )
+
+
+def _save_figure(result, args, name: str) -> None:
+    """Write ``result.plot()`` to ``-o PATH``: a .png/.pdf/.svg file, or a folder for
+    ``<name>.png`` (a path without a suffix)."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    out = Path(args.output)
+    try:
+        if out.suffix:
+            out.parent.mkdir(parents=True, exist_ok=True)
+        else:
+            out.mkdir(parents=True, exist_ok=True)
+            out = out / f"{name}.png"
+        fig = result.plot(units=result.display_units(args.units))
+        fig.savefig(out, dpi=120, bbox_inches="tight")
+    except OSError as exc:
+        raise InputError(
+            f"cannot write the figure ({exc.strerror or exc})", file=str(out), where="-o"
+        ) from None
+    plt.close(fig)
+    if not args.json:
+        print(f"wrote {out}", file=sys.stderr)
+
+
+def run(args) -> None:
+    """Run the verb of parsed arguments: call it, write its figure, print its result.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        From :func:`build_parser`.
+    """
+    verb: Verb = args.verb
+    _check_figure_path(verb, args)
+    result = call(verb, args)
+    if verb.figure and args.output:
+        _save_figure(result, args, verb.name)
+    units = getattr(args, "units", None)
+    if args.json:
+        text = json.dumps(jsonable(result.to_json()))
+    else:
+        text = result.summary(units)
+    sys.stdout.write(text + "\n")
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Run ``drillwave``; returns the exit status.
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        Command-line arguments without the program name; default ``sys.argv[1:]``.
+
+    Returns
+    -------
+    int
+        0 on success, 2 on bad input (one ``error:`` line on stderr), 1 on an internal
+        failure.
+    """
+    parser = build_parser()
+    try:
+        run(parser.parse_args(argv))
+    except InputError as exc:
+        print(f"error: {exc.one_line()}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("error: interrupted", file=sys.stderr)
+        return 1
+    except Exception as exc:  # an internal failure: one line, exit 1
+        if os.environ.get("DRILLWAVE_DEBUG"):
+            raise
+        print(
+            f"error: internal failure ({exc.__class__.__name__}: {exc}); "
+            "set DRILLWAVE_DEBUG=1 for a traceback",
+            file=sys.stderr,
+        )
+        return 1
+    return 0
+
+
+__all__ = ["FIGURE_SUFFIXES", "build_parser", "call", "main", "run"]

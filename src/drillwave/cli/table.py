@@ -1,0 +1,606 @@
+"""The verb table: every ``drillwave`` verb, the public function it calls and its options.
+
+A :class:`Verb` is the API function it calls (``drillwave.modes`` ...), its positional
+argument and its :class:`Option` s; each option names the keyword argument of that function it
+sets (``--count`` sets ``count``, ``--bit-depths`` sets ``bit_depths_m``) and how its text is
+parsed (``int``, or a parser of :mod:`drillwave.cli.parse` that reads lengths in the case's
+units). The command line builds its argparse parser from this table, calls the function with
+the options given (options left out take the function's defaults), and reports an
+:class:`~drillwave.errors.InputError` about a parameter under the option that sets it.
+
+Every verb also takes the output options :data:`COMMON_OPTIONS` (``--json``, ``--units``,
+``-o``), which are the command line's own, unless the verb declares an option with the same flag
+(``report`` and ``demo`` pass ``-o`` and ``--units`` on as ``folder`` and ``units``).
+"""
+
+from __future__ import annotations
+
+import inspect
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+
+from drillwave import (
+    aot,
+    attenuation,
+    bounce,
+    check,
+    demo,
+    demo_cases,
+    formation_spectra,
+    modes,
+    recorder,
+    report,
+    spectra,
+    survey,
+    torque_drag,
+)
+from drillwave.cli import parse
+from drillwave.report import DEMO_CASES
+
+UNIT_CHOICES = ("si", "oilfield")
+"""Values of ``--units``."""
+
+
+@dataclass(frozen=True)
+class Option:
+    """One option of a verb and the API parameter it sets.
+
+    Attributes
+    ----------
+    flags : str or tuple of str
+        ``"--count"``, or ``("-o", "--output")``; the last is the long name.
+    parameter : str or None
+        Keyword argument of the verb's function that the option sets; None for an option of
+        the command line itself (the output options, a :class:`Variant`'s switch).
+    parse : callable, optional
+        ``int``/``float``/any callable: an argparse type (argparse reports a bad value);
+        a :class:`drillwave.cli.parse.CaseParser`: called with the text and the loaded case.
+        None: the text (or the choice) as it is.
+    help : str
+        Help text.
+    choices : tuple, optional
+        Allowed values.
+    required : bool
+        argparse refuses the command line without it.
+    missing : str, optional
+        Message of the error when the option is left out (checked before any work).
+    action : str, optional
+        ``"store_true"`` for a switch.
+    nargs, const : optional
+        As argparse's (``nargs="?"`` with a ``const`` for an option whose value is optional).
+    metavar : str, optional
+        Name of the value in the help.
+    """
+
+    flags: str | tuple[str, ...]
+    parameter: str | None = None
+    parse: Callable | None = None
+    help: str = ""
+    choices: tuple | None = None
+    required: bool = False
+    missing: str | None = None
+    action: str | None = None
+    nargs: str | None = None
+    const: object = None
+    metavar: str | None = None
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        """All flags of the option."""
+        return (self.flags,) if isinstance(self.flags, str) else tuple(self.flags)
+
+    @property
+    def flag(self) -> str:
+        """The option's name in errors: its first flag (``-o``, ``--count``)."""
+        return self.names[0]
+
+    @property
+    def dest(self) -> str:
+        """The argparse destination: the long name without dashes (``bit_depths``)."""
+        return self.names[-1].lstrip("-").replace("-", "_")
+
+    @property
+    def parses_with_case(self) -> bool:
+        """Whether :attr:`parse` runs after the case is loaded (a CaseParser)."""
+        return isinstance(self.parse, parse.CaseParser)
+
+
+@dataclass(frozen=True)
+class Argument:
+    """The positional argument of a verb.
+
+    Attributes
+    ----------
+    name : str
+        Its name in the usage line (``case``, ``file``).
+    parameter : str
+        The API parameter it is passed as.
+    help : str
+        Help text.
+    is_case : bool
+        A case file or embedded case name: the command line loads it first (the option parsers
+        read its unit system, errors name its file) and passes the case.
+    """
+
+    name: str
+    parameter: str
+    help: str
+    is_case: bool = True
+
+
+@dataclass(frozen=True)
+class Variant:
+    """Another API function a verb calls when one of its options is given.
+
+    Attributes
+    ----------
+    flag : str
+        The option that switches (``--formations``).
+    api : callable
+        The function called instead; it takes those of the verb's options that are its
+        parameters, the others are ignored.
+    """
+
+    flag: str
+    api: Callable
+
+
+@dataclass(frozen=True)
+class Verb:
+    """One ``drillwave`` verb.
+
+    Attributes
+    ----------
+    name : str
+        The verb as typed (``torque-drag``).
+    api : callable
+        The public function it calls; its result is printed with ``summary()`` or
+        ``to_json()``.
+    help : str
+        One line for ``drillwave --help``.
+    argument : Argument, optional
+        The positional argument.
+    options : tuple of Option
+        The verb's own options (the output options are added to every verb).
+    variants : tuple of Variant
+        Other functions called when an option is given.
+    combine : mapping of str to callable
+        For a parameter that several options set: ``combine[parameter](values)`` with
+        ``values`` the parsed values by flag of those given.
+    figure : bool
+        ``-o PATH`` writes ``result.plot()`` (the verbs whose ``-o`` is not a folder).
+    keywords : callable, optional
+        ``keywords(args) -> dict``: arguments the command line passes that no option sets
+        (``progress`` of ``report``).
+    """
+
+    name: str
+    api: Callable
+    help: str
+    argument: Argument | None = None
+    options: tuple[Option, ...] = ()
+    variants: tuple[Variant, ...] = ()
+    combine: Mapping[str, Callable] = field(default_factory=dict)
+    figure: bool = True
+    keywords: Callable | None = None
+
+    @property
+    def flags(self) -> set[str]:
+        """Every flag the verb declares itself."""
+        return {name for option in self.options for name in option.names}
+
+    def all_options(self) -> tuple[Option, ...]:
+        """The verb's options and the output options it does not declare itself.
+
+        Returns
+        -------
+        tuple of Option
+        """
+        own = self.flags
+        common = tuple(o for o in COMMON_OPTIONS if not own.intersection(o.names))
+        return self.options + common
+
+    def api_for(self, given: set[str]) -> Callable:
+        """The function to call for the options given (a variant's when its flag is given).
+
+        Parameters
+        ----------
+        given : set of str
+            Flags (first names) of the options given on the command line.
+
+        Returns
+        -------
+        callable
+        """
+        for variant in self.variants:
+            if variant.flag in given:
+                return variant.api
+        return self.api
+
+    def flag_for(self, parameter: str, given: set[str] = frozenset()) -> str | None:
+        """The option reported for an error about ``parameter``.
+
+        Parameters
+        ----------
+        parameter : str
+            A keyword argument of the verb's function.
+        given : set of str
+            Flags given on the command line: of several options that set the parameter, the
+            last one given (in table order), else the first.
+
+        Returns
+        -------
+        str or None
+            None when no option sets the parameter.
+        """
+        setters = [o.flag for o in self.options if o.parameter == parameter]
+        if not setters:
+            return None
+        used = [flag for flag in setters if flag in given]
+        return (used or setters)[-1 if used else 0]
+
+    def parameters(self) -> set[str]:
+        """Names of the parameters of :attr:`api` and of every variant's function.
+
+        Returns
+        -------
+        set of str
+        """
+        names: set[str] = set()
+        for function in (self.api, *(v.api for v in self.variants)):
+            names.update(inspect.signature(function).parameters)
+        return names
+
+
+COMMON_OPTIONS = (
+    Option("--json", action="store_true", help="print one JSON object on stdout"),
+    Option(
+        "--units",
+        choices=UNIT_CHOICES,
+        help="units of human tables and figures (default: the case's unit system; si for "
+        "survey files). JSON is always SI",
+    ),
+    Option(("-o", "--output"), metavar="PATH", help="figure file or output folder"),
+)
+"""Output options every verb takes (the command line's own, not the API's)."""
+
+
+CASE = Argument("case", "case", "case file or embedded case name")
+
+_TOP = Option(
+    "--top",
+    parameter="top",
+    choices=("fixed", "free", "rig"),
+    help="top boundary (default: rig for axial if the case has one)",
+)
+_BIT = Option(
+    "--bit",
+    parameter="bit",
+    choices=("free", "fixed", "rock"),
+    help="bit boundary (default: rock for axial if the bit has a spring)",
+)
+_MOTION = Option(
+    "--motion",
+    parameter="motion",
+    choices=("axial", "torsional"),
+    help="axial (default) or torsional",
+)
+_BIT_DEPTHS = Option(
+    "--bit-depths",
+    parameter="bit_depths_m",
+    parse=parse.lengths,
+    help="bit depths, comma-separated (case length unit, or '2500 m')",
+)
+_FREQUENCY_GRID = (
+    Option("--fmin", parameter="frequency_hz", parse=float, help="lowest frequency [Hz]"),
+    Option("--fmax", parameter="frequency_hz", parse=float, help="highest frequency [Hz]"),
+    Option("--df", parameter="frequency_hz", parse=float, help="frequency step [Hz]"),
+)
+
+
+def _progress(args) -> dict:
+    return {"progress": not args.json}
+
+
+VERBS: tuple[Verb, ...] = (
+    Verb(
+        "survey",
+        survey,
+        "minimum-curvature positions of a survey file",
+        Argument("file", "path", "survey file (CSV/TSV, XLSX or WITSML XML)", is_case=False),
+        (
+            Option(
+                "--depth-unit",
+                parameter="depth_unit",
+                choices=("m", "ft"),
+                help="depth unit where the file's header does not say (default m)",
+            ),
+        ),
+    ),
+    Verb(
+        "torque-drag",
+        torque_drag,
+        "soft-string torque and drag",
+        CASE,
+        (
+            Option(
+                "--bit-depth",
+                parameter="bit_depth_m",
+                parse=parse.length,
+                help="bit depth (number in the case's length unit or '3000 m')",
+            ),
+        ),
+    ),
+    Verb("check", check, "validate a case and summarise it", CASE, figure=False),
+    Verb(
+        "demo",
+        demo,
+        "reports of the demo cases (or --case); --list the cases",
+        None,
+        (
+            Option("--list", action="store_true", help="print the embedded case names"),
+            Option(
+                "--case",
+                parameter="case",
+                help="embedded case name or case file (default: the demo cases "
+                + ", ".join(DEMO_CASES)
+                + ")",
+            ),
+            Option(
+                "--units",
+                parameter="units",
+                choices=UNIT_CHOICES,
+                help="units of the figures (default: each case's unit system); JSON is SI",
+            ),
+            Option(
+                ("-o", "--output"),
+                parameter="folder",
+                metavar="DIR",
+                help="output folder (default drillwave-demo)",
+            ),
+        ),
+        variants=(Variant("--list", demo_cases),),
+        figure=False,
+        keywords=_progress,
+    ),
+    Verb(
+        "report",
+        report,
+        "an HTML report with every analysis that applies",
+        CASE,
+        (
+            Option(
+                "--units",
+                parameter="units",
+                choices=UNIT_CHOICES,
+                help="units of the figures (default: the case's unit system); JSON is SI",
+            ),
+            Option(
+                ("-o", "--output"),
+                parameter="folder",
+                metavar="DIR",
+                help="the folder to write",
+                missing="report needs -o DIR (the folder to write)",
+            ),
+        ),
+        figure=False,
+        keywords=_progress,
+    ),
+    Verb(
+        "modes",
+        modes,
+        "natural frequencies and mode shapes",
+        CASE,
+        (
+            _MOTION,
+            _TOP,
+            _BIT,
+            Option("--count", parameter="count", parse=int, help="number of modes (default 5)"),
+        ),
+    ),
+    Verb(
+        "bounce",
+        bounce,
+        "bit-bounce phase diagram against surface RPM",
+        CASE,
+        (
+            Option("--rpm-min", parameter="rpm_min", parse=float, help="default 20"),
+            Option("--rpm-max", parameter="rpm_max", parse=float, help="default 250"),
+            Option("--n-rpm", parameter="n_rpm", parse=int, help="RPM points (default 500)"),
+            Option(
+                "--threshold",
+                parameter="threshold_deg",
+                parse=float,
+                help="phase above which the bit is bounce-prone [deg] (default 90)",
+            ),
+            Option(
+                "--levels",
+                parameter="levels",
+                parse=parse.numbers,
+                help="constant damping levels [N·s/m²], e.g. '25,50,100' (default: "
+                "the case's damping.levels)",
+            ),
+            Option(
+                "--collar-lengths",
+                parameter="shock_sub_collar_lengths_m",
+                parse=parse.lengths,
+                help="lengths of collar between shock sub and bit, one curve each (Fig. 4.8)",
+            ),
+        ),
+    ),
+    Verb(
+        "spectra",
+        spectra,
+        "response at a sensor against frequency and bit depth",
+        CASE,
+        (
+            Option(
+                "--sensor",
+                parameter="sensor",
+                choices=("bit", "surface"),
+                help="sensor at the bit (default) or at surface",
+            ),
+            Option(
+                "--sensor-md",
+                parameter="sensor",
+                parse=parse.length,
+                help="a sensor at this MD instead",
+            ),
+            Option(
+                "--sensor-from-bit",
+                parameter="sensor_from_bit_m",
+                parse=parse.length,
+                help="a sensor this far above the bit instead (moves with it)",
+            ),
+            _MOTION,
+            Option(
+                "--quantity",
+                parameter="quantity",
+                choices=("acceleration", "displacement", "force"),
+                help="acceleration (default), displacement or force",
+            ),
+            _BIT_DEPTHS,
+            Option(
+                "--formations",
+                parameter="stiffnesses_n_per_m",
+                parse=parse.stiffnesses,
+                nargs="?",
+                const="",
+                help="response by formation instead of by depth: 'soft=1e8,hard=5e9' bit-rock "
+                "springs (case stiffness unit), or no value for soft/medium/hard defaults",
+            ),
+            *_FREQUENCY_GRID,
+        ),
+        variants=(Variant("--formations", formation_spectra),),
+        combine={"sensor": parse.sensor, "frequency_hz": parse.frequency_grid},
+    ),
+    Verb(
+        "aot",
+        aot,
+        "axial-oscillation-tool placement map",
+        CASE,
+        (
+            _BIT_DEPTHS,
+            Option(
+                "--aot-distances",
+                parameter="aot_distances_m",
+                parse=parse.lengths,
+                help="AOT distances from the bit, comma-separated",
+            ),
+            Option(
+                "--force",
+                parameter="force_n",
+                parse=float,
+                help="AOT force amplitude [N] instead of the case's",
+            ),
+            Option(
+                "--move",
+                parameter="move",
+                choices=("source", "with_shock_sub"),
+                help="move the force alone, or the force with its shock sub",
+            ),
+            Option(
+                "--aot-index",
+                parameter="aot_index",
+                parse=int,
+                help="which AOT (its index in the string list) when the case has several",
+            ),
+        ),
+    ),
+    Verb(
+        "attenuation",
+        attenuation,
+        "attenuation between two sensors against bit depth (eq. 4.20)",
+        CASE,
+        (
+            Option(
+                "--upper-sensor",
+                parameter="upper_sensor_from_bit_m",
+                parse=parse.length,
+                required=True,
+                help="upper sensor's distance above bit",
+            ),
+            Option(
+                "--lower-sensor",
+                parameter="lower_sensor_from_bit_m",
+                parse=parse.length,
+                required=True,
+                help="lower sensor's distance above bit",
+            ),
+            Option(
+                "--frequency",
+                parameter="frequency_hz",
+                parse=float,
+                help="[Hz] (default: the AOT's frequency)",
+            ),
+            Option(
+                "--source",
+                parameter="source",
+                choices=("bit", "aot"),
+                help="unit force at the bit (default) or the case's AOTs",
+            ),
+            _BIT_DEPTHS,
+            Option(
+                "--friction-scales",
+                parameter="friction_scales",
+                parse=parse.numbers,
+                help="multipliers of the Coulomb damping, one curve each (1,2,4,8)",
+            ),
+            _TOP,
+            _BIT,
+        ),
+    ),
+    Verb(
+        "recorder",
+        recorder,
+        "acceleration an AOT produces at a recorder as it moves (Fig. 4.24)",
+        CASE,
+        (
+            Option(
+                "--recorder-from-aot",
+                parameter="recorder_from_aot_m",
+                parse=parse.length,
+                required=True,
+                help="recorder's distance above the AOT (negative: below)",
+            ),
+            _BIT_DEPTHS,
+            _TOP,
+            _BIT,
+        ),
+    ),
+)
+"""Every verb, in the order of ``drillwave --help``."""
+
+
+def verb_named(name: str) -> Verb:
+    """The verb of the table called ``name``.
+
+    Parameters
+    ----------
+    name : str
+        As typed (``torque-drag``).
+
+    Returns
+    -------
+    Verb
+
+    Raises
+    ------
+    KeyError
+        For a name not in :data:`VERBS`.
+    """
+    for verb in VERBS:
+        if verb.name == name:
+            return verb
+    raise KeyError(name)
+
+
+__all__ = [
+    "COMMON_OPTIONS",
+    "VERBS",
+    "Argument",
+    "Option",
+    "Variant",
+    "Verb",
+    "verb_named",
+]

@@ -1,0 +1,66 @@
+"""Bit depths a case's string can be placed at: the one check every analysis uses.
+
+A string is placed for a bit depth by lengthening or shortening its top drill pipe (the BHA
+stays at the bottom). A depth is valid when it lies within the well path and deeper than the
+components below the top drill pipe; a string whose top is not drill pipe has its own length
+as its only bit depth.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from drillwave.errors import InputError
+
+
+def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m") -> np.ndarray:
+    """Bit depths [m] inside the well path and reachable by the string, or InputError.
+
+    Parameters
+    ----------
+    case : drillwave.case.Case
+    bit_depths_m : float or array_like
+        Bit depths [m]: one, or a non-empty list. Each must lie deeper than the components
+        below the top drill pipe and not beyond the well path's last MD.
+    survey : drillwave.well.survey.Survey
+        The case's well path.
+    parameter : str
+        The argument named in the error.
+
+    Returns
+    -------
+    ndarray, shape (nd,)
+    """
+    try:
+        depths = np.atleast_1d(np.asarray(bit_depths_m, dtype=float))
+    except (TypeError, ValueError):
+        raise InputError(
+            f"bit depths must be numbers [m], got {bit_depths_m!r}", parameter=parameter
+        ) from None
+    if depths.ndim != 1 or depths.size == 0:
+        raise InputError("give one or more bit depths [m]", parameter=parameter)
+    if not np.all(np.isfinite(depths)):
+        raise InputError("bit depths must be finite numbers [m]", parameter=parameter)
+    last = float(survey.md_m[-1])
+    fixed = case.string[0].kind != "drill_pipe"
+    lowest = case.string_length_m if fixed else sum(c.length for c in case.string[1:])
+    for d in depths:
+        if d > last + 1e-6:
+            raise InputError(
+                f"bit depth {d:.2f} m is beyond the well path, which ends at {last:.2f} m",
+                parameter=parameter,
+            )
+        if fixed and abs(d - lowest) > 1e-6 * max(1.0, lowest):
+            raise InputError(
+                f"bit depth {d:.2f} m: the string's top component is not drill pipe, so the "
+                f"only bit depth is the string length {lowest:.2f} m",
+                parameter=parameter,
+            )
+        if not fixed and d <= lowest:
+            raise InputError(
+                f"bit depth {d:.2f} m is outside the reach of the string: bit depths must be "
+                f"above {lowest:.2f} m (the components below the top drill pipe) and at most "
+                f"{last:.2f} m (the end of the well path)",
+                parameter=parameter,
+            )
+    return depths
