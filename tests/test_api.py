@@ -70,19 +70,24 @@ CALLS = {
             j["mode_shapes"][1],
         ),
     ),
-    "bounce": (
-        lambda: dw.bounce("vibounce", n_rpm=20),
-        False,
+    "bounce": (  # 30 ft and 90 ft of collar below the shock sub: the JSON keys stay SI
+        lambda: dw.bounce(
+            "vibounce", n_rpm=20, shock_sub_collar_lengths_m=[30 * 0.3048, 90 * 0.3048]
+        ),
+        True,
         lambda r, j, f: (
-            _column(f, "phase_deg", curve="C = 50 N·s/m²"),
-            j["phase_deg"]["C = 50 N·s/m²"],
+            _column(f, "phase_deg", curve="9.144 m collar below shock sub"),
+            j["phase_deg"]["9.144 m collar below shock sub"],
         ),
     ),
-    "spectra": (
+    "spectra": (  # a sensor 100 ft above the bit
         lambda: dw.spectra(
-            "vibounce", bit_depths_m=[2000.0, 2500.0], frequency_hz=np.linspace(1.0, 10.0, 10)
+            "vibounce",
+            bit_depths_m=[2000.0, 2500.0],
+            frequency_hz=np.linspace(1.0, 10.0, 10),
+            sensor_from_bit_m=100 * 0.3048,
         ),
-        False,
+        True,
         lambda r, j, f: (
             _column(f, "magnitude", bit_depth_m=2500.0),
             j["magnitude"][1],
@@ -90,7 +95,7 @@ CALLS = {
     ),
     "formation_spectra": (
         lambda: dw.formation_spectra("vibounce", frequency_hz=np.linspace(1.0, 10.0, 10)),
-        False,
+        True,
         lambda r, j, f: (_column(f, "magnitude", formation="hard"), j["magnitude"]["hard"]),
     ),
     "aot": (
@@ -178,11 +183,92 @@ def test_every_result_follows_the_protocol(results, name):
         if has_lengths:
             assert " ft" in text and " ft" not in result.summary("si"), text
 
-    if name != "check":  # the check has no figure
-        fig = result.plot()
-        assert isinstance(fig, Figure)
-        plt.close(fig)
+    assert type(result).plot is not dw.Result.plot  # every verb's result has a figure
+    fig = result.plot()
+    assert isinstance(fig, Figure)
+    plt.close(fig)
     assert html.escape(text) in result._repr_html_()
+
+
+def _all_result_classes() -> dict[str, type]:
+    """Every subclass of :class:`drillwave.Result` the package defines, by name (all its
+    modules imported, the ``__main__`` ones excepted)."""
+    import importlib
+    import pkgutil
+
+    for info in pkgutil.walk_packages(dw.__path__, prefix="drillwave."):
+        if not info.name.endswith("__main__"):
+            importlib.import_module(info.name)
+    found, todo = {}, [dw.Result]
+    while todo:
+        for sub in todo.pop().__subclasses__():
+            if sub.__module__.startswith("drillwave."):
+                found[sub.__name__] = sub
+            todo.append(sub)
+    return found
+
+
+def test_every_result_with_a_figure_overrides_plot(tmp_path):
+    # The base Result.plot says that the result has no figure; the results that have none
+    # are the lists of what the demo offers and of what a report or demo wrote.
+    classes = _all_result_classes()
+    without = {name for name, cls in classes.items() if cls.plot is dw.Result.plot}
+    assert without == {"CaseNames", "ReportResult", "DemoResult"}, without
+    names = dw.demo_cases()
+    with pytest.raises(dw.InputError) as info:
+        names.plot()
+    assert str(info.value.message).startswith("CaseNames has no figure")
+    assert info.value.parameter == "plot"
+
+
+# drillwave spectra vibounce --sensor-from-bit 100 / --sensor-md 7000, drillwave bounce
+# vibounce --collar-lengths 30,90: vibounce is oilfield, so the summary gives these lengths in
+# ft, short; summary("si") and the JSON (whose keys users depend on) keep the SI labels.
+FREQUENCIES = np.linspace(1.0, 10.0, 4)
+
+
+def test_summaries_give_the_sensor_and_collar_lengths_in_the_case_units():
+    import dataclasses
+
+    above = dw.spectra(
+        "vibounce", bit_depths_m=[2000.0], frequency_hz=FREQUENCIES, sensor_from_bit_m=30.48
+    )
+    assert above.summary().endswith("acceleration at 100 ft above the bit")
+    assert above.summary("si").endswith("acceleration at 30.48 m above the bit")
+    assert above.summary().startswith("vibounce: 1 bit depth 6561.7 ft × 4 frequencies 1 to 10 Hz")
+    assert above.to_json()["sensor"] == "30.48 m above the bit"
+    # the same from the numbers the result may carry (sensor_mode, sensor_position_m)
+    kept = dataclasses.replace(above, sensor_mode="from_bit", sensor_position_m=30.48)
+    assert kept.summary() == above.summary() and kept.summary("si") == above.summary("si")
+
+    at_md = dw.spectra(
+        "vibounce", bit_depths_m=[2500.0], frequency_hz=FREQUENCIES, sensor=7000 * 0.3048
+    )
+    assert at_md.summary().endswith("acceleration at MD 7000 ft")
+    assert at_md.summary("si").endswith("acceleration at MD 2133.6 m")
+    assert at_md.to_json()["sensor"] == "MD 2133.6 m"
+
+    formations = dw.formation_spectra("vibounce", frequency_hz=FREQUENCIES, sensor_from_bit_m=30.48)
+    assert formations.summary() == (
+        "vibounce: acceleration at 100 ft above the bit, bit at 8487.2 ft, for formations "
+        "soft, medium, hard"
+    )
+
+    collars = dw.bounce("vibounce", n_rpm=5, shock_sub_collar_lengths_m=[9.144, 27.432])
+    assert "curves 30 ft collar below shock sub, 90 ft collar below shock sub;" in (
+        collars.summary()
+    )
+    assert "curves 9.144 m collar below shock sub, 27.432 m collar below shock sub;" in (
+        collars.summary("si")
+    )
+    assert list(collars.to_json()["phase_deg"]) == [
+        "9.144 m collar below shock sub",
+        "27.43 m collar below shock sub",
+    ]
+    both = dw.bounce("vibounce", n_rpm=5, levels=[25, 50], shock_sub_collar_lengths_m=[9.144])
+    assert "curves C = 25 N·s/m², 30 ft collar below shock sub, C = 50 N·s/m², 30 ft" in (
+        both.summary()
+    )
 
 
 def test_check_summary_is_what_the_command_line_printed():
@@ -307,8 +393,14 @@ def test_replace_replaces_lists_and_removes_sections(vibounce_case):
     shorter = case.replace(string=[*case.string[:-2], case.string[-1]])
     assert len(shorter.string) == len(case.string) - 1
     assert case.replace(friction=None).friction is None
-    si = case.replace(units="si", damping={"constant": 10})  # bare numbers now SI
+    # a unit switch needs the well again: its plan is read in the case's unit system
+    with pytest.raises(dw.InputError) as err:
+        case.replace(units="si")
+    assert err.value.parameter == "units"
+    well = {"plan": {"type": "vertical", "total_depth": 2700.0}}
+    si = case.replace(units="si", well=well, damping={"constant": 10})  # bare numbers now SI
     assert si.units == "si" and si.damping.constant == 10.0
+    assert si.well.hole_diameter == case.well.hole_diameter
     assert si.string == case.string  # what was SI stays as it was
     assert case.replace(damping={"levels": [10, 20]}).damping.levels == [10.0, 20.0]
 

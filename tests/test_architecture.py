@@ -261,7 +261,7 @@ LAYERS: list[tuple[str, ...]] = [
     ("frequency", "time", "control"),
     ("analysis",),
     ("plot",),  # a leaf view: may import anything below it
-    ("report",),
+    ("reporting",),
     (PACKAGE,),
     ("cli",),
     ("__main__",),

@@ -106,7 +106,7 @@ def test_the_walk_finds_the_package():
         "cli.table",
         "cli.parse",
         "analysis.check",
-        "report",
+        "reporting",
     ):
         assert f"drillwave.{sub}" in names
     count = sum(1 for m in _modules() for _ in _callables(m))

@@ -28,7 +28,7 @@ Verbs: :func:`survey` (a survey file), :func:`check`, :func:`torque_drag`, :func
 :func:`bounce`, :func:`spectra`, :func:`aot`, :func:`attenuation`, :func:`recorder`,
 :func:`report`, :func:`demo`; and :func:`broomstick`, :func:`formation_spectra`,
 :func:`aot_response`, :func:`aot_benefit` (in the report). Note that ``drillwave.report`` is
-the function; the report module's other contents import with ``from drillwave.report import``.
+the function; the report module's other contents import with ``from drillwave.reporting import``.
 """
 
 from drillwave.analysis.aot import aot, aot_benefit, aot_response
@@ -41,7 +41,7 @@ from drillwave.analysis.torque_drag import broomstick, torque_drag
 from drillwave.case import Case, as_case, embedded_case_names, load_case
 from drillwave.errors import InputError
 from drillwave.io.surveys import read_survey as survey
-from drillwave.report import demo, demo_cases, report
+from drillwave.reporting import demo, demo_cases, report
 from drillwave.results import Result
 
 __version__ = "0.1.0"

@@ -473,13 +473,24 @@ class Case(_Model):
         InputError
             For an unknown section (``parameter`` the keyword), or a value that breaks a rule
             of the case schema: ``parameter`` is the section and ``where`` the field path
-            (``operation.bit_depth``).
+            (``operation.bit_depth``). A change of ``units`` without a new ``well`` is refused
+            when the well's stations, plan or survey file are read in the case's unit system.
 
         Examples
         --------
         >>> deeper = case.replace(operation={"bit_depth": "9000 ft"})  # doctest: +SKIP
         """
         allowed = [name for name in type(self).model_fields if name not in ("source", "base_dir")]
+        new_units = sections.get("units", self.units)
+        if new_units != self.units and "well" not in sections:
+            written = [f for f in ("stations", "plan", "survey") if getattr(self.well, f, None)]
+            if written:
+                raise InputError(
+                    f"the well's {written[0]} is read in the case's unit system "
+                    f"({self.units}); changing units to '{new_units}' would change what its "
+                    "numbers mean: give the well again (well=...) together with units",
+                    parameter="units",
+                )
         data = _as_si_mapping(self)
         for key, value in sections.items():
             if key not in allowed:
@@ -543,10 +554,9 @@ def as_case(case: Case | str | Path) -> Case:
     Parameters
     ----------
     case : Case, str or Path
-        A validated case, the name of an embedded case (``"vibounce"``), or a case file. An
-        object built from a case that carries it as ``.case`` (a
-        :class:`drillwave.model.StringModel`, which some analyses take instead of a case) is
-        returned unchanged.
+        A validated case, the name of an embedded case (``"vibounce"``), or a case file. For
+        an object built from a case that carries it as ``.case`` (a
+        :class:`drillwave.model.StringModel`) its case is returned.
 
     Returns
     -------
@@ -557,8 +567,10 @@ def as_case(case: Case | str | Path) -> Case:
     InputError
         For anything else (``parameter="case"``), or what :func:`load_case` raises.
     """
-    if isinstance(case, Case) or isinstance(getattr(case, "case", None), Case):
+    if isinstance(case, Case):
         return case
+    if isinstance(getattr(case, "case", None), Case):
+        return case.case
     if isinstance(case, str | PathLike):
         return load_case(case)
     raise InputError(

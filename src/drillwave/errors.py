@@ -26,9 +26,10 @@ class InputError(ValueError):
         The place inside it: a field path (``string[2].id``), ``row 14`` or ``column MD``.
     parameter : str, optional
         The argument of a Python function that is wrong, spelled as the function spells it
-        (``count``, ``sensor_md``). Without ``file`` and ``where`` the error reads
-        ``<argument>:count: ...``; the command line reports it under the option that sets
-        that parameter (:meth:`for_option`).
+        (``count``, ``bit_depths_m``), or a place inside it (``sources[2].amplitude``: the
+        parameter is then ``sources`` and the place ``where``). Without ``file`` the error
+        reads ``<argument>:count: ...``; the command line reports it under the option that
+        sets that parameter (:meth:`for_option`).
     """
 
     def __init__(
@@ -40,10 +41,12 @@ class InputError(ValueError):
         parameter: str | None = None,
     ):
         self.message = message
-        self.parameter = parameter
         if parameter is not None:
             file = file or ARGUMENT
             where = where or parameter
+            # "sources[2].amplitude" is about the argument "sources"
+            parameter = parameter.split("[", 1)[0].split(".", 1)[0]
+        self.parameter = parameter
         self.file = file
         self.where = where
         super().__init__(self.one_line())
@@ -80,3 +83,65 @@ class InputError(ValueError):
             What to name as the source; default ``<command line>``.
         """
         return InputError(self.message, file=file, where=option)
+
+
+def number_argument(
+    value, parameter: str, *, minimum: float | None = None, above: float | None = None
+) -> float:
+    """A function argument as a finite float, or an InputError naming ``parameter``.
+
+    Parameters
+    ----------
+    value : object
+        What the caller gave.
+    parameter : str
+        The argument's name.
+    minimum : float, optional
+        Smallest allowed value (inclusive).
+    above : float, optional
+        The value must be larger than this.
+    """
+    if isinstance(value, bool):
+        raise InputError(f"{parameter} must be a number, got {value!r}", parameter=parameter)
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise InputError(
+            f"{parameter} must be a number, got {value!r}", parameter=parameter
+        ) from None
+    if number != number or number in (float("inf"), float("-inf")):
+        raise InputError(f"{parameter} must be finite, got {value!r}", parameter=parameter)
+    if minimum is not None and number < minimum:
+        raise InputError(f"{parameter} must be >= {minimum:g}, got {value!r}", parameter=parameter)
+    if above is not None and number <= above:
+        raise InputError(f"{parameter} must be > {above:g}, got {value!r}", parameter=parameter)
+    return number
+
+
+def whole_number_argument(
+    value, parameter: str, *, minimum: int = 0, maximum: int | None = None
+) -> int:
+    """A function argument as a whole number in ``[minimum, maximum]``, or an InputError.
+
+    Parameters
+    ----------
+    value : object
+        What the caller gave (an int, or a float with no fractional part).
+    parameter : str
+        The argument's name.
+    minimum : int
+        Smallest allowed value.
+    maximum : int, optional
+        Largest allowed value.
+    """
+    allowed = f"from {minimum} to {maximum}" if maximum is not None else f">= {minimum}"
+    message = f"{parameter} must be a whole number {allowed}, got {value!r}"
+    if isinstance(value, bool):
+        raise InputError(message, parameter=parameter)
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise InputError(message, parameter=parameter) from None
+    if not number.is_integer() or number < minimum or (maximum is not None and number > maximum):
+        raise InputError(message, parameter=parameter)
+    return int(number)

@@ -8,10 +8,14 @@ Each result is a frozen dataclass derived from :class:`Result`:
   result is a map (one row per bit depth × frequency, per curve × RPM, ...), with the column
   names of ``to_json``;
 - ``summary(units=None)``: the lines ``drillwave <verb>`` prints for it;
-- ``plot(ax=None, units=None)``: a matplotlib Figure;
+- ``plot(ax=None, units=None)``: a matplotlib Figure; a result that has no figure (a list of
+  names, what a report wrote) keeps the base :meth:`Result.plot`, which raises an
+  :class:`~drillwave.errors.InputError` saying so (``"CaseNames has no figure"``);
 - ``_repr_html_()``: the summary, for notebooks.
 
 ``units=None`` means the unit system of the case the result came from (:attr:`Result.case_units`).
+Human lines and figures show every quantity in that unit system (lengths in ft for an oilfield
+case, :func:`length_text`), while ``to_json`` and ``to_dataframe`` stay SI, labels included.
 """
 
 from __future__ import annotations
@@ -89,6 +93,37 @@ class Result:
         """
         raise NotImplementedError
 
+    def plot(self, ax=None, units: str | None = None):
+        """The result's figure; the base class has none and says so.
+
+        Every result with a figure overrides this method (and delegates to
+        :mod:`drillwave.plot`). Results without one (the names of the embedded cases, what a
+        report or demo wrote) keep it.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on.
+        units : {'si', 'oilfield'}, optional
+            Unit system of the figure; None for :attr:`case_units`.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        InputError
+            Always, here: ``"<ResultClass> has no figure"`` (``parameter`` ``plot``).
+        """
+        from drillwave.errors import InputError
+
+        raise InputError(
+            f"{type(self).__name__} has no figure; its numbers are in to_json() and "
+            "to_dataframe(), its lines in summary()",
+            parameter="plot",
+        )
+
     def _repr_html_(self) -> str:
         """Notebook view: the summary as preformatted text."""
         return f"<pre>{html.escape(self.summary())}</pre>"
@@ -143,6 +178,30 @@ def length_unit(units: str) -> str:
     return display_units(units)["length"]
 
 
+def length_text(value_m: float, units: str) -> str:
+    """A length for human lines, in a unit system: ``"100 ft"``, ``"30.48 m"``.
+
+    The number is shown with at most 6 significant digits and no trailing zeros (``:g``), so
+    a conversion's float noise (30.479999999999997 m, 99.99999999999999 ft) does not show.
+
+    Parameters
+    ----------
+    value_m : float
+        The length [m].
+    units : {'si', 'oilfield'}
+        A unit system, as :meth:`Result.display_units` returns it.
+
+    Returns
+    -------
+    str
+    """
+    from drillwave.units import from_si
+
+    unit = length_unit(units)
+    shown = float(from_si(float(value_m), "length", unit))
+    return f"{shown + 0.0:g} {unit}"  # + 0.0: no "-0"
+
+
 def long_frame(index: Mapping[str, Sequence], values: Mapping[str, np.ndarray], constants=None):
     """A long (tidy) DataFrame of a map: one row per combination of the ``index`` axes.
 
@@ -178,4 +237,12 @@ def long_frame(index: Mapping[str, Sequence], values: Mapping[str, np.ndarray], 
     return pd.DataFrame(data)
 
 
-__all__ = ["UNIT_SYSTEMS", "Result", "for_case", "heading", "length_unit", "long_frame"]
+__all__ = [
+    "UNIT_SYSTEMS",
+    "Result",
+    "for_case",
+    "heading",
+    "length_text",
+    "length_unit",
+    "long_frame",
+]

@@ -150,7 +150,7 @@ def test_attenuation_grows_with_friction_in_the_lateral(horizontal_aot_case):
 
 
 def test_scale_one_is_the_case_damping(horizontal_aot_grid, horizontal_aot_case):
-    # Source: a direct engine solve with the case's own damping (damping_for with Coulomb on
+    # Source: a direct engine solve with the case's own damping (the model's damping, Coulomb on
     # in horizontal-aot): the "coulomb x1" curve is "as calculated by Coulomb friction"
     # (Fig. 4.20). Tolerance 1e-10 relative: the same computation.
     case = horizontal_aot_case
@@ -197,7 +197,7 @@ def test_friction_damping_levels_adds_scaled_coulomb():
 @pytest.mark.parametrize("distance", [250.0, -30.0])
 def test_recorder_acceleration_is_omega_squared_u_of_a_direct_solve(distance, horizontal_aot_case):
     # Source: a direct engine solve set up by hand from the case (AOT force from eq. 4.8–4.9
-    # at the AOT node, case boundaries, damping_for with the torque-and-drag normal force):
+    # at the AOT node, case boundaries, the case damping with the torque-and-drag normal force):
     # the analysis must return ω²|U| at the recorder node. Tolerance 1e-10 relative: the same
     # computation, any difference is a bookkeeping error.
     case = horizontal_aot_case

@@ -1,4 +1,4 @@
-"""Tests of drillwave.frequency.elements and boundaries (Shor 2016 eq. 3.50–3.69, 3.83, 4.17).
+"""Tests of drillwave.frequency.elements and the attachments (Shor 2016 eq. 3.50–3.69, 3.83, 4.17).
 
 Sources: the closed-form element matrices (eq. 3.54 with γ from eq. 3.52), matrix identities
 (det T = 1, T(L1) T(L2) = T(L1 + L2)), the Grid field mapping stated in the engine API, and the

@@ -176,6 +176,22 @@ def test_bounce_figure(bounce_result, units):
     assert plot_bounce(r, ax=ax2, units=units) is fig2
 
 
+@pytest.mark.parametrize("units", UNITS)
+def test_bounce_collar_legend_in_the_display_units(vibounce, units):
+    # 30 ft and 90 ft of collar below the shock sub (9.144 m, 27.432 m): the legend in ft
+    # for oilfield, short (no float noise); the JSON keys stay the SI labels.
+    r = bounce(vibounce, n_rpm=5, shock_sub_collar_lengths_m=[30 * 0.3048, 90 * 0.3048])
+    texts = [t.get_text() for t in r.plot(units=units).axes[0].get_legend().get_texts()]
+    if units == "oilfield":
+        assert texts[:2] == ["30 ft collar below shock sub", "90 ft collar below shock sub"]
+    else:
+        assert texts[:2] == ["9.144 m collar below shock sub", "27.432 m collar below shock sub"]
+    assert list(r.to_json()["phase_deg"]) == [
+        "9.144 m collar below shock sub",
+        "27.43 m collar below shock sub",
+    ]
+
+
 # ---------------------------------------------------------------------------- spectra
 
 
@@ -217,7 +233,36 @@ def test_spectra_single_depth_is_a_curve(vibounce):
     (line,) = ax.lines
     _close(line.get_xdata(), r.frequency_hz)
     _close(line.get_ydata(), r.magnitude[0])
-    assert ax.get_yscale() == "log" and ax.get_ylabel() == "bit depth [ft]"
+    # the curve is the magnitude; the bit depth (2586 m = 8484.25 ft) goes to the title
+    assert ax.get_yscale() == "log" and ax.get_ylabel() == f"|{r.quantity}| [{r.unit}]"
+    assert ax.get_title() == "axial acceleration at the bit, bit at 8484.25 ft"
+
+
+# Sensor places as the command line gives them for vibounce (oilfield): --sensor-from-bit 100
+# (30.48 m), --sensor-md 7000 (2133.6 m); the figure shows them in ft, the JSON keeps SI.
+SENSORS = {
+    "from_bit": (
+        {"sensor_from_bit_m": 100 * 0.3048},
+        "100 ft above the bit",
+        "30.48 m above the bit",
+    ),
+    "md": ({"sensor": 7000 * 0.3048}, "MD 7000 ft", "MD 2133.6 m"),
+    "surface": ({"sensor": "surface"}, "the surface", "the surface"),
+}
+
+
+@pytest.mark.parametrize("where", list(SENSORS))
+def test_spectra_titles_show_the_sensor_in_the_display_units(vibounce, where):
+    kwargs, in_ft, in_m = SENSORS[where]
+    f = [1.0, 2.0]
+    r = spectra(vibounce, bit_depths_m=[2200.0, 2500.0], frequency_hz=f, **kwargs)
+    assert r.plot().axes[0].get_title() == f"axial acceleration at {in_ft}"  # case: oilfield
+    assert r.plot(units="si").axes[0].get_title() == f"axial acceleration at {in_m}"
+    assert r.to_json()["sensor"] == in_m.removeprefix("the ")  # JSON: SI, as it was
+    formations = formation_spectra(vibounce, frequency_hz=f, **kwargs)
+    title = formations.plot().axes[0].get_title()
+    assert title == f"axial acceleration at {in_ft}, bit at 8487.2 ft"
+    assert formations.to_json()["sensor"] == in_m.removeprefix("the ")
 
 
 @pytest.mark.parametrize("units", UNITS)
@@ -360,6 +405,8 @@ def test_recorder_figure(horizontal, units):
     _close(line.get_ydata(), r.acceleration_g)
     assert ax.get_xlabel() == f"bit depth [{LENGTH_NAME[units]}]"
     assert ax.get_ylabel().endswith("[g]")
+    distance = {"si": "100 m", "oilfield": f"{100 / 0.3048:g} ft"}[units]  # 328.084 ft
+    assert ax.get_title() == f"AOT at {r.frequency_hz:g} Hz, recorder {distance} above it"
     fig2, ax2 = _given_axes()
     assert plot_recorder(r, ax=ax2, units=units) is fig2
 

@@ -323,8 +323,8 @@ class RecorderResult(Result):
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of the bit depth (m or ft); None for the case's (:attr:`case_units`).
-            The data stay SI.
+            Display unit of the bit depth and of the recorder's distance in the title (m or
+            ft); None for the case's (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
@@ -426,10 +426,11 @@ def attenuation(
     Raises
     ------
     InputError
-        Upper sensor not above the lower one or outside the string (``--upper-sensor``,
-        ``--lower-sensor``), frequency ≤ 0 or missing (``--frequency``), ``source="aot"``
-        without an AOT or an unknown source (``--source``), bit depths outside the well path
-        (``--depths``), bad friction scales (``--friction-scales``).
+        Upper sensor not above the lower one or outside the string
+        (``upper_sensor_from_bit_m``, ``lower_sensor_from_bit_m``), frequency ≤ 0 or missing
+        (``frequency_hz``), ``source="aot"`` without an AOT or an unknown source (``source``),
+        bit depths outside the well path (``bit_depths_m``), bad friction scales
+        (``friction_scales``).
     """
     case = as_case(case)
     from drillwave.frequency.solve import solve
@@ -573,8 +574,8 @@ def recorder(
     Raises
     ------
     InputError
-        No AOT in the case (``--source``), recorder outside the string
-        (``--recorder-from-aot``), bit depths outside the well path (``--depths``).
+        No AOT in the case (the case's ``string``), recorder outside the string
+        (``recorder_from_aot_m``), bit depths outside the well path (``bit_depths_m``).
     """
     case = as_case(case)
     from drillwave.frequency.solve import solve

@@ -45,9 +45,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.attachments import rock_stiffness
-from drillwave.case import Case, as_case
-from drillwave.errors import InputError
-from drillwave.model import bit_speed_rad_s, build_model
+from drillwave.case import Case
+from drillwave.errors import InputError, number_argument, whole_number_argument
+from drillwave.model import DampingSources, bit_speed_rad_s, build_model, case_and_depth
 from drillwave.results import Result
 
 DEFAULT_RPM_MIN = 20.0
@@ -267,6 +267,12 @@ class BounceResult(Result):
     rock_stiffness_n_per_m : float or None
         Bit–rock spring in series [N/m], if any.
     case_name : str
+    bit_depth_m : float or None
+        Bit depth of the diagram [m]; None when not recorded (the summary then leaves it out).
+
+    :attr:`labels` are SI (``"9.144 m collar below shock sub"``) and stay so in
+    :meth:`to_json`, where they are keys; :meth:`summary` and :meth:`plot` show the curves
+    in the display unit system (:meth:`curve_labels`).
     """
 
     rpm: np.ndarray
@@ -282,6 +288,7 @@ class BounceResult(Result):
     lobes: int
     rock_stiffness_n_per_m: float | None
     case_name: str = ""
+    bit_depth_m: float | None = None
 
     def to_json(self) -> dict:
         """Plain-JSON form, as ``drillwave bounce --json`` prints it."""
@@ -338,25 +345,64 @@ class BounceResult(Result):
         values["unsafe"] = self.phase_deg > self.threshold_deg
         return long_frame({"curve": np.asarray(self.labels, dtype=object), "rpm": self.rpm}, values)
 
+    def curve_labels(self, units: str | None = None) -> list[str]:
+        """The curves' names for human lines, lengths in a unit system.
+
+        ``"30 ft collar below shock sub"`` for an oilfield case where :attr:`labels` (and the
+        JSON keys) say ``"9.144 m collar below shock sub"``. Damping levels stay in N·s/m²,
+        the unit of case files and of ``levels`` in either system.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the collar lengths; None for the case's.
+
+        Returns
+        -------
+        list of str
+            One per curve (row of :attr:`phase_deg`).
+        """
+        from drillwave.results import length_text
+
+        shown = self.display_units(units)
+        if self.collar_below_shock_sub_m is None:
+            return list(self.labels)
+        out = []
+        for label, level, length in zip(
+            self.labels, self.damping_levels_n_s_per_m2, self.collar_below_shock_sub_m, strict=True
+        ):
+            collar = f"{length_text(length, shown)} collar below shock sub"
+            # the level leads the label when several levels were compared (as in labels)
+            with_level = label != collar_label(float(length))
+            out.append(f"{damping_label(float(level))}, {collar}" if with_level else collar)
+        return out
+
     def summary(self, units: str | None = None) -> str:
         """RPM points, curves and the bounce-prone surface RPM windows (``drillwave bounce``).
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (the curve labels are SI); None for the case's.
+            Unit system of the bit depth and the collar lengths (:meth:`curve_labels`); None
+            for the case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_unit
+        from drillwave.units import from_si
 
-        self.display_units(units)
+        shown = self.display_units(units)
         windows = ", ".join(f"{lo:.0f}-{hi:.0f}" for lo, hi in self.unsafe_rpm) or "none"
+        where = ""
+        if self.bit_depth_m is not None:
+            lu = length_unit(shown)
+            where = f"bit at {from_si(float(self.bit_depth_m), 'length', lu):.1f} {lu}, "
+        curves = ", ".join(dict.fromkeys(self.curve_labels(shown)))
         return heading(
             self,
-            f"{self.rpm.size} RPM points, curves {', '.join(dict.fromkeys(self.labels))}; "
+            f"{where}{self.rpm.size} RPM points, curves {curves}; "
             f"bounce-prone surface RPM: {windows}",
         )
 
@@ -369,8 +415,8 @@ class BounceResult(Result):
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Units of the legend (damping per length, collar length); RPM and degrees
-            either way. None for the case's (:attr:`case_units`).
+            Units of the legend (damping per length, collar length) and of the bit depth in
+            the title; RPM and degrees either way. None for the case's (:attr:`case_units`).
 
         Returns
         -------
@@ -487,9 +533,7 @@ def _check_levels(levels) -> np.ndarray:
 
 def _lobes(case: Case, lobes: int | None) -> int:
     if lobes is not None:
-        if isinstance(lobes, bool) or int(lobes) != lobes or lobes < 1:
-            raise InputError(f"lobes must be a whole number >= 1, got {lobes!r}", parameter="lobes")
-        return int(lobes)
+        return whole_number_argument(lobes, "lobes", minimum=1)
     bit = case.bit
     if bit is None:
         raise InputError(
@@ -509,20 +553,14 @@ def _lobes(case: Case, lobes: int | None) -> int:
 
 
 def _rpm_grid(rpm_min, rpm_max, n_rpm) -> np.ndarray:
-    lo = DEFAULT_RPM_MIN if rpm_min is None else float(rpm_min)
-    hi = DEFAULT_RPM_MAX if rpm_max is None else float(rpm_max)
-    if not (math.isfinite(lo) and lo >= 0):
-        raise InputError(f"rpm_min must be finite and >= 0, got {lo}", parameter="rpm_min")
-    if not math.isfinite(hi):
-        raise InputError(f"rpm_max must be finite, got {hi}", parameter="rpm_max")
+    lo = DEFAULT_RPM_MIN if rpm_min is None else number_argument(rpm_min, "rpm_min", minimum=0.0)
+    hi = DEFAULT_RPM_MAX if rpm_max is None else number_argument(rpm_max, "rpm_max")
     if lo >= hi:
         raise InputError(
             f"rpm_min ({lo:g}) must be smaller than rpm_max ({hi:g})",
             parameter="rpm_min",
         )
-    if isinstance(n_rpm, bool) or int(n_rpm) != n_rpm or n_rpm < 2:
-        raise InputError(f"n_rpm must be a whole number >= 2, got {n_rpm!r}", parameter="n_rpm")
-    return np.linspace(lo, hi, int(n_rpm))
+    return np.linspace(lo, hi, whole_number_argument(n_rpm, "n_rpm", minimum=2))
 
 
 def bit_phase(
@@ -572,7 +610,8 @@ def bit_phase(
     """
     n_lobes = _lobes(case, lobes)
     rpm = np.asarray(rpm, dtype=float)
-    c = float(_check_levels(case.damping.constant if level is None else level)[0])
+    sources = DampingSources.from_case(case)
+    c = float(_check_levels(sources.viscous_axial_n_s_per_m2 if level is None else level)[0])
     variant = (
         case
         if collar_below_shock_sub_m is None
@@ -657,21 +696,22 @@ def bounce(
         ``rpm_min >= rpm_max``, ``n_rpm < 2``, negative levels, a threshold outside (0, 180),
         no rig for the rig boundary, a bit without lobes, a bad collar length.
     """
-    case = as_case(case)
+    case, bit_depth_m = case_and_depth(case, bit_depth_m)
     rpm = _rpm_grid(rpm_min, rpm_max, n_rpm)
-    thr = float(threshold_deg)
-    if not (math.isfinite(thr) and 0.0 < thr < 180.0):
+    thr = number_argument(threshold_deg, "threshold_deg")
+    if not 0.0 < thr < 180.0:
         raise InputError(
             f"threshold_deg must be in (0, 180) degrees, got {threshold_deg!r}",
             parameter="threshold_deg",
         )
     n_lobes = _lobes(case, lobes)
+    damping = DampingSources.from_case(case)
     if levels is not None:
         level_values = _check_levels(levels)
-    elif shock_sub_collar_lengths_m is None and case.damping.levels:
-        level_values = _check_levels(case.damping.levels)
+    elif shock_sub_collar_lengths_m is None and damping.levels_n_s_per_m2:
+        level_values = _check_levels(damping.levels_n_s_per_m2)
     else:
-        level_values = _check_levels(case.damping.constant)
+        level_values = _check_levels(damping.viscous_axial_n_s_per_m2)
 
     if shock_sub_collar_lengths_m is None:
         variants = [(None, case)]
@@ -734,6 +774,7 @@ def bounce(
         else np.asarray(curve_lengths),
         lobes=n_lobes,
         rock_stiffness_n_per_m=(rock_stiffness(case, "axial") if rock_spring else None),
+        bit_depth_m=float(model.grid.bit_depth_m),
         case_name=case.name,
         case_units=case.units,
     )

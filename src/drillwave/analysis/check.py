@@ -12,7 +12,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.case import Case, as_case
+from drillwave.case import Case
+from drillwave.model import as_model
 from drillwave.results import Result
 from drillwave.string.grid import GRAVITY
 
@@ -45,6 +46,11 @@ class CheckResult(Result):
     components : tuple of dict
         Per component as placed: ``kind``, ``name``, ``length_m``, ``md_top_m``,
         ``md_bottom_m``, ``od_m``, ``id_m``, ``elements``.
+    node_md_m, node_tvd_m, node_north_m, node_east_m : ndarray or None, shape (n+1,)
+        MD and position of each grid node [m] (the well path the string is placed along),
+        for :meth:`plot`; None when not recorded.
+    node_inclination_deg : ndarray or None, shape (n+1,)
+        Well inclination at each grid node [deg]; None when not recorded.
     """
 
     name: str
@@ -57,6 +63,11 @@ class CheckResult(Result):
     max_inclination_deg: float
     top_length_change_m: float
     components: tuple
+    node_md_m: np.ndarray | None = None
+    node_tvd_m: np.ndarray | None = None
+    node_north_m: np.ndarray | None = None
+    node_east_m: np.ndarray | None = None
+    node_inclination_deg: np.ndarray | None = None
 
     def to_json(self) -> dict:
         """Plain JSON: as ``drillwave check --json`` prints it."""
@@ -126,6 +137,36 @@ class CheckResult(Result):
             )
         return "\n".join(out)
 
+    def plot(self, ax=None, units: str | None = None):
+        """The string as placed: the well path (TVD against the vertical section) drawn in
+        one colour per component, the inclination against MD with each component's MD span
+        shaded, and the bottom-hole assembly to scale in MD; the legend gives each
+        component's kind, name and OD (:func:`drillwave.plot.check.plot_check`).
+
+        Parameters
+        ----------
+        ax : sequence of three matplotlib.axes.Axes, optional
+            Where to draw (well path, components along MD, bottom-hole assembly); a new
+            figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Display units (lengths in m or ft, diameters in mm or in); None for the case's
+            (:attr:`case_units`). The data stay SI.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Raises
+        ------
+        InputError
+            A result made without the well path (:attr:`node_md_m` None), units other than
+            si or oilfield, or ``ax`` not three Axes.
+        """
+        from drillwave.plot.check import plot_check
+
+        units = self.display_units(units)
+        return plot_check(self, ax=ax, units=units)
+
 
 def check(case: Case | str) -> CheckResult:
     """Validate a case and place its string at the operating bit depth.
@@ -145,10 +186,8 @@ def check(case: Case | str) -> CheckResult:
         Whatever makes the case invalid: a schema or physics rule, a string that cannot reach
         the bit depth, a component that does not fit the hole.
     """
-    from drillwave.string.builder import build_grid
-
-    case = as_case(case)
-    grid = build_grid(case)
+    model = as_model(case)
+    case, grid = model.case, model.grid
     components = []
     for placed in grid.components:
         comp = case.string[placed.index]
@@ -177,6 +216,11 @@ def check(case: Case | str) -> CheckResult:
         max_inclination_deg=float(np.degrees(grid.inclination_rad.max())),
         top_length_change_m=float(grid.components[0].length_m - case.string[0].length),
         components=tuple(components),
+        node_md_m=np.array(grid.node_md_m, dtype=float),
+        node_tvd_m=np.array(grid.tvd_m, dtype=float),
+        node_north_m=np.array(grid.north_m, dtype=float),
+        node_east_m=np.array(grid.east_m, dtype=float),
+        node_inclination_deg=np.degrees(grid.inclination_rad),
         case_units=case.units,
         case_label=case.name,
     )

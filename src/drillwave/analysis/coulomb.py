@@ -66,11 +66,11 @@ def element_amplitude(displacement) -> np.ndarray:
 
 def _positive(value, where: str, *, integer: bool = False) -> float:
     if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
-        raise InputError(f"{where} must be a number, got {value!r}", where=where)
+        raise InputError(f"{where} must be a number, got {value!r}", parameter=where)
     if not math.isfinite(float(value)) or value <= 0:
-        raise InputError(f"{where} must be finite and > 0, got {value!r}", where=where)
+        raise InputError(f"{where} must be finite and > 0, got {value!r}", parameter=where)
     if integer and int(value) != value:
-        raise InputError(f"{where} must be a whole number, got {value!r}", where=where)
+        raise InputError(f"{where} must be a whole number, got {value!r}", parameter=where)
     return float(value)
 
 
@@ -133,14 +133,14 @@ def self_consistent_response(
     if f.ndim != 1 or f.size == 0 or not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError(
             f"source frequencies must be finite and > 0 Hz, got {np.asarray(frequency_hz)!r}",
-            where="frequency_hz",
+            parameter="frequency_hz",
         )
     tol = _positive(tol, "tol")
     max_iterations = int(_positive(max_iterations, "max_iterations", integer=True))
     floor = _positive(amplitude_floor_m, "amplitude_floor_m")
     sources = tuple(sources)
     if not sources:
-        raise InputError("at least one source is needed", where="sources")
+        raise InputError("at least one source is needed", parameter="sources")
     n, nf = model.n_elements, f.size
     coulomb = model.damping.coulomb
 
@@ -165,7 +165,7 @@ def self_consistent_response(
     )
     x = np.maximum(np.broadcast_to(np.asarray(start, dtype=float), (n, nf)).copy(), floor)
     if not np.all(np.isfinite(x)):
-        raise InputError("initial_amplitude_m must be finite", where="initial_amplitude_m")
+        raise InputError("initial_amplitude_m must be finite", parameter="initial_amplitude_m")
     resid_prev = None
     beta = 1.0
     response = None

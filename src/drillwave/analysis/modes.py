@@ -22,9 +22,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.errors import InputError
+from drillwave.errors import InputError, whole_number_argument
 from drillwave.model import as_model
 from drillwave.results import Result
+from drillwave.string.line import check_motion
 
 _COARSE_PER_MODE = 400
 """Frequency samples per mode spacing for the damped-peak scan [-]."""
@@ -258,14 +259,8 @@ def modes(
     from drillwave.frequency.modes import mode_shapes, natural_frequencies, peak_frequencies
     from drillwave.frequency.solve import driving_point_mobility
 
-    if motion not in ("axial", "torsional"):
-        raise InputError(f"motion '{motion}' is not one of axial, torsional", parameter="motion")
-    if isinstance(count, bool) or int(count) != count or not 1 <= count <= MAX_MODES:
-        raise InputError(
-            f"count must be a whole number from 1 to {MAX_MODES}, got {count!r}",
-            parameter="count",
-        )
-    count = int(count)
+    check_motion(motion)
+    count = whole_number_argument(count, "count", minimum=1, maximum=MAX_MODES)
     model = as_model(case, bit_depth_m=bit_depth_m, motion=motion, top=top, bit=bit)
     case = model.case
     top_kind, bit_kind = model.top_kind, model.bit_kind

@@ -40,11 +40,12 @@ import numpy as np
 
 from drillwave.attachments import rock_stiffness
 from drillwave.case import Case, as_case
-from drillwave.errors import InputError
-from drillwave.model import check_bit_depths, models_for_depths
+from drillwave.errors import InputError, whole_number_argument
+from drillwave.model import case_and_depth, check_bit_depths, models_for_depths
 from drillwave.results import Result
 from drillwave.string.builder import shallowest_bit_depth_m
 from drillwave.string.grid import Grid
+from drillwave.string.line import check_motion
 from drillwave.units import convert
 
 QUANTITIES = ("acceleration", "displacement", "force")
@@ -215,12 +216,6 @@ def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.nda
     return np.linspace(start, td, count)
 
 
-def _check_motion(motion: str) -> str:
-    if motion not in ("axial", "torsional"):
-        raise InputError(f"motion '{motion}' is not one of axial, torsional", parameter="motion")
-    return motion
-
-
 def _check_quantity(quantity: str) -> str:
     if quantity not in QUANTITIES:
         raise InputError(
@@ -299,7 +294,7 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
     if not np.isfinite(md) or md < 0 or md > shallowest:
         raise InputError(
             f"sensor MD {md} m is outside the string: it must be between 0 m and the "
-            f"shallowest bit depth {shallowest:.2f} m (or give --sensor-from-bit)",
+            f"shallowest bit depth {shallowest:.2f} m (or give sensor_from_bit_m)",
             parameter="sensor",
         )
     return "md", md, f"MD {md:g} m"
@@ -328,6 +323,47 @@ def sensor_node(grid: Grid, mode: str, value: float) -> int:
     if mode == "md":
         return grid.node_at(value)
     return grid.node_at(grid.bit_depth_m - value)
+
+
+def sensor_text(label: str, mode: str | None, position_m: float | None, units: str) -> str:
+    """Where a sensor is, for human lines, with its length in a unit system.
+
+    ``"100 ft above the bit"`` or ``"MD 7000 ft"`` in ``oilfield`` for the SI labels
+    ``"30.48 m above the bit"`` and ``"MD 2133.6 m"`` of :func:`resolve_sensor`; ``bit`` and
+    ``surface`` as they are.
+
+    Parameters
+    ----------
+    label : str
+        The SI label (:func:`resolve_sensor`, a result's ``sensor``).
+    mode : {'bit', 'surface', 'md', 'from_bit'} or None
+        As :func:`resolve_sensor` returns it; None to read mode and position from ``label``
+        (a result that did not record them).
+    position_m : float or None
+        MD (``md``) or distance above the bit (``from_bit``) [m].
+    units : {'si', 'oilfield'}
+        Unit system of the length.
+
+    Returns
+    -------
+    str
+    """
+    import re
+
+    from drillwave.results import length_text
+
+    if mode is None or position_m is None:
+        number = r"([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)"
+        found = re.fullmatch(rf"MD {number} m|{number} m above the bit", label)
+        if found is None:
+            return label
+        mode = "md" if found.group(1) is not None else "from_bit"
+        position_m = float(found.group(1) or found.group(2))
+    if mode == "md":
+        return f"MD {length_text(position_m, units)}"
+    if mode == "from_bit":
+        return f"{length_text(position_m, units)} above the bit"
+    return label
 
 
 # ------------------------------------------------------------------------------------------
@@ -363,6 +399,14 @@ class SpectraResult(Result):
     natural_frequencies_hz : tuple of ndarray
         Undamped natural frequencies below the top frequency at each bit depth [Hz] (empty
         arrays when not computed).
+    sensor_mode : {'bit', 'surface', 'md', 'from_bit'} or None
+        How the sensor was placed (:func:`resolve_sensor`); None when not recorded, the place
+        is then read from :attr:`sensor`.
+    sensor_position_m : float or None
+        The asked MD (``md``) or distance above the bit (``from_bit``) [m].
+
+    :attr:`sensor` is SI and stays so in :meth:`to_json`; :meth:`summary` and :meth:`plot`
+    show the place in the display unit system (:meth:`sensor_label`).
     """
 
     frequency_hz: np.ndarray
@@ -375,6 +419,8 @@ class SpectraResult(Result):
     motion: str
     force_amplitude: float
     natural_frequencies_hz: tuple
+    sensor_mode: str | None = None
+    sensor_position_m: float | None = None
 
     def to_json(self) -> dict:
         """``{"frequency_hz", "bit_depth_m", "magnitude": [[per frequency] per depth], ...}``."""
@@ -408,25 +454,53 @@ class SpectraResult(Result):
         frame.attrs.update(quantity=self.quantity, unit=self.unit, sensor=self.sensor)
         return frame
 
+    def sensor_label(self, units: str | None = None) -> str:
+        """Where the sensor is, its length in a unit system (:func:`sensor_text`).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        str
+            ``bit``, ``surface``, ``MD 7000 ft``, ``100 ft above the bit`` ...
+        """
+        return sensor_text(
+            self.sensor, self.sensor_mode, self.sensor_position_m, self.display_units(units)
+        )
+
     def summary(self, units: str | None = None) -> str:
         """Size of the map and what it shows where (``drillwave spectra``).
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (the sensor label is SI); None for the case's.
+            Unit system of the bit depths and the sensor's place; None for the case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_unit
+        from drillwave.units import from_si
 
-        self.display_units(units)
+        shown = self.display_units(units)
+        lu = length_unit(shown)
+        depth = from_si(np.asarray(self.bit_depth_m, dtype=float), "length", lu)
+        nd, nf = depth.size, self.frequency_hz.size
+        depths = (
+            f"1 bit depth {depth.min():.1f} {lu}"
+            if nd == 1
+            else f"{nd} bit depths {depth.min():.1f} to {depth.max():.1f} {lu}"
+        )
+        f = self.frequency_hz
+        band = f"{f.min():g} Hz" if nf == 1 else f"{f.min():g} to {f.max():g} Hz"
         return heading(
             self,
-            f"{self.bit_depth_m.size} bit depths × {self.frequency_hz.size} frequencies, "
-            f"{self.quantity} at {self.sensor}",
+            f"{depths} × {nf} frequenc{'y' if nf == 1 else 'ies'} {band}, "
+            f"{self.quantity} at {self.sensor_label(shown)}",
         )
 
     def peak_frequencies_hz(self, depth_index: int) -> np.ndarray:
@@ -452,8 +526,8 @@ class SpectraResult(Result):
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Display unit of the bit depth (m or ft); None for the case's (:attr:`case_units`).
-            The data stay SI.
+            Display unit of the bit depth and of the sensor's place in the title (m or ft);
+            None for the case's (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
@@ -481,6 +555,8 @@ class FormationSpectraResult(Result):
         Response magnitude at the sensor per formation, in :attr:`unit`.
     sensor, sensor_md_m, quantity, unit, motion, force_amplitude
         As :class:`SpectraResult` (``sensor_md_m`` a float).
+    sensor_mode, sensor_position_m
+        As :class:`SpectraResult`: how the sensor was placed, None when not recorded.
     """
 
     frequency_hz: np.ndarray
@@ -493,6 +569,8 @@ class FormationSpectraResult(Result):
     unit: str
     motion: str
     force_amplitude: float
+    sensor_mode: str | None = None
+    sensor_position_m: float | None = None
 
     def dominant_frequency_hz(self, label: str, fmin_hz: float = 0.0) -> float:
         """Frequency of the largest response at or above ``fmin_hz`` for one formation [Hz].
@@ -548,25 +626,44 @@ class FormationSpectraResult(Result):
         frame.attrs.update(quantity=self.quantity, unit=self.unit, sensor=self.sensor)
         return frame
 
+    def sensor_label(self, units: str | None = None) -> str:
+        """Where the sensor is, its length in a unit system (:func:`sensor_text`).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        return sensor_text(
+            self.sensor, self.sensor_mode, self.sensor_position_m, self.display_units(units)
+        )
+
     def summary(self, units: str | None = None) -> str:
         """What is shown where, for which formations (``drillwave spectra --formations``).
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (the sensor label is SI); None for the case's.
+            Unit system of the bit depth and the sensor's place; None for the case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_unit
+        from drillwave.units import from_si
 
-        self.display_units(units)
+        shown = self.display_units(units)
+        lu = length_unit(shown)
+        depth = from_si(float(self.bit_depth_m), "length", lu)
         return heading(
             self,
-            f"{self.quantity} at {self.sensor} for formations "
-            f"{', '.join(str(k) for k in self.stiffness_n_per_m)}",
+            f"{self.quantity} at {self.sensor_label(shown)}, bit at {depth:.1f} {lu}, for "
+            f"formations {', '.join(str(k) for k in self.stiffness_n_per_m)}",
         )
 
     def plot(self, ax=None, units: str | None = None):
@@ -578,8 +675,8 @@ class FormationSpectraResult(Result):
         ax : matplotlib.axes.Axes, optional
             Axes to draw on; a new figure when omitted.
         units : {'si', 'oilfield'}, optional
-            Unit of the stiffnesses in the legend (N/m or lbf/in); None for the case's
-            (:attr:`case_units`). The data stay SI.
+            Unit of the stiffnesses in the legend (N/m or lbf/in) and of the lengths in the
+            title (m or ft); None for the case's (:attr:`case_units`). The data stay SI.
 
         Returns
         -------
@@ -652,8 +749,8 @@ def spectra(
     Raises
     ------
     InputError
-        Sensor outside the string (``--sensor-md``, ``--sensor-from-bit``), frequencies ≤ 0
-        (``--frequency``), bit depths outside the well path (``--depths``), unknown motion
+        Sensor outside the string (``sensor``, ``sensor_from_bit_m``), frequencies ≤ 0
+        (``frequency_hz``), bit depths outside the well path (``bit_depths_m``), unknown motion
         or quantity.
     """
     case = as_case(case)
@@ -661,12 +758,13 @@ def spectra(
     from drillwave.frequency.solve import solve
     from drillwave.string.builder import well_survey
 
-    motion = _check_motion(motion)
+    motion = check_motion(motion)
     quantity = _check_quantity(quantity)
     amplitude = _check_force(force)
     f = default_frequencies_hz() if frequency_hz is None else check_frequencies(frequency_hz)
-    if natural_frequency_count < 0:
-        raise InputError("the mode count must be >= 0", parameter="natural_frequency_count")
+    natural_frequency_count = whole_number_argument(
+        natural_frequency_count, "natural_frequency_count", minimum=0
+    )
     survey = well_survey(case)
     depths = check_bit_depths(
         case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
@@ -728,6 +826,8 @@ def spectra(
         motion=motion,
         force_amplitude=float(abs(amplitude)),
         natural_frequencies_hz=tuple(modes),
+        sensor_mode=mode,
+        sensor_position_m=value,
         case_units=case.units,
         case_label=case.name,
     )
@@ -773,7 +873,7 @@ def formation_spectra(
     -------
     FormationSpectraResult
     """
-    case = as_case(case)
+    case, bit_depth_m = case_and_depth(case, bit_depth_m)
     from drillwave.attachments import rock_boundary
     from drillwave.frequency.solve import solve
     from drillwave.string.builder import well_survey
@@ -833,6 +933,8 @@ def formation_spectra(
         unit=_UNITS[("axial", quantity)],
         motion="axial",
         force_amplitude=float(abs(amplitude)),
+        sensor_mode=mode,
+        sensor_position_m=value,
         case_units=case.units,
         case_label=case.name,
     )

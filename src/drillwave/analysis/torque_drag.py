@@ -19,7 +19,7 @@ from drillwave.mechanics.torque_drag import (
     TorqueDragResult,
     friction_sweep,
 )
-from drillwave.model import FrictionFactors, as_model
+from drillwave.model import FrictionFactors, as_model, models_for_depths
 from drillwave.results import for_case
 
 BROOMSTICK_FACTORS = (0.1, 0.2, 0.3, 0.4, 0.5)
@@ -85,17 +85,17 @@ def broomstick(
     -------
     BroomstickResult (modes ``trip_out``, ``trip_in``, ``rotating``)
     """
+    from drillwave.string.builder import shallowest_bit_depth_m
+
     case = as_case(case)
     friction = FrictionFactors.from_case(case)
-    from drillwave.string.builder import grids_for_depths, shallowest_bit_depth_m
-
     bit = case.bit_depth_m
     if bit_depths_m is None:
         shallowest = max(bit / BROOMSTICK_DEPTHS, shallowest_bit_depth_m(case) + 1.0)
         bit_depths_m = np.linspace(min(shallowest, bit), bit, BROOMSTICK_DEPTHS)
     if friction_factors is None:
         friction_factors = sorted({*BROOMSTICK_FACTORS, float(friction.open_hole)})
-    grids = grids_for_depths(case, bit_depths_m)
+    grids = [model.grid for model in models_for_depths(case, bit_depths_m)]
     try:
         result = friction_sweep(
             grids,

@@ -30,8 +30,6 @@ import numpy as np
 
 from drillwave.errors import InputError
 
-_WHERE = "<argument>"
-
 CONDITIONS = ("fixed", "free", "impedance")
 """How an attachment closes the chain (:attr:`Attachment.kind`)."""
 
@@ -49,9 +47,9 @@ def finite_nonnegative(value, name: str) -> float:
     try:
         v = float(value)
     except (TypeError, ValueError):
-        raise InputError(f"{name} must be a number", file=_WHERE, where=name) from None
+        raise InputError(f"{name} must be a number", parameter=name) from None
     if not math.isfinite(v) or v < 0:
-        raise InputError(f"{name} must be finite and >= 0 (got {value!r})", file=_WHERE, where=name)
+        raise InputError(f"{name} must be finite and >= 0 (got {value!r})", parameter=name)
     return v
 
 
@@ -67,7 +65,7 @@ def finite_positive(value, name: str) -> float:
     """
     v = finite_nonnegative(value, name)
     if v <= 0:
-        raise InputError(f"{name} must be > 0 (got {value!r})", file=_WHERE, where=name)
+        raise InputError(f"{name} must be > 0 (got {value!r})", parameter=name)
     return v
 
 
@@ -149,7 +147,7 @@ class Attachment:
             False for the conservative part (``k − mω²``, or ``Re K``).
         """
         raise InputError(
-            f"a '{self.kind}' boundary has no finite dynamic stiffness", file=_WHERE, where="kind"
+            f"a '{self.kind}' boundary has no finite dynamic stiffness", parameter="kind"
         )
 
     def state_direction(self, omega, kref, end: str, damped: bool = True):
@@ -277,8 +275,7 @@ class Impedance(Attachment):
         if not callable(self.stiffness):
             raise InputError(
                 "dynamic_stiffness must be a callable omega -> K(omega)",
-                file=_WHERE,
-                where="dynamic_stiffness",
+                parameter="dynamic_stiffness",
             )
 
     @property
@@ -301,7 +298,6 @@ class Impedance(Attachment):
         if not np.all(np.isfinite(k)):
             raise InputError(
                 "the boundary's dynamic stiffness K(omega) is not finite",
-                file=_WHERE,
-                where="stiffness",
+                parameter="stiffness",
             )
         return k if damped else k.real + 0j

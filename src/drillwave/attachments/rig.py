@@ -14,8 +14,6 @@ import math
 from drillwave.attachments.base import SpringMassDamper, finite_nonnegative, finite_positive
 from drillwave.errors import InputError
 
-_WHERE = "<argument>"
-
 DEFAULT_DERRICK_LINE_LENGTH_M = 30.48
 """Line length between crown and travelling block when the rig gives none [m] (100 ft)."""
 
@@ -63,7 +61,7 @@ def hoisting_line_stiffness(
     """
     if isinstance(n_lines, bool) or int(n_lines) != n_lines or n_lines < 1:
         raise InputError(
-            f"n_lines must be a whole number >= 1 (got {n_lines!r})", file=_WHERE, where="n_lines"
+            f"n_lines must be a whole number >= 1 (got {n_lines!r})", parameter="n_lines"
         )
     d = finite_positive(line_diameter_m, "line_diameter_m")
     length = finite_positive(line_length_m, "line_length_m")
@@ -71,7 +69,7 @@ def hoisting_line_stiffness(
     fill = finite_positive(fill_factor, "fill_factor")
     if fill > 1:
         raise InputError(
-            f"fill_factor must be in (0, 1] (got {fill_factor!r})", file=_WHERE, where="fill_factor"
+            f"fill_factor must be in (0, 1] (got {fill_factor!r})", parameter="fill_factor"
         )
     area = fill * math.pi * d**2 / 4.0
     return float(n_lines) * e * area / length

@@ -9,7 +9,12 @@ result's figure where ``-o`` says and prints ``result.summary(units)`` or, with 
 
 Exit status: 0 success; 2 bad input, with one line ``error: <file>[:<where>]: <what>`` on
 stderr and no traceback; 1 an internal failure. An error the API raises about a parameter is
-reported under the option that sets it (``error: <command line>:--count: ...``).
+reported under the option that sets it (``error: <command line>:--count: ...``), with the text
+as typed in front when the command line converted it from the case's units (``--collar-lengths:
+(given '-5') ...``: the API's message shows the SI value). An option that does not apply to the
+function called (``--bit-depths`` with ``--formations``) is an error, as are two options that
+say the same thing differently (``--sensor surface --sensor-md 500``). Flags are never
+abbreviated (``--bit`` is ``--bit``, not ``--bit-depths``).
 """
 
 from __future__ import annotations
@@ -18,6 +23,7 @@ import argparse
 import inspect
 import json
 import os
+import re
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -31,10 +37,18 @@ FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
 """File types ``-o`` writes a figure as; any other path is a folder."""
 
 
+_ARGUMENT_ERROR = re.compile(r"argument (-[^\s:/]*)(?:/\S*)?: (.*)", re.S)
+"""argparse's ``argument -o/--output: <what>``: the option's first flag and the message."""
+
+
 class _Parser(argparse.ArgumentParser):
-    """argparse that reports a bad command line as one ``error:`` line and exit 2."""
+    """argparse that reports a bad command line as one ``error:`` line and exit 2, under the
+    option when argparse names one (``<command line>:--motion: invalid choice: ...``)."""
 
     def error(self, message: str):  # argparse API
+        match = _ARGUMENT_ERROR.fullmatch(message)
+        if match:
+            raise InputError(match.group(2), file=CLI, where=match.group(1))
         raise InputError(message, file=CLI)
 
 
@@ -49,6 +63,7 @@ def build_parser() -> argparse.ArgumentParser:
     """
     parser = _Parser(
         prog="drillwave",
+        allow_abbrev=False,
         description="drillwave: the drillstring as a waveguide for axial and torsional waves "
         "(surveys, torque & drag, damping, transfer-matrix dynamics after Shor 2016).",
         epilog="CASE is a case file or an embedded case (drillwave demo --list). --json prints "
@@ -56,7 +71,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="verb_name", required=True, parser_class=_Parser)
     for verb in VERBS:
-        p = sub.add_parser(verb.name, help=verb.help)
+        p = sub.add_parser(verb.name, help=verb.help, allow_abbrev=False)
         if verb.argument is not None:
             p.add_argument(verb.argument.name, help=verb.argument.help)
         for option in verb.all_options():
@@ -67,8 +82,6 @@ def build_parser() -> argparse.ArgumentParser:
                 kwargs["default"] = None
                 if option.choices:
                     kwargs["choices"] = option.choices
-                if option.parse is not None and not option.parses_with_case:
-                    kwargs["type"] = option.parse
                 if option.nargs:
                     kwargs.update(nargs=option.nargs, const=option.const)
                 if option.required:
@@ -103,10 +116,18 @@ def call(verb: Verb, args):
     Returns
     -------
     drillwave.results.Result
+
+    Raises
+    ------
+    InputError
+        Before any work: an option the function called does not take, exclusive options
+        given together, a required option left out. Then a value the option's parser refuses
+        and what the API refuses, under the option that set it.
     """
     from drillwave.case import load_case
 
     given = _given(verb, args)
+    verb.check_given(given)
     for option in verb.options:
         if option.missing and option.flag not in given:
             raise InputError(option.missing, file=CLI)
@@ -137,24 +158,41 @@ def call(verb: Verb, args):
             value = list(values.values())[-1]
         if value is not None:
             kwargs[parameter] = value
-    if verb.keywords is not None:
-        kwargs.update(verb.keywords(args))
     api = verb.api_for(given)
-    accepted = inspect.signature(api).parameters
-    kwargs = {k: v for k, v in kwargs.items() if k in accepted}
+    if verb.keywords is not None:
+        # the command line's own arguments (progress): passed where the function takes them
+        accepted = inspect.signature(api).parameters
+        kwargs.update({k: v for k, v in verb.keywords(args).items() if k in accepted})
     try:
         return api(**kwargs)
     except InputError as exc:
         flag = verb.flag_for(exc.parameter, given) if exc.parameter else None
         if flag is None:
             raise
-        raise exc.for_option(flag) from None
+        raise _under_option(exc, verb, flag, args) from None
+
+
+def _under_option(exc: InputError, verb: Verb, flag: str, args) -> InputError:
+    """The API's error about a parameter, reported under ``flag``; prefixed with the text as
+    typed when the option's parser converted it (the message quotes the SI value)."""
+    option = next(o for o in verb.options if o.flag == flag)
+    text = getattr(args, option.dest, None)
+    if option.converts and isinstance(text, str) and text.strip():
+        return InputError(f"(given {text.strip()!r}) {exc.message}", file=CLI, where=flag)
+    return exc.for_option(flag)
 
 
 def _check_figure_path(verb: Verb, args) -> None:
-    """Refuse a figure type ``-o`` cannot write, before any work."""
+    """Refuse ``-o`` for a verb without a figure, and a figure type ``-o`` cannot write,
+    before any work."""
     if "-o" in verb.flags or not getattr(args, "output", None):
         return
+    if not verb.figure:
+        raise InputError(
+            f"{verb.name} draws no figure, so there is nothing to write; leave -o out",
+            file=CLI,
+            where="-o",
+        )
     suffix = Path(args.output).suffix.lower()
     if suffix and suffix not in FIGURE_SUFFIXES:
         raise InputError(
@@ -173,6 +211,12 @@ def _save_figure(result, args, name: str) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    try:
+        fig = result.plot(units=result.display_units(args.units))
+    except InputError as exc:
+        if exc.parameter != "plot":
+            raise
+        raise InputError(exc.message, file=CLI, where="-o") from None  # a result without one
     out = Path(args.output)
     try:
         if out.suffix:
@@ -180,13 +224,13 @@ def _save_figure(result, args, name: str) -> None:
         else:
             out.mkdir(parents=True, exist_ok=True)
             out = out / f"{name}.png"
-        fig = result.plot(units=result.display_units(args.units))
         fig.savefig(out, dpi=120, bbox_inches="tight")
     except OSError as exc:
         raise InputError(
             f"cannot write the figure ({exc.strerror or exc})", file=str(out), where="-o"
         ) from None
-    plt.close(fig)
+    finally:
+        plt.close(fig)
     if not args.json:
         print(f"wrote {out}", file=sys.stderr)
 

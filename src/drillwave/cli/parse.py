@@ -5,15 +5,20 @@ case) or quantities with a unit (``"900 m"``); lists are comma-separated; bit-ro
 ``name=stiffness`` items in the case's stiffness unit. The API takes SI numbers; the parsers
 here are the only place that reads the case's unit system for a command-line value.
 
-A parser that needs the case is a :class:`CaseParser` (made with :func:`case_parser`): the
-command line calls it with the option's text and the loaded case after argparse has run. An
-:class:`~drillwave.errors.InputError` it raises without a file is reported under the option
-(``error: <command line>:--bit-depths: ...``); one with a file (a case-file rule) as it is.
-Any other callable given as an option's ``parse`` (``int``, ``float``) is an argparse type.
+Every parser is a :class:`CaseParser` (made with :func:`case_parser`): the command line calls
+it with the option's text and the loaded case (None for a verb without one) after argparse has
+run. An :class:`~drillwave.errors.InputError` it raises without a file is reported under the
+option (``error: <command line>:--bit-depths: ...``); one with a file (a case-file rule) as it
+is. Every number read here is checked finite (``inf``, ``nan`` and overflowing text such as
+``1e400`` are refused, quoting the text as typed); whole numbers are plain integers
+(:func:`integer`). A parser that converts units (``converts=True``: lengths, stiffnesses) makes
+the command line quote the text as typed in front of an API error about the value it set
+(``(given '-5') ...``), because the API's message shows the converted SI value.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
@@ -33,9 +38,13 @@ class CaseParser:
     ----------
     function : callable
         ``function(text, case) -> value``.
+    converts : bool
+        The value is converted from the case's units to SI (the API's errors about it quote
+        SI numbers, so the command line shows the text as typed with them).
     """
 
     function: Callable
+    converts: bool = False
 
     def __call__(self, text: str, case):
         """Parse ``text`` for ``case``.
@@ -50,19 +59,37 @@ class CaseParser:
         return self.function(text, case)
 
 
-def case_parser(function: Callable) -> CaseParser:
+def case_parser(function: Callable | None = None, *, converts: bool = False):
     """Mark ``function(text, case)`` as a parser that runs once the case is loaded.
+
+    ``@case_parser`` or ``@case_parser(converts=True)``.
 
     Parameters
     ----------
     function : callable
         ``function(text, case) -> value``; raises InputError without a file on bad text.
+    converts : bool
+        See :attr:`CaseParser.converts`.
 
     Returns
     -------
     CaseParser
+        Or, without ``function``, a decorator that makes one.
     """
-    return CaseParser(function)
+    if function is None:
+        return lambda f: CaseParser(f, converts=converts)
+    return CaseParser(function, converts=converts)
+
+
+def _finite(text: str, what: str = "a number") -> float:
+    """``float(text)``, refusing text that is not a number or not finite."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise InputError(f"'{text.strip()}' is not {what}") from None
+    if not math.isfinite(value):
+        raise InputError(f"'{text.strip()}' is not a finite number")
+    return value
 
 
 def _quantity(item: str, kind: str, case) -> float:
@@ -72,13 +99,70 @@ def _quantity(item: str, kind: str, case) -> float:
         value: object = float(item)
     except ValueError:
         value = item.strip()
+    else:
+        if not math.isfinite(value):
+            raise InputError(f"'{item.strip()}' is not a finite number")
     try:
-        return to_si(value, kind, case.units)
+        si = to_si(value, kind, case.units)
     except InputError as exc:
         raise InputError(exc.message) from None
+    if not math.isfinite(si):  # finite as typed, but overflows once converted
+        raise InputError(f"'{item.strip()}' is too large: not finite in SI units")
+    return si
 
 
 @case_parser
+def number(text: str, case=None) -> float:
+    """One finite number (``"2.5"``, ``"1e3"``; not ``inf`` or ``nan``).
+
+    Parameters
+    ----------
+    text : str
+        The option's value.
+    case : drillwave.case.Case, optional
+        Not used (a plain number has no case unit).
+
+    Returns
+    -------
+    float
+    """
+    return _finite(text)
+
+
+def whole_number(maximum: int | None = None, why: str = "") -> CaseParser:
+    """A parser of one whole number (``"500"``; not ``"2.5"`` or ``"1e3"``), at most
+    ``maximum``.
+
+    Parameters
+    ----------
+    maximum : int, optional
+        The largest value allowed (the API checks the rest of the range).
+    why : str
+        Why, for the error (``"one frequency per RPM point"``).
+
+    Returns
+    -------
+    CaseParser
+    """
+
+    def parse_whole(text: str, case=None) -> int:
+        try:
+            value = int(text)
+        except ValueError:
+            raise InputError(f"'{text.strip()}' is not a whole number") from None
+        if maximum is not None and value > maximum:
+            reason = f" ({why})" if why else ""
+            raise InputError(f"{value} is more than the {maximum} allowed{reason}")
+        return value
+
+    return CaseParser(parse_whole)
+
+
+integer = whole_number()
+"""One whole number, any size (the API checks its range)."""
+
+
+@case_parser(converts=True)
 def lengths(text: str, case) -> list[float]:
     """A comma-separated list of lengths [m] (bare numbers in the case's length unit).
 
@@ -101,7 +185,7 @@ def lengths(text: str, case) -> list[float]:
     return values
 
 
-@case_parser
+@case_parser(converts=True)
 def length(text: str, case) -> float:
     """One length [m] (a bare number in the case's length unit, or ``"900 m"``).
 
@@ -136,14 +220,17 @@ def numbers(text: str, case=None) -> list[float]:
     Returns
     -------
     list of float
+        Each finite.
     """
-    try:
-        return [float(v) for v in text.split(",")]
-    except ValueError:
-        raise InputError(f"'{text}' is not a comma-separated list of numbers") from None
+    values = []
+    for item in (part.strip() for part in text.split(",")):
+        if not item:
+            raise InputError(f"'{text}' has an empty item")
+        values.append(_finite(item, f"a number (in '{text}')"))
+    return values
 
 
-@case_parser
+@case_parser(converts=True)
 def stiffnesses(text: str, case) -> dict[str, float] | None:
     """``"soft=1e5,hard=1e7"`` to {name: N/m} (bare numbers in the case's stiffness unit).
 
@@ -164,25 +251,40 @@ def stiffnesses(text: str, case) -> dict[str, float] | None:
     out: dict[str, float] = {}
     for item in text.split(","):
         name, sep, value = item.partition("=")
-        if not sep or not name.strip():
+        name = name.strip()
+        if not sep or not name:
             raise InputError(f"'{item}' is not name=stiffness")
-        out[name.strip()] = _quantity(value, "stiffness", case)
+        if name in out:
+            raise InputError(f"formation '{name}' is given twice; give each name once")
+        out[name] = _quantity(value, "stiffness", case)
     return out
 
 
 def sensor(values: Mapping[str, object]):
-    """The ``sensor`` argument of ``spectra`` from ``--sensor`` and ``--sensor-md``.
+    """The ``sensor`` argument of ``spectra`` from ``--sensor`` or ``--sensor-md``.
 
     Parameters
     ----------
     values : mapping of str to object
-        Flag → parsed value of the options given; ``--sensor-md`` (an MD [m]) wins over
-        ``--sensor`` (``bit`` or ``surface``).
+        Flag → parsed value of the options given: ``--sensor`` (``bit`` or ``surface``) or
+        ``--sensor-md`` (an MD [m]), not both.
 
     Returns
     -------
     str or float
+
+    Raises
+    ------
+    InputError
+        Both given (at ``--sensor-md``).
     """
+    if "--sensor-md" in values and "--sensor" in values:
+        raise InputError(
+            "cannot be given with --sensor: give the sensor as --sensor bit|surface or as "
+            "--sensor-md MD, not both",
+            file=CLI,
+            where="--sensor-md",
+        )
     if "--sensor-md" in values:
         return values["--sensor-md"]
     return values.get("--sensor")
@@ -201,7 +303,7 @@ def frequency_grid(values: Mapping[str, float]) -> np.ndarray:
     Parameters
     ----------
     values : mapping of str to float
-        Flag → value of the options given (at least one).
+        Flag → value of the options given (at least one), each finite (:func:`number`).
 
     Returns
     -------
@@ -211,23 +313,47 @@ def frequency_grid(values: Mapping[str, float]) -> np.ndarray:
     Raises
     ------
     InputError
-        ``fmin <= 0``, ``fmin >= fmax`` or ``df <= 0`` (at ``--fmin``); more than
-        :data:`drillwave.analysis.spectra.MAX_FREQUENCIES` frequencies (at ``--df``).
+        Under the option at fault: ``fmin <= 0`` (``--fmin``), ``fmax <= fmin`` (``--fmax``,
+        or ``--fmin`` when ``--fmax`` is left out), ``df <= 0`` or more than
+        :data:`drillwave.analysis.spectra.MAX_FREQUENCIES` frequencies (``--df``, or the
+        last of ``--fmin``/``--fmax`` given when ``--df`` is left out).
     """
     from drillwave.analysis.spectra import MAX_FREQUENCIES
 
     fmin = values.get("--fmin", DEFAULT_FMIN_HZ)
     fmax = values.get("--fmax", DEFAULT_FMAX_HZ)
     df = values.get("--df", DEFAULT_DF_HZ)
-    if not (0 < fmin < fmax) or df <= 0:
-        raise InputError("need 0 < --fmin < --fmax and --df > 0", file=CLI, where="--fmin")
-    count = int((fmax - fmin) / df) + 1
-    if count > MAX_FREQUENCIES:
+    for flag, value in (("--fmin", fmin), ("--fmax", fmax), ("--df", df)):
+        if not math.isfinite(value):  # the parsers refuse these; a caller's values too
+            raise InputError(f"must be a finite number, got {value}", file=CLI, where=flag)
+
+    def shown(flag: str, value: float) -> str:
+        return f"{value:g}" if flag in values else f"{value:g}, the default"
+
+    if fmin <= 0:
+        raise InputError(f"must be > 0 Hz, got {fmin:g}", file=CLI, where="--fmin")
+    if fmax <= fmin:
         raise InputError(
-            f"{count} frequencies is more than the {MAX_FREQUENCIES} allowed; use a larger "
+            f"--fmax ({shown('--fmax', fmax)}) must be larger than --fmin "
+            f"({shown('--fmin', fmin)})",
+            file=CLI,
+            where="--fmax" if "--fmax" in values else "--fmin",
+        )
+    if df <= 0:
+        raise InputError(f"must be > 0 Hz, got {df:g}", file=CLI, where="--df")
+    steps = (fmax - fmin) / df  # inf when the band over the step overflows a float
+    if steps >= MAX_FREQUENCIES:  # floor(steps) + 1 > MAX_FREQUENCIES
+        bounds = [flag for flag in ("--fmin", "--fmax") if flag in values]
+        where = bounds[-1] if bounds and "--df" not in values else "--df"
+        if steps < 1e15:
+            many = str(math.floor(steps) + 1)
+        else:
+            many = f"about {steps:.3g}" if math.isfinite(steps) else "over 1e+308"
+        raise InputError(
+            f"{many} frequencies is more than the {MAX_FREQUENCIES} allowed; use a larger "
             "--df or a narrower band",
             file=CLI,
-            where="--df",
+            where=where,
         )
     return np.arange(fmin, fmax + 0.5 * df, df)
 
@@ -238,7 +364,10 @@ __all__ = [
     "frequency_grid",
     "length",
     "lengths",
+    "integer",
+    "number",
     "numbers",
     "sensor",
     "stiffnesses",
+    "whole_number",
 ]

@@ -3,10 +3,12 @@
 A :class:`Verb` is the API function it calls (``drillwave.modes`` ...), its positional
 argument and its :class:`Option` s; each option names the keyword argument of that function it
 sets (``--count`` sets ``count``, ``--bit-depths`` sets ``bit_depths_m``) and how its text is
-parsed (``int``, or a parser of :mod:`drillwave.cli.parse` that reads lengths in the case's
-units). The command line builds its argparse parser from this table, calls the function with
-the options given (options left out take the function's defaults), and reports an
-:class:`~drillwave.errors.InputError` about a parameter under the option that sets it.
+parsed (a parser of :mod:`drillwave.cli.parse`: a finite number, a whole number, lengths in the
+case's units). The command line builds its argparse parser from this table, calls the function
+with the options given (options left out take the function's defaults), and reports an
+:class:`~drillwave.errors.InputError` about a parameter under the option that sets it. An
+option the function called does not take (one of another :class:`Variant`) is refused, never
+dropped; so are two options of one :attr:`Verb.exclusive` group given together.
 
 Every verb also takes the output options :data:`COMMON_OPTIONS` (``--json``, ``--units``,
 ``-o``), which are the command line's own, unless the verb declares an option with the same flag
@@ -34,8 +36,11 @@ from drillwave import (
     survey,
     torque_drag,
 )
+from drillwave.analysis.spectra import MAX_FREQUENCIES
 from drillwave.cli import parse
-from drillwave.report import DEMO_CASES
+from drillwave.cli.parse import CLI
+from drillwave.errors import InputError
+from drillwave.reporting import DEMO_CASES
 
 UNIT_CHOICES = ("si", "oilfield")
 """Values of ``--units``."""
@@ -52,10 +57,11 @@ class Option:
     parameter : str or None
         Keyword argument of the verb's function that the option sets; None for an option of
         the command line itself (the output options, a :class:`Variant`'s switch).
-    parse : callable, optional
-        ``int``/``float``/any callable: an argparse type (argparse reports a bad value);
-        a :class:`drillwave.cli.parse.CaseParser`: called with the text and the loaded case.
-        None: the text (or the choice) as it is.
+    parse : drillwave.cli.parse.CaseParser, optional
+        Called with the text and the loaded case once argparse has run (``parse.number``,
+        ``parse.integer``, ``parse.lengths`` ...); its errors are reported under the option.
+        None: the text (or the choice) as it is. A bare ``int``/``float`` is refused (argparse's
+        ``float`` takes ``inf`` and ``nan``).
     help : str
         Help text.
     choices : tuple, optional
@@ -84,6 +90,13 @@ class Option:
     const: object = None
     metavar: str | None = None
 
+    def __post_init__(self):
+        if self.parse is not None and not isinstance(self.parse, parse.CaseParser):
+            raise TypeError(
+                f"{self.flag}: parse must be a drillwave.cli.parse parser (a CaseParser), "
+                f"not {self.parse!r}"
+            )
+
     @property
     def names(self) -> tuple[str, ...]:
         """All flags of the option."""
@@ -101,8 +114,13 @@ class Option:
 
     @property
     def parses_with_case(self) -> bool:
-        """Whether :attr:`parse` runs after the case is loaded (a CaseParser)."""
+        """Whether :attr:`parse` runs after the case is loaded (every parser does)."""
         return isinstance(self.parse, parse.CaseParser)
+
+    @property
+    def converts(self) -> bool:
+        """Whether :attr:`parse` converts the text from the case's units to SI."""
+        return self.parses_with_case and self.parse.converts
 
 
 @dataclass(frozen=True)
@@ -137,8 +155,9 @@ class Variant:
     flag : str
         The option that switches (``--formations``).
     api : callable
-        The function called instead; it takes those of the verb's options that are its
-        parameters, the others are ignored.
+        The function called instead. An option given that sets none of its parameters is an
+        error (``--bit-depths: does not apply with --formations``); so is an option given
+        without the switch that only this function takes (``applies only with ...``).
     """
 
     flag: str
@@ -167,8 +186,12 @@ class Verb:
     combine : mapping of str to callable
         For a parameter that several options set: ``combine[parameter](values)`` with
         ``values`` the parsed values by flag of those given.
+    exclusive : tuple of tuple of str
+        Groups of flags of which at most one may be given (``--sensor``, ``--sensor-md``,
+        ``--sensor-from-bit``: three ways to place one sensor).
     figure : bool
-        ``-o PATH`` writes ``result.plot()`` (the verbs whose ``-o`` is not a folder).
+        ``-o PATH`` writes ``result.plot()`` (the verbs whose ``-o`` is not a folder). A verb
+        without a figure that does not declare ``-o`` itself refuses ``-o``.
     keywords : callable, optional
         ``keywords(args) -> dict``: arguments the command line passes that no option sets
         (``progress`` of ``report``).
@@ -181,6 +204,7 @@ class Verb:
     options: tuple[Option, ...] = ()
     variants: tuple[Variant, ...] = ()
     combine: Mapping[str, Callable] = field(default_factory=dict)
+    exclusive: tuple[tuple[str, ...], ...] = ()
     figure: bool = True
     keywords: Callable | None = None
 
@@ -217,6 +241,49 @@ class Verb:
                 return variant.api
         return self.api
 
+    def check_given(self, given: set[str]) -> None:
+        """Refuse options that do not apply to the function called, and exclusive options
+        given together.
+
+        Parameters
+        ----------
+        given : set of str
+            Flags (first names) of the options given on the command line.
+
+        Raises
+        ------
+        InputError
+            At ``<command line>:<flag>``: an option whose parameter the function called
+            (:meth:`api_for`) does not take, or the second option given of an
+            :attr:`exclusive` group.
+        """
+        api = self.api_for(given)
+        chosen = next((v.flag for v in self.variants if v.api is api), None)
+        for option in self.options:
+            if option.parameter is None or option.flag not in given:
+                continue
+            if _takes(api, option.parameter):
+                continue
+            if chosen is not None:
+                message = f"does not apply with {chosen}"
+            else:
+                switches = [v.flag for v in self.variants if _takes(v.api, option.parameter)]
+                message = (
+                    f"applies only with {' or '.join(switches)}"
+                    if switches
+                    else f"does not apply to {self.name}"
+                )
+            raise InputError(message, file=CLI, where=option.flag)
+        for group in self.exclusive:
+            used = [flag for flag in group if flag in given]
+            if len(used) > 1:
+                choices = f"{', '.join(group[:-1])} or {group[-1]}"
+                raise InputError(
+                    f"cannot be given with {used[0]}: give one of {choices}",
+                    file=CLI,
+                    where=used[1],
+                )
+
     def flag_for(self, parameter: str, given: set[str] = frozenset()) -> str | None:
         """The option reported for an error about ``parameter``.
 
@@ -250,6 +317,12 @@ class Verb:
         for function in (self.api, *(v.api for v in self.variants)):
             names.update(inspect.signature(function).parameters)
         return names
+
+
+def _takes(function: Callable, parameter: str) -> bool:
+    """Whether ``function`` has a parameter ``parameter`` (or takes any keyword)."""
+    parameters = inspect.signature(function).parameters
+    return parameter in parameters or any(p.kind is p.VAR_KEYWORD for p in parameters.values())
 
 
 COMMON_OPTIONS = (
@@ -292,9 +365,9 @@ _BIT_DEPTHS = Option(
     help="bit depths, comma-separated (case length unit, or '2500 m')",
 )
 _FREQUENCY_GRID = (
-    Option("--fmin", parameter="frequency_hz", parse=float, help="lowest frequency [Hz]"),
-    Option("--fmax", parameter="frequency_hz", parse=float, help="highest frequency [Hz]"),
-    Option("--df", parameter="frequency_hz", parse=float, help="frequency step [Hz]"),
+    Option("--fmin", parameter="frequency_hz", parse=parse.number, help="lowest frequency [Hz]"),
+    Option("--fmax", parameter="frequency_hz", parse=parse.number, help="highest frequency [Hz]"),
+    Option("--df", parameter="frequency_hz", parse=parse.number, help="frequency step [Hz]"),
 )
 
 
@@ -331,7 +404,7 @@ VERBS: tuple[Verb, ...] = (
             ),
         ),
     ),
-    Verb("check", check, "validate a case and summarise it", CASE, figure=False),
+    Verb("check", check, "validate a case and summarise it; -o draws the string as placed", CASE),
     Verb(
         "demo",
         demo,
@@ -395,7 +468,12 @@ VERBS: tuple[Verb, ...] = (
             _MOTION,
             _TOP,
             _BIT,
-            Option("--count", parameter="count", parse=int, help="number of modes (default 5)"),
+            Option(
+                "--count",
+                parameter="count",
+                parse=parse.integer,
+                help="number of modes (default 5)",
+            ),
         ),
     ),
     Verb(
@@ -404,13 +482,18 @@ VERBS: tuple[Verb, ...] = (
         "bit-bounce phase diagram against surface RPM",
         CASE,
         (
-            Option("--rpm-min", parameter="rpm_min", parse=float, help="default 20"),
-            Option("--rpm-max", parameter="rpm_max", parse=float, help="default 250"),
-            Option("--n-rpm", parameter="n_rpm", parse=int, help="RPM points (default 500)"),
+            Option("--rpm-min", parameter="rpm_min", parse=parse.number, help="default 20"),
+            Option("--rpm-max", parameter="rpm_max", parse=parse.number, help="default 250"),
+            Option(
+                "--n-rpm",
+                parameter="n_rpm",
+                parse=parse.whole_number(MAX_FREQUENCIES, "one frequency per RPM point"),
+                help=f"RPM points (default 500, at most {MAX_FREQUENCIES})",
+            ),
             Option(
                 "--threshold",
                 parameter="threshold_deg",
-                parse=float,
+                parse=parse.number,
                 help="phase above which the bit is bounce-prone [deg] (default 90)",
             ),
             Option(
@@ -444,7 +527,7 @@ VERBS: tuple[Verb, ...] = (
                 "--sensor-md",
                 parameter="sensor",
                 parse=parse.length,
-                help="a sensor at this MD instead",
+                help="a sensor at this MD instead (not with --sensor or --sensor-from-bit)",
             ),
             Option(
                 "--sensor-from-bit",
@@ -469,10 +552,17 @@ VERBS: tuple[Verb, ...] = (
                 help="response by formation instead of by depth: 'soft=1e8,hard=5e9' bit-rock "
                 "springs (case stiffness unit), or no value for soft/medium/hard defaults",
             ),
+            Option(
+                "--bit-depth",
+                parameter="bit_depth_m",
+                parse=parse.length,
+                help="with --formations: the bit depth (default: the case's)",
+            ),
             *_FREQUENCY_GRID,
         ),
         variants=(Variant("--formations", formation_spectra),),
         combine={"sensor": parse.sensor, "frequency_hz": parse.frequency_grid},
+        exclusive=(("--sensor", "--sensor-md", "--sensor-from-bit"),),
     ),
     Verb(
         "aot",
@@ -490,7 +580,7 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--force",
                 parameter="force_n",
-                parse=float,
+                parse=parse.number,
                 help="AOT force amplitude [N] instead of the case's",
             ),
             Option(
@@ -502,7 +592,7 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--aot-index",
                 parameter="aot_index",
-                parse=int,
+                parse=parse.integer,
                 help="which AOT (its index in the string list) when the case has several",
             ),
         ),
@@ -530,7 +620,7 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--frequency",
                 parameter="frequency_hz",
-                parse=float,
+                parse=parse.number,
                 help="[Hz] (default: the AOT's frequency)",
             ),
             Option(
@@ -572,29 +662,6 @@ VERBS: tuple[Verb, ...] = (
 """Every verb, in the order of ``drillwave --help``."""
 
 
-def verb_named(name: str) -> Verb:
-    """The verb of the table called ``name``.
-
-    Parameters
-    ----------
-    name : str
-        As typed (``torque-drag``).
-
-    Returns
-    -------
-    Verb
-
-    Raises
-    ------
-    KeyError
-        For a name not in :data:`VERBS`.
-    """
-    for verb in VERBS:
-        if verb.name == name:
-            return verb
-    raise KeyError(name)
-
-
 __all__ = [
     "COMMON_OPTIONS",
     "VERBS",
@@ -602,5 +669,4 @@ __all__ = [
     "Option",
     "Variant",
     "Verb",
-    "verb_named",
 ]

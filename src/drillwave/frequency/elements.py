@@ -64,8 +64,6 @@ from drillwave.string.line import (  # noqa: F401  (the engine's line, re-export
     line_parameters,
 )
 
-_WHERE = "<argument>"
-
 
 def as_line_parameters(params, motion: str) -> LineParameters:
     """A LineParameters from a LineParameters or a Grid (via :func:`line_parameters`).
@@ -82,7 +80,7 @@ def as_line_parameters(params, motion: str) -> LineParameters:
         return params
     if hasattr(params, "length_m") and hasattr(params, "youngs_modulus_pa"):
         return line_parameters(params, motion)
-    raise InputError("params must be a LineParameters or a Grid", file=_WHERE, where="params")
+    raise InputError("params must be a LineParameters or a Grid", parameter="params")
 
 
 def check_frequency(frequency_hz) -> np.ndarray:
@@ -99,11 +97,9 @@ def check_frequency(frequency_hz) -> np.ndarray:
     """
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0:
-        raise InputError(
-            "frequency_hz must be a non-empty 1-D array", file=_WHERE, where="frequency_hz"
-        )
+        raise InputError("frequency_hz must be a non-empty 1-D array", parameter="frequency_hz")
     if not np.all(np.isfinite(f)) or np.any(f <= 0):
-        raise InputError("frequencies must be finite and > 0 Hz", file=_WHERE, where="frequency_hz")
+        raise InputError("frequencies must be finite and > 0 Hz", parameter="frequency_hz")
     return f
 
 
@@ -138,12 +134,11 @@ def damping_array(damping_per_length, n: int, nf: int) -> np.ndarray:
             f"damping_per_length of shape {np.shape(damping_per_length)} does not "
             f"broadcast to (n_elements, n_frequencies) = ({n}, {nf}); give a "
             "scalar, one value per element, or an (n, nf) array",
-            file=_WHERE,
-            where="damping_per_length",
+            parameter="damping_per_length",
         ) from None
     if not np.all(np.isfinite(c)) or np.any(c < 0):
         raise InputError(
-            "damping_per_length must be finite and >= 0", file=_WHERE, where="damping_per_length"
+            "damping_per_length must be finite and >= 0", parameter="damping_per_length"
         )
     # The most compact view: damping that does not change with frequency (or along the
     # string) is shared, so identical elements share their matrices cheaply.

@@ -44,8 +44,6 @@ from drillwave.errors import InputError
 from drillwave.frequency.elements import as_line_parameters, damping_array
 from drillwave.frequency.solve import NodeStiffness, Response, node_dynamic_stiffness
 
-_WHERE = "<argument>"
-
 __all__ = ["GreensFunction", "NodeStiffness", "greens_function"]
 
 
@@ -219,15 +217,13 @@ def greens_function(
         raise InputError(
             f"stiffness must be the NodeStiffness of this line ({n} elements), from "
             "drillwave.frequency.solve.node_dynamic_stiffness",
-            file=_WHERE,
-            where="stiffness",
+            parameter="stiffness",
         )
     nodes = np.asarray(source_nodes)
     if nodes.ndim != 1 or nodes.size == 0 or not np.issubdtype(nodes.dtype, np.integer):
         raise InputError(
             "source_nodes must be a non-empty 1-D sequence of node indices",
-            file=_WHERE,
-            where="source_nodes",
+            parameter="source_nodes",
         )
     use_spring = moving_spring is not None
     hi = n - 1 if use_spring else n
@@ -235,16 +231,14 @@ def greens_function(
         raise InputError(
             f"source nodes must lie in 0..{hi}"
             + (" (a moving spring needs an element below the node)" if use_spring else ""),
-            file=_WHERE,
-            where="source_nodes",
+            parameter="source_nodes",
         )
     top_fixed = bool(np.all(ns.upper_u[0] == 0))
     bit_fixed = bool(np.all(ns.lower_u[n] == 0))
     if (top_fixed and np.any(nodes == 0)) or (bit_fixed and np.any(nodes == n)):
         raise InputError(
             "a force source on a clamped end does nothing; move it inside the string",
-            file=_WHERE,
-            where="source_nodes",
+            parameter="source_nodes",
         )
     nodes = nodes.astype(np.int64)
     m, nf = nodes.size, ns.frequency_hz.size
@@ -258,12 +252,11 @@ def greens_function(
         k = float(moving_spring)
         eta = float(moving_spring_loss_factor)
         if not np.isfinite(k) or k <= 0:
-            raise InputError("moving_spring must be > 0 [N/m]", file=_WHERE, where="moving_spring")
+            raise InputError("moving_spring must be > 0 [N/m]", parameter="moving_spring")
         if not np.isfinite(eta) or eta < 0:
             raise InputError(
                 "moving_spring_loss_factor must be finite and >= 0",
-                file=_WHERE,
-                where="moving_spring_loss_factor",
+                parameter="moving_spring_loss_factor",
             )
         omega = 2 * np.pi * ns.frequency_hz
         half = _element_half_lump(p, omega, damping_per_length)
@@ -309,8 +302,7 @@ def greens_function(
         raise InputError(
             f"the response is unbounded at {ns.frequency_hz[bad[0]]:.6g} Hz (an undamped "
             "resonance); add damping or move the frequency",
-            file=_WHERE,
-            where="frequency_hz",
+            parameter="frequency_hz",
         )
     fa = fb - node_load * u
     fa[nodes, cols] += 1.0

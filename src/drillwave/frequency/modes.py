@@ -35,7 +35,6 @@ from drillwave.errors import InputError
 from drillwave.frequency.elements import as_line_parameters, check_frequency
 from drillwave.frequency.solve import prepare_chain
 
-_WHERE = "<argument>"
 _SCAN_PER_SPACING = 32
 _CHUNK = 2048
 _CHUNK_BUDGET = 10_000_000
@@ -82,8 +81,7 @@ def _frequency_scale(p, loads) -> float:
     if k <= 0 or m <= 0:
         raise InputError(
             "a chain of springs needs lumped masses and stiffnesses to have natural frequencies",
-            file=_WHERE,
-            where="loads",
+            parameter="loads",
         )
     return float(np.sqrt(k / m) / (2 * np.pi))
 
@@ -115,11 +113,9 @@ def natural_frequencies(
     """
     p = as_line_parameters(params, motion)
     if count is None and fmax_hz is None:
-        raise InputError("give count, fmax_hz or both", file=_WHERE, where="count")
+        raise InputError("give count, fmax_hz or both", parameter="count")
     if count is not None and (isinstance(count, bool) or int(count) != count or count < 1):
-        raise InputError(
-            f"count must be a whole number >= 1 (got {count!r})", file=_WHERE, where="count"
-        )
+        raise InputError(f"count must be a whole number >= 1 (got {count!r})", parameter="count")
     if fmax_hz is not None:
         check_frequency(fmax_hz)
     loads = tuple(loads)
@@ -237,17 +233,12 @@ def peak_frequencies(response_magnitude, frequency_hz) -> np.ndarray:
     if y.shape != f.shape:
         raise InputError(
             f"response_magnitude has shape {y.shape}; expected {f.shape} (one value per frequency)",
-            file=_WHERE,
-            where="response_magnitude",
+            parameter="response_magnitude",
         )
     if not np.all(np.isfinite(y)):
-        raise InputError(
-            "response_magnitude must be finite", file=_WHERE, where="response_magnitude"
-        )
+        raise InputError("response_magnitude must be finite", parameter="response_magnitude")
     if np.any(np.diff(f) <= 0):
-        raise InputError(
-            "frequency_hz must be strictly increasing", file=_WHERE, where="frequency_hz"
-        )
+        raise InputError("frequency_hz must be strictly increasing", parameter="frequency_hz")
     if f.size < 3:
         return np.zeros(0)
     with np.errstate(divide="ignore"):

@@ -82,8 +82,6 @@ from drillwave.frequency.elements import (
 from drillwave.model.sources import SOURCE_KINDS, Source  # noqa: F401  (engine input)
 from drillwave.results import Result
 
-_WHERE = "<argument>"
-
 
 @dataclass(frozen=True)
 class LumpedLoad:
@@ -265,8 +263,7 @@ def _check_boundary(b, name: str) -> Attachment:
         raise InputError(
             f"{name} must be an Attachment (Attachment.fixed(), .free(), "
             ".spring_mass_damper(...), .impedance(...))",
-            file=_WHERE,
-            where=name,
+            parameter=name,
         )
     return b
 
@@ -275,8 +272,7 @@ def _check_node(node, n: int, where: str) -> int:
     if isinstance(node, bool) or not isinstance(node, int | np.integer) or not 0 <= node <= n:
         raise InputError(
             f"node {node!r} must be an integer in 0..{n} (0 = surface, {n} = bit)",
-            file=_WHERE,
-            where=where,
+            parameter=where,
         )
     return int(node)
 
@@ -304,7 +300,7 @@ def load_kappa(
     for i, load in enumerate(loads):
         where = f"loads[{i}]"
         if not all(hasattr(load, a) for a in ("node", "mass", "stiffness", "damping")):
-            raise InputError("loads must be LumpedLoad objects", file=_WHERE, where=where)
+            raise InputError("loads must be LumpedLoad objects", parameter=where)
         node = _check_node(load.node, n, where + ".node")
         vals = []
         for attr in ("mass", "stiffness", "damping"):
@@ -316,8 +312,7 @@ def load_kappa(
             ):
                 raise InputError(
                     f"{attr} must be a finite number >= 0 (got {v!r})",
-                    file=_WHERE,
-                    where=f"{where}.{attr}",
+                    parameter=f"{where}.{attr}",
                 )
             vals.append(float(v))
         m, k, c = vals
@@ -425,8 +420,7 @@ def prepare_chain(
             f"{p.n_elements} elements × {f.size} frequencies is more than the "
             f"{MAX_ELEMENT_FREQUENCIES:.0e} one solve may hold; use fewer frequencies or "
             "longer elements",
-            file=_WHERE,
-            where="frequency_hz",
+            parameter="frequency_hz",
         )
     omega = 2 * np.pi * f
     sc = scaled_chain(p, omega, damping_per_length, undamped=undamped)
@@ -463,8 +457,7 @@ def _require_finite(arr: np.ndarray, f: np.ndarray, what: str) -> np.ndarray:
             f"the {what} is unbounded at {f[cols[0]]:.6g} Hz (an undamped "
             "resonance or a source/constraint on a clamped node); add damping or "
             "move the frequency",
-            file=_WHERE,
-            where="frequency_hz",
+            parameter="frequency_hz",
         )
     return arr
 
@@ -675,24 +668,23 @@ def solve(
     for i, s in enumerate(sources):
         where = f"sources[{i}]"
         if not isinstance(s, Source):
-            raise InputError("sources must be Source objects", file=_WHERE, where=where)
+            raise InputError("sources must be Source objects", parameter=where)
         node = _check_node(s.node, n, where + ".node")
         try:
             amp = np.broadcast_to(np.asarray(s.amplitude, dtype=complex), (nf,))
         except (ValueError, TypeError):
             raise InputError(
                 "amplitude must be a complex number or one per frequency",
-                file=_WHERE,
-                where=where + ".amplitude",
+                parameter=where + ".amplitude",
             ) from None
         if not np.all(np.isfinite(amp)):
-            raise InputError("amplitude must be finite", file=_WHERE, where=where + ".amplitude")
+            raise InputError("amplitude must be finite", parameter=where + ".amplitude")
         if s.kind == "force":
             force_amp[node] = force_amp.get(node, 0.0) + amp
         else:
             if node in disp_amp:
                 raise InputError(
-                    f"two displacement sources at node {node}; give one", file=_WHERE, where=where
+                    f"two displacement sources at node {node}; give one", parameter=where
                 )
             disp_amp[node] = amp
     nodes = set(force_amp) | set(disp_amp)
@@ -737,8 +729,7 @@ def solve(
                 "a displacement source sits on a node that cannot move "
                 "(clamped by a fixed boundary or another displacement "
                 "source)",
-                file=_WHERE,
-                where="sources",
+                parameter="sources",
             ) from None
         for b, db in enumerate(dn):
             u += unit[db][0] * react[:, b]
@@ -900,7 +891,7 @@ def end_dynamic_stiffness(
     """
     if at == "bit":
         if top is None:
-            raise InputError("at='bit' needs the top boundary", file=_WHERE, where="top")
+            raise InputError("at='bit' needs the top boundary", parameter="top")
         chain = prepare_chain(
             params,
             frequency_hz,
@@ -915,7 +906,7 @@ def end_dynamic_stiffness(
             z = tf[-1] / tu[-1] * chain.kref
     elif at == "top":
         if bit is None:
-            raise InputError("at='top' needs the bit boundary", file=_WHERE, where="bit")
+            raise InputError("at='top' needs the bit boundary", parameter="bit")
         chain = prepare_chain(
             params,
             frequency_hz,
@@ -929,7 +920,7 @@ def end_dynamic_stiffness(
         with np.errstate(divide="ignore", invalid="ignore"):
             z = (-bf[0] / bu[0] + chain.kappa[0]) * chain.kref
     else:
-        raise InputError(f"at='{at}' is not one of bit, top", file=_WHERE, where="at")
+        raise InputError(f"at='{at}' is not one of bit, top", parameter="at")
     return _require_finite(z, chain.frequency_hz, "end dynamic stiffness")
 
 

@@ -648,14 +648,18 @@ def damping_breakdown(
         or (torsional) angle amplitude, or negative / non-finite values.
     """
     if motion not in MOTIONS:
-        raise InputError(f"motion {motion!r} must be one of {', '.join(MOTIONS)}", where="motion")
+        raise InputError(
+            f"motion {motion!r} must be one of {', '.join(MOTIONS)}", parameter="motion"
+        )
     if not isinstance(model, DampingModel):
-        raise InputError(f"expected a DampingModel, got {type(model).__name__}", where="damping")
+        raise InputError(
+            f"expected a DampingModel, got {type(model).__name__}", parameter="damping"
+        )
     f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
     if f.ndim != 1 or f.size == 0:
-        raise InputError("frequencies must be a non-empty 1-D array", where="frequency_hz")
+        raise InputError("frequencies must be a non-empty 1-D array", parameter="frequency_hz")
     if not np.all(np.isfinite(f)) or np.any(f < 0.0):
-        raise InputError("frequencies must be finite and ≥ 0", where="frequency_hz")
+        raise InputError("frequencies must be finite and ≥ 0", parameter="frequency_hz")
     omega = 2.0 * np.pi * f
     n, nf = grid.n_elements, f.size
 
@@ -680,20 +684,20 @@ def damping_breakdown(
             raise InputError(
                 "Coulomb damping is requested (damping.coulomb) but no normal force per element"
                 " was given (run torque & drag first)",
-                where="normal_force_n",
+                parameter="normal_force_n",
             )
         if friction is None:
             raise InputError(
                 "Coulomb damping is requested (damping.coulomb) but no friction coefficient was"
                 " given",
-                where="friction",
+                parameter="friction",
             )
         normal = _element_array(normal_force_n, n, "normal_force_n", allow_scalar=False)
         mu = _element_array(friction, n, "friction", allow_scalar=True)
         if np.any(f <= 0.0):
             raise InputError(
                 "Coulomb damping 4μN/(πωX) is infinite at 0 Hz; frequencies must be > 0",
-                where="frequency_hz",
+                parameter="frequency_hz",
             )
         length = np.asarray(grid.length_m, dtype=float)
         if np.any(length <= 0.0):
@@ -710,7 +714,7 @@ def damping_breakdown(
                 ):
                     raise InputError(
                         "displacement amplitudes must be finite and > 0 [m]",
-                        where="displacement_amplitude_m",
+                        parameter="displacement_amplitude_m",
                     )
             coulomb = coulomb_equivalent_axial(
                 per_length,

@@ -168,10 +168,10 @@ def _check_modes(mode) -> tuple[tuple[str, ...], bool]:
     single = isinstance(mode, str)
     modes = (mode,) if single else tuple(mode)
     if not modes:
-        raise InputError("at least one mode is needed", where="mode")
+        raise InputError("at least one mode is needed", parameter="mode")
     for m in modes:
         if m not in _AXIAL_FRICTION_SIGN:
-            raise InputError(f"mode '{m}' is not one of {', '.join(MODES)}", where="mode")
+            raise InputError(f"mode '{m}' is not one of {', '.join(MODES)}", parameter="mode")
     return modes, single
 
 
@@ -229,18 +229,20 @@ def soft_string(
     modes, single = _check_modes(mode)
     length = np.asarray(length_m, dtype=float)
     if length.ndim != 1:
-        raise InputError("length_m must be one-dimensional, shape (n,)", where="length_m")
+        raise InputError("length_m must be one-dimensional, shape (n,)", parameter="length_m")
     n = length.size
     inc = np.asarray(inc_rad, dtype=float)
     azi = np.asarray(azi_rad, dtype=float)
     for name, arr in (("inc_rad", inc), ("azi_rad", azi)):
         if arr.shape != (n + 1,):
-            raise InputError(f"{name} must have shape ({n + 1},), got {arr.shape}", where=name)
+            raise InputError(f"{name} must have shape ({n + 1},), got {arr.shape}", parameter=name)
     weight = np.broadcast_to(np.asarray(buoyed_weight_n_per_m, dtype=float), (n,))
     radius = np.ascontiguousarray(np.broadcast_to(np.asarray(contact_radius_m, float), (n,)))
     mu = np.asarray(friction, dtype=float)
     if mu.ndim == 0 or mu.shape[-1] != n:
-        raise InputError(f"friction must have shape (..., {n}), got {mu.shape}", where="friction")
+        raise InputError(
+            f"friction must have shape (..., {n}), got {mu.shape}", parameter="friction"
+        )
     lead = mu.shape[:-1]
     k = int(np.prod(lead, dtype=int))
 
@@ -842,12 +844,12 @@ def friction_sweep(
     """
     grids = tuple(grids)
     if not grids:
-        raise InputError("at least one grid (bit depth) is needed", where="grids")
+        raise InputError("at least one grid (bit depth) is needed", parameter="grids")
     factors = np.array(
         [_check_number(f, f"friction_factors[{j}]") for j, f in enumerate(friction_factors)]
     )
     if factors.size == 0:
-        raise InputError("at least one friction factor is needed", where="friction_factors")
+        raise InputError("at least one friction factor is needed", parameter="friction_factors")
     cased = (
         None if cased_factor_fixed is None else _check_number(cased_factor_fixed, "friction.cased")
     )

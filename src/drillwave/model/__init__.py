@@ -28,6 +28,7 @@ from drillwave.model.string_model import (
     StringModel,
     as_model,
     build_model,
+    case_and_depth,
     models_for_depths,
 )
 
@@ -46,6 +47,7 @@ __all__ = [
     "aot_tools",
     "bit_speed_rad_s",
     "build_model",
+    "case_and_depth",
     "check_bit_depths",
     "models_for_depths",
     "nozzle_pressure_drop_pa",

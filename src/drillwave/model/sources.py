@@ -17,7 +17,6 @@ import numpy as np
 
 from drillwave.errors import InputError
 
-_WHERE = "<argument>"
 SOURCE_KINDS = ("force", "displacement")
 """Kinds of :class:`Source`."""
 
@@ -46,7 +45,7 @@ class Source:
         if self.kind not in SOURCE_KINDS:
             raise InputError(
                 f"source kind '{self.kind}' is not one of force, displacement",
-                file=_WHERE,
+                parameter="sources",
                 where="sources.kind",
             )
 
@@ -227,7 +226,9 @@ class AotTool:
         """
         at = self.node if node is None else node
         if at is None:
-            raise InputError(f"the AOT string[{self.index}] is not placed in a grid", where="node")
+            raise InputError(
+                f"the AOT string[{self.index}] is not placed in a grid", parameter="node"
+            )
         return Source(node=at, amplitude=self.force_n, kind="force")
 
 

@@ -171,6 +171,8 @@ class StringModel:
     friction : FrictionFactors or None
         The case's friction factors (None without a friction section; an analysis that needs
         them gets an InputError from :attr:`wall`).
+    rock_stiffness_n_per_m : float or None
+        The bit–rock spring that replaced the case's, if one did [N/m] or [N·m/rad].
     """
 
     case: object
@@ -183,6 +185,7 @@ class StringModel:
     bit: Attachment
     damping: DampingSources
     friction: FrictionFactors | None
+    rock_stiffness_n_per_m: float | None = None
     _shared: dict = field(default_factory=dict, repr=False)
 
     @property
@@ -331,7 +334,16 @@ class StringModel:
         top, bit : str, optional
             Attachment kinds; default the case's for that motion.
         """
-        return _assemble(self.case, self.grid, motion, top, bit, None, self.friction, self._shared)
+        return _assemble(
+            self.case,
+            self.grid,
+            motion,
+            top,
+            bit,
+            self.rock_stiffness_n_per_m,
+            self.friction,
+            self._shared,
+        )
 
 
 def _assemble(case, grid, motion, top, bit, rock_stiffness_n_per_m, friction, shared):
@@ -351,6 +363,7 @@ def _assemble(case, grid, motion, top, bit, rock_stiffness_n_per_m, friction, sh
         bit=bit_attachment,
         damping=DampingSources.from_case(case),
         friction=friction,
+        rock_stiffness_n_per_m=rock_stiffness_n_per_m,
         _shared=shared,
     )
 
@@ -512,3 +525,24 @@ def as_model(
     if same_motion and want_top == model.top_kind and want_bit == model.bit_kind:
         return model
     return model.with_motion(motion, top=want_top, bit=want_bit)
+
+
+def case_and_depth(case_or_model, bit_depth_m: float | None = None):
+    """The case and the bit depth an analysis at one depth works at.
+
+    Parameters
+    ----------
+    case_or_model : drillwave.case.Case, str, Path or StringModel
+        A case (or an embedded case's name, or a case file), or a model of it.
+    bit_depth_m : float, optional
+        Bit depth [m]; None for the model's (a model given) or the case's own.
+
+    Returns
+    -------
+    case : drillwave.case.Case
+    bit_depth_m : float or None
+        ``bit_depth_m``, else the model's bit depth, else None (the case's operating point).
+    """
+    if isinstance(case_or_model, StringModel) and bit_depth_m is None:
+        return case_or_model.case, case_or_model.bit_depth_m
+    return as_case(case_or_model), bit_depth_m

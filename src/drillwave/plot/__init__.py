@@ -5,8 +5,9 @@ system and returns the matplotlib Figure; the results' ``plot()`` methods delega
 import these modules lazily, so computing a result never imports matplotlib.
 
 - :mod:`~drillwave.plot.axes`: shared helpers (axes, display units, labels);
-- :mod:`~drillwave.plot.survey`, :mod:`~drillwave.plot.torque_drag`,
-  :mod:`~drillwave.plot.frequency`, :mod:`~drillwave.plot.damping`;
+- :mod:`~drillwave.plot.check` (the string as placed), :mod:`~drillwave.plot.survey`,
+  :mod:`~drillwave.plot.torque_drag`, :mod:`~drillwave.plot.frequency`,
+  :mod:`~drillwave.plot.damping`;
 - :mod:`~drillwave.plot.modes`, :mod:`~drillwave.plot.bounce`, :mod:`~drillwave.plot.spectra`,
   :mod:`~drillwave.plot.aot`, :mod:`~drillwave.plot.attenuation`.
 """

@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from drillwave.plot.axes import axis_label, figure_and_axes, length_unit, to_display
+from drillwave.results import length_text
 
 
 def plot_attenuation(result, ax=None, units: str = "si"):
@@ -48,7 +49,8 @@ def plot_recorder(result, ax=None, units: str = "si"):
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Display unit of the bit depth (m or ft); the data stay SI.
+        Display unit of the bit depth and of the recorder's distance in the title (m or ft);
+        the data stay SI.
 
     Returns
     -------
@@ -59,7 +61,9 @@ def plot_recorder(result, ax=None, units: str = "si"):
     ax.plot(to_display(result.bit_depth_m, "length", lu), result.acceleration_g)
     ax.set_xlabel(axis_label("bit depth", lu))
     ax.set_ylabel("axial acceleration amplitude at the recorder [g]")
+    distance = result.recorder_from_aot_m
+    side = "above" if distance >= 0 else "below"
     ax.set_title(
-        f"AOT at {result.frequency_hz:g} Hz, recorder {result.recorder_from_aot_m:g} m above it"
+        f"AOT at {result.frequency_hz:g} Hz, recorder {length_text(abs(distance), units)} {side} it"
     )
     return fig

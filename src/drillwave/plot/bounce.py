@@ -5,12 +5,13 @@ from __future__ import annotations
 import numpy as np
 
 from drillwave.plot.axes import (
+    check_units,
     figure_and_axes,
-    length_unit,
     light_grid,
     small_legend,
     to_display,
 )
+from drillwave.results import length_text
 
 _DAMPING_UNIT = {"si": "N·s/m²", "oilfield": "lbf·s/ft²"}
 _DAMPING_UNIT_NAME = {"si": "N*s/m^2", "oilfield": "lbf*s/ft^2"}
@@ -31,7 +32,7 @@ def curve_labels(result, units: str = "si") -> list[str]:
     list of str
         One per curve (row of ``result.phase_deg``).
     """
-    lu = length_unit(units)
+    check_units(units)
     labels = []
     for i in range(len(result.labels)):
         c = to_display(
@@ -41,8 +42,7 @@ def curve_labels(result, units: str = "si") -> list[str]:
         if result.collar_below_shock_sub_m is None:
             labels.append(damping)
             continue
-        length = to_display(result.collar_below_shock_sub_m[i], "length", lu)
-        collar = f"{length:.4g} {lu} collar below shock sub"
+        collar = f"{length_text(result.collar_below_shock_sub_m[i], units)} collar below shock sub"
         several = np.unique(result.damping_levels_n_s_per_m2).size > 1
         labels.append(f"{damping}, {collar}" if several else collar)
     return labels
@@ -61,7 +61,8 @@ def plot_bounce(result, ax=None, units: str = "si"):
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Units of the legend (damping per length, collar length); RPM and degrees either way.
+        Units of the legend (damping per length, collar length) and of the bit depth in the
+        title (when the result has one); RPM and degrees either way.
 
     Returns
     -------
@@ -90,5 +91,7 @@ def plot_bounce(result, ax=None, units: str = "si"):
     title = "Bit bounce phase diagram"
     if result.case_name:
         title += f" — {result.case_name}"
+    if result.bit_depth_m is not None:
+        title += f", bit at {length_text(result.bit_depth_m, units)}"
     ax.set_title(title + f" ({result.lobes} lobes; shaded: phase > threshold)")
     return fig

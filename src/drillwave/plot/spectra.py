@@ -6,12 +6,33 @@ import numpy as np
 
 from drillwave.plot.axes import (
     axis_label,
+    check_units,
     depth_downwards,
     figure_and_axes,
     length_unit,
     to_display,
     unit_names,
 )
+from drillwave.results import length_text
+
+
+def sensor_title(result, units: str = "si") -> str:
+    """Where a map's sensor is, for a title: ``the bit``, ``the surface``, ``MD 7000 ft``,
+    ``100 ft above the bit`` (the result's ``sensor_label`` in ``units``).
+
+    Parameters
+    ----------
+    result : SpectraResult or FormationSpectraResult
+        Of :mod:`drillwave.analysis.spectra`.
+    units : {'si', 'oilfield'}
+        Unit system of the length.
+
+    Returns
+    -------
+    str
+    """
+    where = result.sensor_label(check_units(units))
+    return f"the {where}" if where in ("bit", "surface") else where
 
 
 def plot_spectra(result, ax=None, units: str = "si"):
@@ -27,7 +48,8 @@ def plot_spectra(result, ax=None, units: str = "si"):
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Display unit of the bit depth (m or ft); the data stay SI.
+        Display unit of the bit depth and of the sensor's place in the title (m or ft); the
+        data stay SI.
 
     Returns
     -------
@@ -48,11 +70,17 @@ def plot_spectra(result, ax=None, units: str = "si"):
             f = np.asarray(f)
             ax.plot(f, np.full(f.shape, d), ".", color="white", markersize=2)
         fig.colorbar(mesh, ax=ax, label=f"|{result.quantity}| [{result.unit}]")
+        ax.set_ylabel(axis_label("bit depth", lu))
+        title = f"{result.motion} {result.quantity} at {sensor_title(result, units)}"
     else:
         ax.semilogy(result.frequency_hz, mag[0])
+        ax.set_ylabel(f"|{result.quantity}| [{result.unit}]")
+        title = (
+            f"{result.motion} {result.quantity} at {sensor_title(result, units)}, "
+            f"bit at {length_text(result.bit_depth_m[0], units)}"
+        )
     ax.set_xlabel("frequency [Hz]")
-    ax.set_ylabel(axis_label("bit depth", lu))
-    ax.set_title(f"{result.motion} {result.quantity} at the {result.sensor}")
+    ax.set_title(title)
     return fig
 
 
@@ -66,7 +94,8 @@ def plot_formation_spectra(result, ax=None, units: str = "si"):
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Unit of the stiffnesses in the legend (N/m or lbf/in); the data stay SI.
+        Unit of the stiffnesses in the legend (N/m or lbf/in) and of the lengths in the title
+        (m or ft); the data stay SI.
 
     Returns
     -------
@@ -79,6 +108,9 @@ def plot_formation_spectra(result, ax=None, units: str = "si"):
         ax.semilogy(result.frequency_hz, mag, label=f"{label} ({k:.3g} {ku})")
     ax.set_xlabel("frequency [Hz]")
     ax.set_ylabel(f"|{result.quantity}| [{result.unit}]")
-    ax.set_title(f"{result.motion} {result.quantity} at the {result.sensor}")
+    ax.set_title(
+        f"{result.motion} {result.quantity} at {sensor_title(result, units)}, "
+        f"bit at {length_text(result.bit_depth_m, units)}"
+    )
     ax.legend()
     return fig

@@ -19,21 +19,17 @@ from drillwave.errors import InputError
 MOTIONS = ("axial", "torsional")
 """The two motions the line models."""
 
-_WHERE = "<argument>"
-
 
 def _as_array(value, name: str, n: int | None = None) -> np.ndarray:
     arr = np.asarray(value, dtype=float)
     if arr.ndim != 1:
-        raise InputError(
-            f"{name} must be a 1-D array (one value per element)", file=_WHERE, where=name
-        )
+        raise InputError(f"{name} must be a 1-D array (one value per element)", parameter=name)
     if n is not None and arr.size != n:
         raise InputError(
-            f"{name} has {arr.size} values; expected {n} (one per element)", file=_WHERE, where=name
+            f"{name} has {arr.size} values; expected {n} (one per element)", parameter=name
         )
     if not np.all(np.isfinite(arr)):
-        raise InputError(f"{name} must be finite", file=_WHERE, where=name)
+        raise InputError(f"{name} must be finite", parameter=name)
     return arr
 
 
@@ -71,35 +67,29 @@ class LineParameters:
         length = _as_array(self.length_m, "length_m")
         n = length.size
         if n == 0:
-            raise InputError("the line needs at least one element", file=_WHERE, where="length_m")
+            raise InputError("the line needs at least one element", parameter="length_m")
         stiffness = _as_array(self.stiffness, "stiffness", n)
         inertia = _as_array(self.inertia_per_length, "inertia_per_length", n)
         loss = _as_array(self.loss_factor, "loss_factor", n)
         spring = _as_array(self.spring, "spring", n)
         if np.any(length <= 0):
-            raise InputError("element lengths must be > 0 m", file=_WHERE, where="length_m")
+            raise InputError("element lengths must be > 0 m", parameter="length_m")
         if np.any(loss < 0):
-            raise InputError("loss_factor must be >= 0", file=_WHERE, where="loss_factor")
+            raise InputError("loss_factor must be >= 0", parameter="loss_factor")
         if np.any(spring < 0):
-            raise InputError(
-                "spring must be >= 0 (0 for a beam element)", file=_WHERE, where="spring"
-            )
+            raise InputError("spring must be >= 0 (0 for a beam element)", parameter="spring")
         if np.any(inertia < 0):
-            raise InputError(
-                "inertia_per_length must be >= 0", file=_WHERE, where="inertia_per_length"
-            )
+            raise InputError("inertia_per_length must be >= 0", parameter="inertia_per_length")
         beam = spring == 0
         if np.any(beam & (stiffness <= 0)):
             raise InputError(
                 "stiffness must be > 0 for beam elements (spring == 0)",
-                file=_WHERE,
-                where="stiffness",
+                parameter="stiffness",
             )
         if np.any(beam & (inertia <= 0)):
             raise InputError(
                 "inertia_per_length must be > 0 for beam elements (spring == 0)",
-                file=_WHERE,
-                where="inertia_per_length",
+                parameter="inertia_per_length",
             )
         node_mass = (
             np.zeros(n + 1)
@@ -107,7 +97,7 @@ class LineParameters:
             else _as_array(self.node_mass, "node_mass", n + 1)
         )
         if np.any(node_mass < 0):
-            raise InputError("node_mass must be >= 0", file=_WHERE, where="node_mass")
+            raise InputError("node_mass must be >= 0", parameter="node_mass")
         for name, arr in (
             ("length_m", length),
             ("stiffness", stiffness),
@@ -206,9 +196,12 @@ def line_parameters(grid, motion: str) -> LineParameters:
 
 
 def check_motion(motion: str) -> str:
-    """Validate ``motion``."""
+    """``motion`` if it is one of :data:`MOTIONS`, else an InputError naming ``motion``.
+
+    Parameters
+    ----------
+    motion : {'axial', 'torsional'}
+    """
     if motion not in MOTIONS:
-        raise InputError(
-            f"motion '{motion}' is not one of axial, torsional", file=_WHERE, where="motion"
-        )
+        raise InputError(f"motion '{motion}' is not one of axial, torsional", parameter="motion")
     return motion

@@ -7,7 +7,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.analysis.aot.response import AotResponse, aot_response
-from drillwave.case import Case, as_case
+from drillwave.case import Case
 from drillwave.errors import InputError
 from drillwave.model import as_model
 from drillwave.results import Result
@@ -227,7 +227,8 @@ def wob_for_hookload(grid: Grid, buoyed_weight_n_per_m, friction, hookload_n: fl
     at_zero = residual(0.0)
     if at_zero < 0:
         raise InputError(
-            "the hookload asked for is above the sliding hookload at zero WOB", where="hookload"
+            "the hookload asked for is above the sliding hookload at zero WOB",
+            parameter="hookload_n",
         )
     if at_zero == 0:
         return 0.0
@@ -235,7 +236,7 @@ def wob_for_hookload(grid: Grid, buoyed_weight_n_per_m, friction, hookload_n: fl
     while residual(hi) > 0:
         hi *= 2.0
         if hi > 1e12:
-            raise InputError("no WOB gives the hookload asked for", where="hookload")
+            raise InputError("no WOB gives the hookload asked for", parameter="hookload_n")
     return float(brentq(residual, 0.0, hi, xtol=1e-6, rtol=1e-12))
 
 
@@ -266,7 +267,6 @@ def aot_benefit(
     -------
     AotBenefit
     """
-    case = as_case(case)
     from drillwave.mechanics.torque_drag import soft_string
 
     model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")

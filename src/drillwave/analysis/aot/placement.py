@@ -20,11 +20,11 @@ from drillwave.analysis.aot.criterion import (
 )
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError
-from drillwave.frequency.elements import LineParameters
 from drillwave.frequency.greens import greens_function
 from drillwave.model import AotTool, aot_node, check_bit_depths, models_for_depths
 from drillwave.results import Result
 from drillwave.string.builder import well_survey
+from drillwave.string.line import LineParameters
 
 
 @dataclass(frozen=True, eq=False)
@@ -225,8 +225,8 @@ def aot(
     ------
     InputError
         No AOT; several AOTs and no ``aot_index``; a distance inside the BHA below the AOT or
-        at/above the surface (``--aot-distances``); a bad bit depth (``--bit-depths``); a
-        force ≤ 0 (``--force``); ``move='with_shock_sub'`` without a shock sub below the AOT.
+        at/above the surface (``aot_distances_m``); a bad bit depth (``bit_depths_m``); a
+        force ≤ 0 (``force_n``); ``move='with_shock_sub'`` without a shock sub below the AOT.
     """
     case = as_case(case)
     force_override = _check_force(force_n)

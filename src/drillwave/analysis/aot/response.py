@@ -13,7 +13,6 @@ from drillwave.analysis.aot.criterion import (
     element_force_amplitude,
 )
 from drillwave.analysis.coulomb import self_consistent_response
-from drillwave.case import as_case
 from drillwave.frequency.solve import Source, solve
 from drillwave.model import as_model
 from drillwave.results import Result
@@ -246,7 +245,6 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
         No AOT in the string; no friction section; a bit depth the string cannot reach; an AOT
         force or frequency that is not > 0.
     """
-    case = as_case(case)
     model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
     case = model.case
     case_tools(case)  # a case without AOTs is refused before any work
@@ -269,7 +267,7 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
             for t, node in zip(tools, nodes, strict=True)
             if t.frequency_hz == f
         ]
-        if case.damping.self_consistent:
+        if model.damping.self_consistent:
             resp, its, ok = self_consistent_response(model, [f], sources)
         else:
             damping = model.damping_per_length([f])
@@ -322,7 +320,7 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
         north_m=np.asarray(grid.north_m, dtype=float),
         east_m=np.asarray(grid.east_m, dtype=float),
         operating_mode=wall.mode,
-        self_consistent=bool(case.damping.self_consistent),
+        self_consistent=bool(model.damping.self_consistent),
         iterations=tuple(iterations),
         converged=converged,
         case_units=case.units,

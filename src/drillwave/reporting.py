@@ -5,10 +5,7 @@ when the case has what it needs (a friction section for torque and drag, a rig a
 lobes for bit bounce, an AOT for the AOT analyses); the report says which were skipped and why.
 
 :func:`report` and :func:`demo` are the functions behind the verbs (``drillwave.report`` and
-``drillwave.demo`` at the package top); :func:`write_report` and :func:`write_demo` are the
-same returning the JSON summary as a dict. Note that ``import drillwave`` binds the name
-``drillwave.report`` to the *function*; import this module's contents with ``from
-drillwave.report import ...``.
+``drillwave.demo`` at the package top).
 """
 
 from __future__ import annotations
@@ -461,55 +458,6 @@ def demo_cases() -> CaseNames:
     return CaseNames(names=tuple(embedded_case_names()))
 
 
-def write_report(
-    case_name: str | Case, folder: Path, *, units: str | None = None, progress: bool = True
-) -> dict:
-    """:func:`report`, returning its JSON summary.
-
-    Parameters
-    ----------
-    case_name : str, Path or Case
-        Case file path, embedded case name, or a case.
-    folder : Path
-        Output folder, created if needed.
-    units : {'si', 'oilfield'}, optional
-        Units of the figures; default the case's own.
-    progress : bool
-        Print each analysis name on stderr as it runs; default True.
-
-    Returns
-    -------
-    dict
-        ``{"case", "folder", "analyses": [...], "skipped": {name: why}}``.
-    """
-    return report(case_name, folder, units=units, progress=progress).to_json()
-
-
-def write_demo(
-    cases: Sequence[str | Case], folder: Path, *, units: str | None = None, progress: bool = True
-) -> dict:
-    """:func:`demo` for ``cases``, returning its JSON summary.
-
-    Parameters
-    ----------
-    cases : sequence of str, Path or Case
-        Case file paths, embedded case names or cases; each report goes to
-        ``folder/<stem>/``.
-    folder : Path
-        Output folder.
-    units : {'si', 'oilfield'}, optional
-        Units of the figures; default each case's own.
-    progress : bool
-        Print each analysis name on stderr as it runs; default True.
-
-    Returns
-    -------
-    dict
-        ``{"folder", "cases": [summary of each report]}``.
-    """
-    return demo(list(cases), folder, units=units, progress=progress).to_json()
-
-
 def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, str]) -> None:
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'>",
@@ -542,6 +490,4 @@ __all__ = [
     "demo",
     "demo_cases",
     "report",
-    "write_demo",
-    "write_report",
 ]
