@@ -18,7 +18,9 @@ The public API has one function per command-line verb, named after it::
     deeper = case.replace(operation={"bit_depth": "9000 ft"})
     dw.modes(deeper, motion="torsional", count=3)  # drillwave modes --motion torsional
 
-Every function that takes a case also takes an embedded case name or a case file path. Its
+Every function that takes a case also takes an embedded case name or a case file path, or a
+string model (:func:`build_model`: the case's string at one bit depth for one motion, which
+every solver consumes) so that one model serves several analyses. Its
 arguments are SI numbers (``bit_depths_m=[2500.0, 3000.0]``); a bad argument raises
 :class:`InputError` with ``parameter`` naming it. Every result has ``to_json()``,
 ``to_dataframe()``, ``summary(units=None)``, ``plot()`` and a notebook view
@@ -41,6 +43,7 @@ from drillwave.analysis.torque_drag import broomstick, torque_drag
 from drillwave.case import Case, as_case, embedded_case_names, load_case
 from drillwave.errors import InputError
 from drillwave.io.surveys import read_survey as survey
+from drillwave.model import StringModel, build_model
 from drillwave.reporting import demo, demo_cases, report
 from drillwave.results import Result
 
@@ -50,6 +53,7 @@ __all__ = [
     "Case",
     "InputError",
     "Result",
+    "StringModel",
     "__version__",
     "aot",
     "aot_benefit",
@@ -58,6 +62,7 @@ __all__ = [
     "attenuation",
     "bounce",
     "broomstick",
+    "build_model",
     "check",
     "demo",
     "demo_cases",

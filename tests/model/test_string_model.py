@@ -201,3 +201,36 @@ def test_models_for_depths_places_the_string(horizontal_aot_case):
     assert [m.bit_depth_m for m in models] == pytest.approx(depths, rel=1e-12)
     one = dm.build_model(horizontal_aot_case, bit_depth_m=2500.0)
     np.testing.assert_array_equal(models[1].grid.length_m, one.grid.length_m)
+
+
+def test_every_analysis_takes_a_model(vibounce_case, horizontal_aot_case):
+    # Agreement: a model in place of its case gives the case's answer (single-depth analyses
+    # work at the model's depth; depth sweeps use the model's case), identically.
+    import drillwave as dw
+
+    v, h = dw.build_model(vibounce_case), dw.build_model(horizontal_aot_case)
+    f = np.linspace(1.0, 40.0, 40)
+    calls = [
+        (dw.check, v, {}),
+        (dw.torque_drag, h, {}),
+        (dw.broomstick, h, {"bit_depths_m": [2000.0, 3000.0]}),
+        (dw.modes, v, {"count": 2}),
+        (dw.bounce, v, {"n_rpm": 20}),
+        (dw.spectra, h, {"bit_depths_m": [2500.0], "frequency_hz": f}),
+        (dw.formation_spectra, v, {"frequency_hz": f}),
+        (dw.aot, h, {"bit_depths_m": [2500.0], "aot_distances_m": [100.0, 300.0]}),
+        (dw.aot_response, h, {}),
+        (dw.aot_benefit, h, {}),
+        (
+            dw.attenuation,
+            h,
+            {
+                "upper_sensor_from_bit_m": 500.0,
+                "lower_sensor_from_bit_m": 80.0,
+                "bit_depths_m": [2500.0],
+            },
+        ),
+        (dw.recorder, h, {"recorder_from_aot_m": 100.0, "bit_depths_m": [2500.0]}),
+    ]
+    for function, model, kwargs in calls:
+        assert function(model, **kwargs).to_json() == function(model.case, **kwargs).to_json()

@@ -466,7 +466,7 @@ def case_with_collar_below_shock_sub(case: Case, length_m: float) -> Case:
     where = "shock_sub_collar_lengths_m"
     if not math.isfinite(length_m) or length_m < 0:
         raise InputError(
-            f"collar length below the shock sub must be finite and >= 0 m, got {length_m}",
+            f"collar length below the shock sub must be finite and >= 0 m, got {length_m:.6g} m",
             parameter=where,
         )
     subs = [i for i, c in enumerate(case.string) if c.kind == "shock_sub"]

@@ -274,7 +274,7 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
         if not np.isfinite(d) or d < 0 or d >= shallowest:
             raise InputError(
                 f"the sensor must be inside the string: its distance above the bit must be "
-                f">= 0 and below the shallowest bit depth {shallowest:.2f} m, got {d}",
+                f">= 0 and below the shallowest bit depth {shallowest:.2f} m, got {d:.6g} m",
                 parameter="sensor_from_bit_m",
             )
         return "from_bit", d, f"{d:g} m above the bit"
@@ -293,8 +293,9 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
     md = float(sensor)
     if not np.isfinite(md) or md < 0 or md > shallowest:
         raise InputError(
-            f"sensor MD {md} m is outside the string: it must be between 0 m and the "
-            f"shallowest bit depth {shallowest:.2f} m (or give sensor_from_bit_m)",
+            f"sensor MD {md:.6g} m is outside the string: it must be between 0 m and the "
+            f"shallowest bit depth {shallowest:.2f} m; a sensor that moves with the bit is "
+            "placed by its distance above the bit instead",
             parameter="sensor",
         )
     return "md", md, f"MD {md:g} m"
@@ -891,7 +892,7 @@ def formation_spectra(
     for name, k in springs.items():
         if not np.isfinite(k) or k <= 0:
             raise InputError(
-                f"the bit-rock stiffness of '{name}' must be finite and > 0 N/m, got {k}",
+                f"the bit-rock stiffness of '{name}' must be finite and > 0 N/m, got {k:.6g}",
                 parameter="stiffnesses_n_per_m",
             )
     survey = well_survey(case)
