@@ -381,6 +381,23 @@ class GridSpec(_Model):
     tool_joints_as_elements: bool = False
 
 
+class AotSpec(_Model):
+    """How the AOT analyses judge that the tool frees the string from static friction.
+
+    ``criterion: stand`` (default) compares the force amplitude reaching a point with the static
+    friction the wall exerts over ``reference_length`` of string there (``μ_s N′ L_ref``, N′ the
+    normal force per length): independent of the mesh. ``criterion: element`` is Shor (2016)
+    eq. 4.11 applied per element (``μ_s F_n`` of the whole element), which changes with the
+    element length. ``reference_length`` defaults to one stand: three joints of the top drill
+    pipe (its ``joint_length``), else 90 ft.
+    """
+
+    criterion: Literal["stand", "element"] = "stand"
+    reference_length: Length | None = Field(
+        default=None, gt=0, le=1000.0, description="Reference length of the criterion [m]"
+    )
+
+
 class Case(_Model):
     """A validated case. Quantities are SI floats; see the module docstring for the file format."""
 
@@ -396,6 +413,7 @@ class Case(_Model):
     rig: Rig | None = None
     damping: DampingSpec = DampingSpec()
     grid: GridSpec = GridSpec()
+    aot: AotSpec = AotSpec()
     # Set by the loader (not part of the file): where the case came from.
     source: str = Field(default="<case>", exclude=True)
     base_dir: str | None = Field(default=None, exclude=True)

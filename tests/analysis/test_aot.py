@@ -266,8 +266,10 @@ def test_criterion_hand_computed_small_string():
 
 
 def test_response_criterion_is_eq_4_11_of_the_engine_fields(case, horizontal_aot_grid):
-    # Agreement with a direct engine solve at the case's operating point, criterion by hand.
-    r = aot_response(case)
+    # Agreement with a direct engine solve at the case's operating point, criterion by hand:
+    # eq. 4.11 per element (criterion "element") and per stand (the default).
+    r = aot_response(case, criterion="element")
+    stand = aot_response(case)
     grid = horizontal_aot_grid
     index, comp = dm.aot_components(case)[0]
     node = dm.aot_node(grid, index)
@@ -286,6 +288,12 @@ def test_response_criterion_is_eq_4_11_of_the_engine_fields(case, horizontal_aot
     # same solve, same numbers: only rounding differs
     np.testing.assert_allclose(r.element_force_n, el, rtol=1e-12)
     np.testing.assert_array_equal(r.dynamic, el >= r.static_friction * r.normal_force_n)
+    # one stand of the case's 31 ft joints: mu_s N' (3 x 31 ft)
+    assert stand.criterion == "stand" and stand.reference_length_m == pytest.approx(3 * 31 * 0.3048)
+    per_length = r.normal_force_n / grid.length_m
+    np.testing.assert_array_equal(
+        stand.dynamic, el >= r.static_friction * per_length * stand.reference_length_m
+    )
     np.testing.assert_allclose(
         r.acceleration_m_s2, (2 * np.pi * 16.0) ** 2 * np.abs(s.displacement[:, 0]), rtol=1e-12
     )
@@ -433,3 +441,52 @@ def test_benefit_limits_equal_kinetic_and_static_torque_drag(case, horizontal_ao
     assert b.hookload_with_n > b.hookload_without_n
     b.plot()
     assert set(b.to_json()) >= {"wob_n", "hookload_n", "slack_off_n"}
+
+
+# --- mesh-independent criterion and the best distance ----------------------------------------
+
+
+def test_friction_limit_per_stand_and_per_element():
+    # Hand numbers: two elements of 10 m and 5 m with 1000 N and 500 N of wall force (100 N/m
+    # each), mu_s = 0.3. Per element (eq. 4.11): 300 N and 150 N; per 27 m stand: 810 N both.
+    normal, length, mu = np.array([1000.0, 500.0]), np.array([10.0, 5.0]), np.array([0.3, 0.3])
+    np.testing.assert_allclose(
+        criterion.friction_limit_n(normal, length, mu, criterion="element", reference_length_m=27),
+        [300.0, 150.0],
+    )
+    np.testing.assert_allclose(
+        criterion.friction_limit_n(normal, length, mu, criterion="stand", reference_length_m=27),
+        [810.0, 810.0],
+    )
+    with pytest.raises(InputError) as err:
+        criterion.friction_limit_n(normal, length, mu, criterion="joint", reference_length_m=27)
+    assert err.value.parameter == "criterion"
+
+
+def test_best_distance_is_the_shortest_near_the_best():
+    # Exact small case: a flat optimum at 0.80 / 0.805 picks the shorter 100 m (within 1 %),
+    # and the 5 % band runs over every distance with a fraction >= 0.76475.
+    fraction = np.array([[0.5, 0.8, 0.7, 0.805, 0.77], [0.9, 0.1, 0.1, 0.1, 0.1]])
+    best, band = criterion.best_distances(fraction, [50.0, 100.0, 150.0, 200.0, 250.0])
+    np.testing.assert_array_equal(best, [100.0, 50.0])
+    np.testing.assert_array_equal(band, [[100.0, 250.0], [50.0, 50.0]])
+
+
+def test_stand_criterion_converges_with_the_mesh(case):
+    # Refinement study on horizontal-aot (30 -> 15 -> 7.5 ft elements, the default 20 x 60
+    # map): the per-stand criterion changes the map by < 0.02 on average at each halving
+    # (measured 0.016 and 0.009), while eq. 4.11 per element drifts towards 1 (measured
+    # 0.086 and 0.034, mean fraction 0.86 -> 0.95 -> 0.98): the element version depends on
+    # the mesh, the stand version does not.
+    maps = {}
+    for rule in ("stand", "element"):
+        for ft in (30.0, 15.0, 7.5):
+            refined = case.replace(grid={"element_length": f"{ft} ft"})
+            maps[rule, ft] = aot(refined, criterion=rule).dynamic_fraction
+    for a, b in ((30.0, 15.0), (15.0, 7.5)):
+        assert np.mean(np.abs(maps["stand", a] - maps["stand", b])) < 0.02
+    assert np.mean(np.abs(maps["element", 30.0] - maps["element", 15.0])) > 0.05
+    assert maps["element", 7.5].mean() > maps["element", 30.0].mean() + 0.1
+    # and the case section chooses the same as the argument
+    chosen = case.replace(aot={"criterion": "element"})
+    np.testing.assert_array_equal(aot(chosen).dynamic_fraction, maps["element", 30.0])

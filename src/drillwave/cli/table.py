@@ -595,6 +595,20 @@ VERBS: tuple[Verb, ...] = (
                 parse=parse.integer,
                 help="which AOT (its index in the string list) when the case has several",
             ),
+            Option(
+                "--criterion",
+                parameter="criterion",
+                choices=("stand", "element"),
+                help="static-friction limit: over a reference length of string (stand, "
+                "default) or per element as eq. 4.11 prints it (element, mesh-dependent)",
+            ),
+            Option(
+                "--reference-length",
+                parameter="reference_length_m",
+                parse=parse.length,
+                help="reference length of the stand criterion (default one stand of the top "
+                "drill pipe)",
+            ),
         ),
     ),
     Verb(

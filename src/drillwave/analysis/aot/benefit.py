@@ -241,7 +241,12 @@ def wob_for_hookload(grid: Grid, buoyed_weight_n_per_m, friction, hookload_n: fl
 
 
 def aot_benefit(
-    case, *, bit_depth_m: float | None = None, response: AotResponse | None = None
+    case,
+    *,
+    bit_depth_m: float | None = None,
+    response: AotResponse | None = None,
+    criterion: str | None = None,
+    reference_length_m: float | None = None,
 ) -> AotBenefit:
     """WOB transfer and hookload while sliding, with and without the AOT.
 
@@ -262,6 +267,9 @@ def aot_benefit(
         [m]; default the case's (or the model's).
     response : AotResponse, optional
         A response already computed for the same case and depth (saves the solve).
+    criterion, reference_length_m : optional
+        The static-friction criterion of the response (:func:`aot_response`) when it is
+        computed here.
 
     Returns
     -------
@@ -271,7 +279,9 @@ def aot_benefit(
 
     model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
     case = model.case
-    response = response or aot_response(model)
+    response = response or aot_response(
+        model, criterion=criterion, reference_length_m=reference_length_m
+    )
     if abs(response.bit_depth_m - model.bit_depth_m) > 1e-9 * max(1.0, model.bit_depth_m):
         raise InputError(
             f"the response is for bit depth {response.bit_depth_m:.2f} m, not "

@@ -23,6 +23,22 @@ PLACEMENT_MAX_DISTANCE_M = 1500.0
 LATERAL_INCLINATION_DEG = 80.0
 """Inclination from which the well counts as lateral for the default bit depths [deg]."""
 
+CRITERIA = ("stand", "element")
+"""How the static-friction limit is taken (see :func:`friction_limit_n`)."""
+
+STAND_JOINTS = 3
+"""Joints per stand for the default reference length [-]."""
+
+DEFAULT_STAND_LENGTH_M = 27.432
+"""Reference length when the top drill pipe gives no joint length [m]: a stand of three
+30 ft (Range 2) joints, 90 ft."""
+
+BEST_TOLERANCE = 0.01
+"""The best distance is the shortest whose fraction is within this share of the best [-]."""
+
+BAND_TOLERANCE = 0.05
+"""The band of good distances: fractions within this share of the best [-]."""
+
 MOVE_MODES = ("with_shock_sub", "source")
 """How the placement map moves the AOT (see :func:`aot`)."""
 
@@ -72,6 +88,119 @@ def dynamic_friction(element_force_n, normal_force_n, static_friction) -> np.nda
     limit = np.asarray(static_friction, dtype=float) * np.asarray(normal_force_n, dtype=float)
     limit = limit.reshape(limit.shape + (1,) * (force.ndim - 1))
     return force >= limit
+
+
+def friction_limit_n(
+    normal_force_n, length_m, static_friction, *, criterion: str, reference_length_m: float
+) -> np.ndarray:
+    """The force amplitude each element must see to be freed from static friction [N].
+
+    ``element``: Shor (2016) eq. 4.11 as printed, ``μ_s F_n,e`` with ``F_n,e`` the element's
+    whole normal force — proportional to the element length, so the answer depends on the
+    mesh. ``stand``: ``μ_s N′_e L_ref`` with ``N′_e = F_n,e / L_e`` the normal force per length
+    and ``L_ref`` a stated reference length (one stand, as the dissertation reports the normal
+    force per stand, Fig. 4.21): a property of the string and the well at that point, which
+    converges as the mesh is refined (docs/models/aot-criterion.md).
+
+    Parameters
+    ----------
+    normal_force_n : array_like, shape (n,)
+        Element normal force [N].
+    length_m : array_like, shape (n,)
+        Element lengths [m], > 0.
+    static_friction : array_like, shape (n,)
+        Static friction factor [-].
+    criterion : {'stand', 'element'}
+    reference_length_m : float
+        ``L_ref`` [m] (used by ``stand``).
+
+    Returns
+    -------
+    ndarray, shape (n,)
+    """
+    normal = np.asarray(normal_force_n, dtype=float)
+    mu = np.asarray(static_friction, dtype=float)
+    if criterion == "element":
+        return mu * normal
+    if criterion == "stand":
+        return mu * normal / np.asarray(length_m, dtype=float) * float(reference_length_m)
+    raise InputError(
+        f"criterion '{criterion}' is not one of {', '.join(CRITERIA)}", parameter="criterion"
+    )
+
+
+def criterion_of(case: Case, criterion: str | None, reference_length_m: float | None):
+    """The criterion and reference length an AOT analysis uses: the arguments, else the case's
+    ``aot`` section, else ``stand`` over one stand of the top drill pipe.
+
+    Parameters
+    ----------
+    case : Case
+    criterion : {'stand', 'element'}, optional
+    reference_length_m : float, optional
+        [m], > 0.
+
+    Returns
+    -------
+    criterion : str
+    reference_length_m : float
+        [m].
+    """
+    from drillwave.errors import number_argument
+
+    chosen = case.aot.criterion if criterion is None else criterion
+    if chosen not in CRITERIA:
+        raise InputError(
+            f"criterion '{chosen}' is not one of {', '.join(CRITERIA)}", parameter="criterion"
+        )
+    if reference_length_m is not None:
+        length = number_argument(reference_length_m, "reference_length_m", above=0.0)
+    elif case.aot.reference_length is not None:
+        length = case.aot.reference_length
+    else:
+        top = case.string[0]
+        joint = getattr(top, "joint_length", None) if top.kind == "drill_pipe" else None
+        length = STAND_JOINTS * joint if joint else DEFAULT_STAND_LENGTH_M
+    return chosen, float(length)
+
+
+def best_distances(
+    fraction, distance_m, *, tolerance: float = BEST_TOLERANCE, band: float = BAND_TOLERANCE
+):
+    """The best AOT distance per depth and the band of good ones.
+
+    The best is the **shortest** distance whose fraction is within ``tolerance`` (relative) of
+    the largest fraction of that depth, so that a flat optimum does not make the answer jump
+    between neighbouring depths; the band spans the distances whose fraction is within
+    ``band`` of the largest.
+
+    Parameters
+    ----------
+    fraction : array_like, shape (d, p)
+        Dynamic fraction per depth and distance [-].
+    distance_m : array_like, shape (p,)
+        Distances [m], ascending.
+    tolerance : float
+        Share of the best fraction within which the shortest distance is taken [-].
+    band : float
+        Share of the best fraction that defines the band [-].
+
+    Returns
+    -------
+    best_m : ndarray, shape (d,)
+        [m].
+    band_m : ndarray, shape (d, 2)
+        Shortest and longest distance of the band [m].
+    """
+    frac = np.atleast_2d(np.asarray(fraction, dtype=float))
+    dist = np.asarray(distance_m, dtype=float)
+    top = frac.max(axis=1, keepdims=True)
+    near = frac >= top * (1.0 - tolerance)
+    best = dist[np.argmax(near, axis=1)]
+    inside = frac >= top * (1.0 - band)
+    lo = dist[np.argmax(inside, axis=1)]
+    hi = dist[dist.size - 1 - np.argmax(inside[:, ::-1], axis=1)]
+    return best, np.stack([lo, hi], axis=1)
 
 
 def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:

@@ -14,9 +14,11 @@ from drillwave.analysis.aot.criterion import (
     PLACEMENT_DISTANCES,
     PLACEMENT_MAX_DISTANCE_M,
     _check_force,
+    best_distances,
     case_tools,
+    criterion_of,
     dynamic_fraction,
-    dynamic_friction,
+    friction_limit_n,
 )
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError
@@ -40,13 +42,20 @@ class AotPlacementResult(Result):
     dynamic_fraction : ndarray (d, p)
         Length-weighted fraction of the string in dynamic friction [-].
     best_distance_m : ndarray (d,)
-        Distance with the largest fraction per depth [m] (the smallest such distance on ties).
+        Per depth, the shortest distance whose fraction is within 1 % of the largest [m]
+        (:func:`~drillwave.analysis.aot.criterion.best_distances`).
     node_distance_m : ndarray (d, p)
         Distance of the grid node actually used (nearest node; within half an element) [m].
     aot_name : str
     aot_force_n, aot_frequency_hz : float
     move : str
         ``with_shock_sub`` or ``source`` (see :func:`aot`).
+    best_band_m : ndarray (d, 2)
+        Shortest and longest distance whose fraction is within 5 % of the largest [m].
+    criterion : {'stand', 'element'}
+        How the static-friction limit was taken.
+    reference_length_m : float
+        Reference length of the ``stand`` criterion [m].
     """
 
     bit_depth_m: np.ndarray
@@ -58,6 +67,9 @@ class AotPlacementResult(Result):
     aot_force_n: float
     aot_frequency_hz: float
     move: str
+    best_band_m: np.ndarray | None = None
+    criterion: str = "stand"
+    reference_length_m: float = 0.0
 
     def to_json(self) -> dict:
         """The ``drillwave aot --json`` keys (fraction shaped depths × distances)."""
@@ -71,6 +83,9 @@ class AotPlacementResult(Result):
             "aot_force_n": float(self.aot_force_n),
             "aot_frequency_hz": float(self.aot_frequency_hz),
             "move": self.move,
+            "best_band_m": [] if self.best_band_m is None else self.best_band_m.tolist(),
+            "criterion": self.criterion,
+            "reference_length_m": float(self.reference_length_m),
         }
 
     def to_dataframe(self):
@@ -177,6 +192,8 @@ def aot(
     force_n: float | None = None,
     move: str | None = None,
     aot_index: int | None = None,
+    criterion: str | None = None,
+    reference_length_m: float | None = None,
 ) -> AotPlacementResult:
     """Placement map: dynamic fraction for each bit depth × AOT-to-bit distance.
 
@@ -216,6 +233,12 @@ def aot(
     aot_index : int, optional
         Index in ``case.string`` of the AOT to move when the string has several (the others
         are left out of the map).
+    criterion : {'stand', 'element'}, optional
+        Static-friction criterion (:func:`~drillwave.analysis.aot.criterion.friction_limit_n`);
+        default the case's ``aot.criterion`` (``stand``).
+    reference_length_m : float, optional
+        Reference length of the ``stand`` criterion [m]; default the case's
+        ``aot.reference_length``, else one stand (three joints of the top drill pipe).
 
     Returns
     -------
@@ -229,6 +252,7 @@ def aot(
         force ≤ 0 (``force_n``); ``move='with_shock_sub'`` without a shock sub below the AOT.
     """
     case = as_case(case)
+    rule, reference = criterion_of(case, criterion, reference_length_m)
     force_override = _check_force(force_n)
     tools = case_tools(case, force_override)
     if aot_index is None:
@@ -297,10 +321,10 @@ def aot(
     node_dist = np.empty_like(fractions)
     models = models_for_depths(case, depths, motion="axial", survey=survey)
     for i, model in enumerate(models):
-        frac, used = _placement_one_depth(model, tool, distances, move)
+        frac, used = _placement_one_depth(model, tool, distances, move, rule, reference)
         fractions[i] = frac
         node_dist[i] = used
-    best = distances[np.argmax(fractions, axis=1)]
+    best, band = best_distances(fractions, distances)
     return AotPlacementResult(
         bit_depth_m=depths,
         aot_distance_m=distances,
@@ -311,12 +335,17 @@ def aot(
         aot_force_n=tool.force_n,
         aot_frequency_hz=tool.frequency_hz,
         move=move,
+        best_band_m=band,
+        criterion=rule,
+        reference_length_m=reference,
         case_units=case.units,
         case_label=case.name,
     )
 
 
-def _placement_one_depth(model, tool: AotTool, distances: np.ndarray, move: str):
+def _placement_one_depth(
+    model, tool: AotTool, distances: np.ndarray, move: str, rule: str, reference: float
+):
     """Dynamic fraction at each distance for one depth's model, and the node distances used."""
     grid = model.grid
     normal, mu_s = model.wall.normal_force_n, model.wall.static
@@ -352,7 +381,10 @@ def _placement_one_depth(model, tool: AotTool, distances: np.ndarray, move: str)
         **kwargs,
     )
     el = g.element_force_amplitude()[:, :, 0] * tool.force_n
-    dyn = dynamic_friction(el, normal, mu_s)
+    limit = friction_limit_n(
+        normal, grid.length_m, mu_s, criterion=rule, reference_length_m=reference
+    )
+    dyn = el >= limit[:, None]
     return dynamic_fraction(dyn, grid.length_m, normal), grid.bit_depth_m - md[nodes]
 
 

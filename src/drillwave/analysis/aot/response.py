@@ -8,9 +8,10 @@ import numpy as np
 
 from drillwave.analysis.aot.criterion import (
     case_tools,
+    criterion_of,
     dynamic_fraction,
-    dynamic_friction,
     element_force_amplitude,
+    friction_limit_n,
 )
 from drillwave.analysis.coulomb import self_consistent_response
 from drillwave.frequency.solve import Source, solve
@@ -43,7 +44,8 @@ class AotResponse(Result):
     static_friction : ndarray (n,)
         μ_s per element [-].
     dynamic : ndarray of bool (n,)
-        Eq. 4.11 per element.
+        Whether the force reaching each element is at least its static-friction limit
+        (:func:`~drillwave.analysis.aot.criterion.friction_limit_n`).
     dynamic_fraction : float
         Length-weighted fraction of the string in wall contact that is in dynamic friction
         [-] (see :func:`dynamic_fraction`).
@@ -71,6 +73,12 @@ class AotResponse(Result):
     iterations : tuple of int
         Solves per frequency (1 each with the fixed amplitude).
     converged : bool
+    criterion : {'stand', 'element'}
+        How the static-friction limit was taken.
+    reference_length_m : float
+        Reference length of the ``stand`` criterion [m].
+    friction_limit_n : ndarray (n,)
+        Static-friction limit of each element [N].
     """
 
     bit_depth_m: float
@@ -104,6 +112,9 @@ class AotResponse(Result):
     self_consistent: bool
     iterations: tuple
     converged: bool
+    criterion: str = "stand"
+    reference_length_m: float = 0.0
+    friction_limit_n: np.ndarray | None = None
 
     def to_json(self) -> dict:
         """Plain JSON: node arrays (n+1) and element arrays (n); per-tool lists."""
@@ -130,6 +141,11 @@ class AotResponse(Result):
             "self_consistent": bool(self.self_consistent),
             "iterations": [int(i) for i in self.iterations],
             "converged": bool(self.converged),
+            "criterion": self.criterion,
+            "reference_length_m": float(self.reference_length_m),
+            "friction_limit_n": []
+            if self.friction_limit_n is None
+            else self.friction_limit_n.tolist(),
         }
 
     def to_dataframe(self):
@@ -225,7 +241,13 @@ class AotResponse(Result):
         return plot_aot_response(self, ax=ax, units=units)
 
 
-def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
+def aot_response(
+    case,
+    *,
+    bit_depth_m: float | None = None,
+    criterion: str | None = None,
+    reference_length_m: float | None = None,
+) -> AotResponse:
     """The axial response of the string to all AOTs of ``case`` (Shor 2016 §4.4.3–4.5).
 
     Parameters
@@ -234,6 +256,12 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
         With at least one ``aot`` component and a ``friction`` section; or its axial model.
     bit_depth_m : float, optional
         Bit depth [m]; default the case's operating point.
+    criterion : {'stand', 'element'}, optional
+        Static-friction criterion (:func:`~drillwave.analysis.aot.criterion.friction_limit_n`);
+        default the case's ``aot.criterion`` (``stand``).
+    reference_length_m : float, optional
+        Reference length of the ``stand`` criterion [m]; default the case's
+        ``aot.reference_length``, else one stand (three joints of the top drill pipe).
 
     Returns
     -------
@@ -248,6 +276,7 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
     model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
     case = model.case
     case_tools(case)  # a case without AOTs is refused before any work
+    rule, reference = criterion_of(case, criterion, reference_length_m)
     tools = model.aots
     grid = model.grid
     wall = model.wall
@@ -290,7 +319,10 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
     disp_amp = np.abs(disp).sum(axis=1)
     force_amp = np.abs(force).sum(axis=1)
     element_amp = el_force.sum(axis=1)
-    dyn = dynamic_friction(element_amp, normal, mu_s)
+    limit = friction_limit_n(
+        normal, grid.length_m, mu_s, criterion=rule, reference_length_m=reference
+    )
+    dyn = element_amp >= limit
     return AotResponse(
         bit_depth_m=float(grid.bit_depth_m),
         md_m=np.asarray(grid.node_md_m, dtype=float),
@@ -323,6 +355,9 @@ def aot_response(case, *, bit_depth_m: float | None = None) -> AotResponse:
         self_consistent=bool(model.damping.self_consistent),
         iterations=tuple(iterations),
         converged=converged,
+        criterion=rule,
+        reference_length_m=reference,
+        friction_limit_n=limit,
         case_units=case.units,
         case_label=case.name,
     )
