@@ -184,15 +184,21 @@ class ReportResult(Result):
     folder : str
         The report's folder (``index.html`` inside).
     analyses : tuple of dict
-        Per analysis written: ``name``, ``title``, ``figure`` and ``json`` (file names).
+        Per analysis written: ``name``, ``title``, ``figure`` and ``json`` (file names) and
+        ``warnings`` (the analysis's :attr:`~drillwave.results.Result.warnings`, a list).
     skipped : dict of str to str
         Analyses that do not apply to the case → why.
+
+    Its JSON is what the report wrote, without a ``warnings`` key: each analysis's warnings
+    are in its JSON file, in :attr:`analyses` and under its heading in ``index.html``.
     """
 
     case: str
     folder: str
     analyses: tuple
     skipped: dict = field(default_factory=dict)
+
+    _lists_warnings = False
 
     @property
     def index(self) -> Path:
@@ -247,10 +253,14 @@ class DemoResult(Result):
         The demo's folder.
     reports : tuple of ReportResult
         One per case, in ``folder/<case>/``.
+
+    Its JSON, like a report's, has no ``warnings`` key (they are in the reports).
     """
 
     folder: str
     reports: tuple
+
+    _lists_warnings = False
 
     def to_json(self) -> dict:
         """``{"folder", "cases": [each report's JSON]}``."""
@@ -382,6 +392,7 @@ def report(
                 "title": analysis.title,
                 "figure": f"{analysis.name}.png",
                 "json": f"{analysis.name}.json",
+                "warnings": list(getattr(result, "warnings", ())),
             }
         )
     _write_index(folder, case, done, skipped)
@@ -463,12 +474,20 @@ def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, 
         "<!doctype html><html><head><meta charset='utf-8'>",
         f"<title>drillwave — {html.escape(case.name)}</title>",
         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
-        "img{max-width:100%;border:1px solid #ddd}</style></head><body>",
+        "img{max-width:100%;border:1px solid #ddd}"
+        ".warnings{background:#fff4e5;border-left:4px solid #e67e00;padding:.5em 1.5em}"
+        "</style></head><body>",
         f"<h1>drillwave report — {html.escape(case.name)}</h1>",
         f"<p>{html.escape(case.description)}</p>",
     ]
     for d in done:
         parts.append(f"<h2>{html.escape(d['title'])}</h2>")
+        if d.get("warnings"):
+            parts.append("<ul class='warnings'>")
+            parts.extend(
+                f"<li><strong>warning:</strong> {html.escape(w)}</li>" for w in d["warnings"]
+            )
+            parts.append("</ul>")
         parts.append(f"<p><a href='{d['json']}'>{d['json']}</a></p>")
         parts.append(f"<img src='{d['figure']}' alt='{html.escape(d['title'])}'>")
     if skipped:

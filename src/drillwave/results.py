@@ -16,19 +16,102 @@ Each result is a frozen dataclass derived from :class:`Result`:
 ``units=None`` means the unit system of the case the result came from (:attr:`Result.case_units`).
 Human lines and figures show every quantity in that unit system (lengths in ft for an oilfield
 case, :func:`length_text`), while ``to_json`` and ``to_dataframe`` stay SI, labels included.
+
+Warnings
+--------
+A result that is computed but physically suspect (a negative hookload, a WOB the string cannot
+deliver, a resonance analysis without any damping, a survey file whose listed DLS disagrees
+with its angles) carries one-line texts in :attr:`Result.warnings`, in the case's units, each
+saying what is suspect and what to check. The base class adds them to every subclass's output
+in one place (:meth:`Result.__init_subclass__` wraps the subclass's own methods):
+
+- ``to_json()`` gets a ``"warnings"`` key, a list of the texts, always present (possibly
+  empty), after the subclass's keys; a result nested in another's JSON does not get it (the
+  outer result's keys stay as they are). The two results that only say what a report or demo
+  wrote keep their JSON as it is: the warnings of a report's analyses are in each analysis's
+  JSON file, in ``ReportResult.analyses`` and in the report's ``index.html``;
+- ``summary()`` ends with one ``warning: <text>`` line per warning; :func:`plain_summary` gives
+  the lines without them (the command line prints those on stdout and the warnings on stderr).
 """
 
 from __future__ import annotations
 
+import contextvars
 import dataclasses
+import functools
 import html
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import ClassVar
 
 import numpy as np
 
 UNIT_SYSTEMS = ("si", "oilfield")
 """Unit systems of human output and figures."""
+
+WARNING_PREFIX = "warning: "
+"""What starts each warning line of a summary and of the command line's stderr."""
+
+# How deep the current thread is inside wrapped to_json() / summary() calls: only the
+# outermost call adds the warnings (a result nested in another's output keeps its keys, and a
+# subclass calling its parent's method gets them once).
+_JSON_DEPTH = contextvars.ContextVar("drillwave_results_json_depth", default=0)
+_SUMMARY_DEPTH = contextvars.ContextVar("drillwave_results_summary_depth", default=0)
+
+
+def _check_warnings(result) -> None:
+    """Normalise ``result.warnings`` to a tuple of one-line strings (an InputError otherwise)."""
+    from drillwave.errors import InputError
+
+    value = result.warnings
+    texts = (value,) if isinstance(value, str) else tuple(value)
+    for text in texts:
+        if not isinstance(text, str) or not text.strip():
+            raise InputError(
+                f"a warning must be a non-empty text, got {text!r}", parameter="warnings"
+            )
+        if "\n" in text or "\r" in text:
+            raise InputError(f"a warning must be one line, got {text!r}", parameter="warnings")
+    object.__setattr__(result, "warnings", tuple(t.strip() for t in texts))
+
+
+def _outermost(depth: contextvars.ContextVar, method, finish):
+    """``method`` wrapped so that its outermost call returns ``finish(self, value)``."""
+
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        token = depth.set(depth.get() + 1)
+        try:
+            value = method(self, *args, **kwargs)
+        finally:
+            depth.reset(token)
+        return finish(self, value) if depth.get() == 0 else value
+
+    wrapper._adds_warnings = True
+    return wrapper
+
+
+def _json_with_warnings(result, data):
+    if type(result)._lists_warnings and isinstance(data, dict) and "warnings" not in data:
+        data["warnings"] = list(result.warnings)
+    return data
+
+
+def _summary_with_warnings(result, text):
+    if not result.warnings:
+        return text
+    lines = [WARNING_PREFIX + w for w in result.warnings]
+    return "\n".join([text, *lines] if text else lines)
+
+
+def _post_init_checking_warnings(method):
+    @functools.wraps(method)
+    def wrapper(self, *args, **kwargs):
+        _check_warnings(self)
+        return method(self, *args, **kwargs)
+
+    wrapper._adds_warnings = True
+    return wrapper
 
 
 @dataclass(frozen=True, eq=False, kw_only=True)
@@ -43,10 +126,57 @@ class Result:
     case_label : str
         Name of the case the result was computed from (``""`` when unknown); the summary
         starts with it. Results that already carry a ``case_name`` field use that one.
+    warnings : tuple of str
+        What is physically suspect about the result, one line each, in the case's units
+        (empty when nothing is); listed under ``"warnings"`` in :meth:`to_json` and as
+        ``warning: <text>`` lines at the end of :meth:`summary` (module docstring).
     """
 
     case_units: str = "si"
     case_label: str = ""
+    warnings: tuple[str, ...] = ()
+
+    _lists_warnings: ClassVar[bool] = True
+    """Whether :meth:`to_json` lists the warnings (False for what a report or demo wrote)."""
+
+    def __init_subclass__(cls, **kwargs):
+        """Add the warnings to the subclass's own ``to_json`` and ``summary`` (module
+        docstring), and check them in its own ``__post_init__``.
+
+        Parameters
+        ----------
+        **kwargs
+            Passed on to :meth:`object.__init_subclass__`.
+        """
+        super().__init_subclass__(**kwargs)
+        own = cls.__dict__
+        if "to_json" in own and not getattr(own["to_json"], "_adds_warnings", False):
+            cls.to_json = _outermost(_JSON_DEPTH, own["to_json"], _json_with_warnings)
+        if "summary" in own and not getattr(own["summary"], "_adds_warnings", False):
+            cls.summary = _outermost(_SUMMARY_DEPTH, own["summary"], _summary_with_warnings)
+        if "__post_init__" in own and not getattr(own["__post_init__"], "_adds_warnings", False):
+            cls.__post_init__ = _post_init_checking_warnings(own["__post_init__"])
+
+    def __post_init__(self):
+        _check_warnings(self)
+
+    def with_warnings(self, *texts: str) -> Result:
+        """A copy of the result with ``texts`` added to its :attr:`warnings`.
+
+        Parameters
+        ----------
+        *texts : str
+            One-line warnings; empty ones are left out.
+
+        Returns
+        -------
+        Result
+            Of the same class.
+        """
+        added = tuple(t for t in texts if t)
+        if not added:
+            return self
+        return dataclasses.replace(self, warnings=(*self.warnings, *added))
 
     def display_units(self, units: str | None = None) -> str:
         """The unit system to show: ``units``, or the case's when None.
@@ -151,6 +281,28 @@ def for_case(result: Result, case) -> Result:
     return dataclasses.replace(result, case_units=case.units, case_label=case.name)
 
 
+def plain_summary(result: Result, units: str | None = None) -> str:
+    """``result.summary(units)`` without its ``warning:`` lines (what the command line prints
+    on stdout; the warnings go to stderr).
+
+    Parameters
+    ----------
+    result : Result
+        Any result.
+    units : {'si', 'oilfield'}, optional
+        Unit system; None for the result's :attr:`Result.case_units`.
+
+    Returns
+    -------
+    str
+    """
+    token = _SUMMARY_DEPTH.set(_SUMMARY_DEPTH.get() + 1)  # as if nested: no warnings added
+    try:
+        return result.summary(units)
+    finally:
+        _SUMMARY_DEPTH.reset(token)
+
+
 def heading(result: Result, text: str) -> str:
     """``"<case>: <text>"``, or ``text`` alone when the result does not know its case.
 
@@ -239,10 +391,12 @@ def long_frame(index: Mapping[str, Sequence], values: Mapping[str, np.ndarray], 
 
 __all__ = [
     "UNIT_SYSTEMS",
+    "WARNING_PREFIX",
     "Result",
     "for_case",
     "heading",
     "length_text",
     "length_unit",
     "long_frame",
+    "plain_summary",
 ]

@@ -490,3 +490,17 @@ def test_stand_criterion_converges_with_the_mesh(case):
     # and the case section chooses the same as the argument
     chosen = case.replace(aot={"criterion": "element"})
     np.testing.assert_array_equal(aot(chosen).dynamic_fraction, maps["element", 30.0])
+
+
+def test_quasi_static_reach_by_hand():
+    # Hand numbers: five 10 m elements with static friction 100, 200, 0, 300, 400 N
+    # (mu_s F_n); a 250 N tool at node 2. Above: 200 N drags element 1 fully (10 m), 50 N of
+    # element 0's 100 N gives 5 m more -> 15 m. Below: element 2 is free (0 N, 10 m), element 3
+    # takes 250 of 300 N -> 10 + 10 * 250 / 300 m.
+    normal = np.array([100.0, 200.0, 0.0, 300.0, 400.0])
+    above, below = criterion.quasi_static_reach(normal, np.ones(5), np.full(5, 10.0), 2, 250.0)
+    assert above == pytest.approx(15.0, abs=1e-12)
+    assert below == pytest.approx(10.0 + 10.0 * 250.0 / 300.0, abs=1e-12)
+    # a force larger than all the friction drags the whole string on that side
+    above, below = criterion.quasi_static_reach(normal, np.ones(5), np.full(5, 10.0), 2, 1e4)
+    assert (above, below) == (20.0, 30.0)

@@ -306,7 +306,9 @@ def test_aot_response_figure(response_result, units):
     _close(disp.lines[0].get_ydata(), md)
     _close(force.lines[0].get_xdata(), r.element_force_n / FORCE[units])
     _close(force.lines[0].get_ydata(), emd)
-    limit = r.static_friction * r.normal_force_n / FORCE[units]
+    # the per-stand limit mu_s N' L_ref (N' = element normal force / element length)
+    per_length = r.normal_force_n / r.element_length_m
+    limit = r.static_friction * per_length * r.reference_length_m / FORCE[units]
     _close(force.lines[1].get_xdata(), limit)
     _close(normal.lines[0].get_xdata(), r.normal_force_n / FORCE[units])
     _close(inc.lines[0].get_xdata(), r.inclination_deg)

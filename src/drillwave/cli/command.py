@@ -32,6 +32,7 @@ from drillwave.cli.parse import CLI
 from drillwave.cli.table import VERBS, Verb
 from drillwave.errors import InputError
 from drillwave.io.json import jsonable
+from drillwave.results import WARNING_PREFIX, plain_summary
 
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
 """File types ``-o`` writes a figure as; any other path is a folder."""
@@ -238,6 +239,10 @@ def _save_figure(result, args, name: str) -> None:
 def run(args) -> None:
     """Run the verb of parsed arguments: call it, write its figure, print its result.
 
+    The result goes to stdout (its summary without the warning lines, or its JSON with
+    ``--json``); then each of its warnings as one ``warning: <text>`` line on stderr
+    (:func:`print_warnings`). Warnings do not change the exit status (0).
+
     Parameters
     ----------
     args : argparse.Namespace
@@ -252,8 +257,31 @@ def run(args) -> None:
     if args.json:
         text = json.dumps(jsonable(result.to_json()))
     else:
-        text = result.summary(units)
+        text = plain_summary(result, units)  # the warnings go to stderr, below
     sys.stdout.write(text + "\n")
+    print_warnings(result)
+
+
+def print_warnings(result, stream=None) -> None:
+    """Print each of the result's warnings as one ``warning: <text>`` line on stderr.
+
+    A result with warnings is still a success (exit status 0); with ``--json`` the same
+    texts are under ``"warnings"`` in the JSON on stdout.
+
+    Parameters
+    ----------
+    result : drillwave.results.Result
+        Its :attr:`~drillwave.results.Result.warnings` are printed.
+    stream : file-like, optional
+        Where to print; default ``sys.stderr``.
+    """
+    warnings = tuple(getattr(result, "warnings", ()))
+    if not warnings:
+        return
+    sys.stdout.flush()  # the result first, then what is suspect about it
+    out = sys.stderr if stream is None else stream
+    for text in warnings:
+        print(f"{WARNING_PREFIX}{text}", file=out)
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -291,4 +319,4 @@ def main(argv: Sequence[str] | None = None) -> int:
     return 0
 
 
-__all__ = ["FIGURE_SUFFIXES", "build_parser", "call", "main", "run"]
+__all__ = ["FIGURE_SUFFIXES", "build_parser", "call", "main", "print_warnings", "run"]

@@ -45,12 +45,18 @@ def plot_aot_response(result, ax=None, units: str = "si"):
     md = to_display(result.md_m, "length", lu)
     emd = to_display(result.element_md_m, "length", lu)
     force = to_display(result.element_force_n, "force", fu)
-    limit = to_display(result.static_friction * result.normal_force_n, "force", fu)
+    limit_n = (
+        result.static_friction * result.normal_force_n
+        if result.friction_limit_n is None
+        else result.friction_limit_n
+    )
+    limit = to_display(limit_n, "force", fu)
     axes[0].plot(to_display(result.displacement_m, "length", du), md, color="tab:green")
     axes[0].set_xlabel(axis_label("|U|", du))
     axes[0].set_ylabel(axis_label("MD", lu))
     axes[1].plot(force, emd, label="|F|")
-    axes[1].plot(limit, emd, "--", color="tab:red", label="μs Fn")
+    per = "μs Fn" if result.criterion == "element" else "μs N′ L_ref"
+    axes[1].plot(limit, emd, "--", color="tab:red", label=per)
     axes[1].fill_betweenx(
         emd, 0, force, where=result.dynamic, color="tab:blue", alpha=0.2, label="dynamic"
     )

@@ -164,6 +164,54 @@ def criterion_of(case: Case, criterion: str | None, reference_length_m: float | 
     return chosen, float(length)
 
 
+def quasi_static_reach(
+    normal_force_n, static_friction, length_m, node: int, force_n: float
+) -> tuple[float, float]:
+    """Lengths of string above and below a tool that its force can drag against static
+    friction, treating the string as rigid (a quasi-static cross-check of the dynamic
+    fraction).
+
+    Going out from the tool's node, the static friction to overcome accumulates element by
+    element, ``Σ μ_s,e F_n,e``; the reach on each side is the length over which that sum stays
+    at most the tool's force (the last element counted in part, linearly). No dynamics, no
+    stiffness: an upper bound where the string is short and stiff against the wave length, a
+    plain reference elsewhere.
+
+    Parameters
+    ----------
+    normal_force_n : array_like, shape (n,)
+        Element normal force [N].
+    static_friction : array_like, shape (n,)
+        Static friction factor [-].
+    length_m : array_like, shape (n,)
+        Element lengths [m].
+    node : int
+        Node of the tool's force (0 = surface, n = bit).
+    force_n : float
+        Force amplitude of the tool [N], > 0.
+
+    Returns
+    -------
+    above_m, below_m : float
+        Reach towards the surface and towards the bit [m].
+    """
+    capacity = np.asarray(static_friction, dtype=float) * np.asarray(normal_force_n, dtype=float)
+    length = np.asarray(length_m, dtype=float)
+
+    def reach(cap: np.ndarray, lengths: np.ndarray) -> float:
+        total = np.cumsum(cap)
+        full = int(np.searchsorted(total, force_n, side="right"))  # elements fully dragged
+        out = float(np.sum(lengths[:full]))
+        if full < cap.size and cap[full] > 0:
+            before = total[full - 1] if full > 0 else 0.0
+            out += float(lengths[full] * (force_n - before) / cap[full])
+        return out
+
+    above = reach(capacity[:node][::-1], length[:node][::-1])
+    below = reach(capacity[node:], length[node:])
+    return above, below
+
+
 def best_distances(
     fraction, distance_m, *, tolerance: float = BEST_TOLERANCE, band: float = BAND_TOLERANCE
 ):

@@ -12,6 +12,7 @@ from drillwave.analysis.aot.criterion import (
     dynamic_fraction,
     element_force_amplitude,
     friction_limit_n,
+    quasi_static_reach,
 )
 from drillwave.analysis.coulomb import self_consistent_response
 from drillwave.frequency.solve import Source, solve
@@ -79,6 +80,10 @@ class AotResponse(Result):
         Reference length of the ``stand`` criterion [m].
     friction_limit_n : ndarray (n,)
         Static-friction limit of each element [N].
+    quasi_static_reach_m : tuple of float
+        Length of string above and below the (first) tool that its force can drag against the
+        accumulated static friction, the string taken as rigid [m]
+        (:func:`~drillwave.analysis.aot.criterion.quasi_static_reach`).
     """
 
     bit_depth_m: float
@@ -115,6 +120,7 @@ class AotResponse(Result):
     criterion: str = "stand"
     reference_length_m: float = 0.0
     friction_limit_n: np.ndarray | None = None
+    quasi_static_reach_m: tuple = ()
 
     def to_json(self) -> dict:
         """Plain JSON: node arrays (n+1) and element arrays (n); per-tool lists."""
@@ -143,6 +149,12 @@ class AotResponse(Result):
             "converged": bool(self.converged),
             "criterion": self.criterion,
             "reference_length_m": float(self.reference_length_m),
+            "quasi_static_reach_m": {
+                "above": float(self.quasi_static_reach_m[0]),
+                "below": float(self.quasi_static_reach_m[1]),
+            }
+            if self.quasi_static_reach_m
+            else {},
             "friction_limit_n": []
             if self.friction_limit_n is None
             else self.friction_limit_n.tolist(),
@@ -213,6 +225,18 @@ class AotResponse(Result):
             lines.append(
                 f"  {name}: {from_si(force, 'force', f):.2f} {f} at {freq:g} Hz, MD "
                 f"{from_si(md, 'length', length):.1f} {length}"
+            )
+        criterion = (
+            f"per {from_si(self.reference_length_m, 'length', length):.0f} {length} of string"
+            if self.criterion == "stand"
+            else "per element (eq. 4.11 as printed)"
+        )
+        lines.append(f"  static-friction limit {criterion}")
+        if self.quasi_static_reach_m:
+            above, below = (from_si(x, "length", length) for x in self.quasi_static_reach_m)
+            lines.append(
+                f"  quasi-static check: the first tool's force drags {above:.0f} {length} above "
+                f"and {below:.0f} {length} below it against static friction (rigid string)"
             )
         return "\n".join(lines)
 
@@ -358,6 +382,9 @@ def aot_response(
         criterion=rule,
         reference_length_m=reference,
         friction_limit_n=limit,
+        quasi_static_reach_m=quasi_static_reach(
+            normal, mu_s, grid.length_m, nodes[0], tools[0].force_n
+        ),
         case_units=case.units,
         case_label=case.name,
     )
