@@ -182,3 +182,190 @@ def test_a_key_given_twice_is_refused(tmp_path):
     with pytest.raises(InputError, match="'operation' is given twice") as info:
         load_case(path)
     assert info.value.where == "line 3"
+
+
+# ------------------------------------------------------------------------------------------
+# Fractions, capitals and the inch mark in a case file
+# ------------------------------------------------------------------------------------------
+
+FRACTION_CASE = """\
+units: oilfield
+well:
+  plan: {type: vertical, total_depth: 6000}
+  hole_diameter: 8-1/2 in
+string:
+  - {kind: drill_pipe, length: 5000 FT, od: 5 IN, id: 4.276 in, weight: 19.5 LB/FT}
+  - {kind: collar, length: 300, od: 6-1/2", id: 2 13/16 in}
+  - {kind: stabilizer, length: 5, od: 6.5, blade_od: '8-1/2"', id: "2 13/16"}
+  - {kind: bit, od: "8-1/2\\""}
+fluid: {density: 10 PPG, viscosity: 20 CP}
+friction: {cased: 0.2, open_hole: 0.3}
+operation: {wob: 20 KLBF, flow_rate: 500 GPM, rpm: 120 RPM}
+"""
+
+
+def test_fractions_capitals_and_inch_marks_in_a_case_file(tmp_path):
+    path = tmp_path / "fractions.yaml"
+    path.write_text(FRACTION_CASE)
+    case = load_case(path)
+    # Exact: 8-1/2 in = 0.2159 m, 2 13/16 in = 0.0714375 m, 6-1/2 in = 0.1651 m.
+    assert case.well.hole_diameter == 0.2159
+    assert case.string[1].od == 0.1651
+    assert case.string[1].id == 0.0714375
+    assert case.string[2].blade_od == 0.2159 and case.string[2].id == 0.0714375
+    assert case.bit.od == 0.2159
+    assert case.string[0].length == 1524.0
+    assert case.operation.wob == pytest.approx(20e3 * 4.4482216152605, rel=1e-15)
+    assert case.fluid.viscosity == 0.02
+
+
+def test_a_malformed_fraction_names_the_field():
+    data = minimal()
+    data["string"][1]["od"] = "6-1/0 in"
+    with pytest.raises(InputError, match="denominator of 1/0 is 0") as info:
+        case_from_mapping(data, source="case.yaml")
+    assert info.value.where == "string[1].od"
+    assert "8-1/2, 8 1/2, 2 13/16 or 5/8" in str(info.value)
+
+
+def test_a_unit_in_capitals_that_changes_meaning_names_the_field():
+    data = minimal()
+    data["string"][0]["length"] = "1 Mm"  # a megametre, never a millimetre
+    with pytest.raises(InputError, match="unknown unit 'Mm'") as info:
+        case_from_mapping(data, source="case.yaml")
+    assert info.value.where == "string[0].length"
+
+
+# ------------------------------------------------------------------------------------------
+# `#` after a number is a YAML comment: `weight: 19.5 #/ft` lost its unit
+# ------------------------------------------------------------------------------------------
+
+
+def test_a_pound_sign_comment_after_a_number_is_refused(tmp_path):
+    text = FRACTION_CASE.replace("weight: 19.5 LB/FT}", "weight: 19.5 LB/FT}\n  # a comment")
+    text = text.replace("hole_diameter: 8-1/2 in", "hole_diameter: 8.5 # inches, a comment")
+    text += "rig:\n  surface_mass: 35000 #/ft is nonsense here, but a unit was lost\n"
+    text += "  lines: 10 # lines\n  line_diameter: 1.5\n"
+    path = tmp_path / "pound.yaml"
+    path.write_text(text)
+    with pytest.raises(InputError, match="`#` starts a YAML comment") as info:
+        load_case(path)
+    assert info.value.where == "rig.surface_mass"
+    assert "write '35000 lb/ft'" in info.value.message
+    # Ordinary comments ("# inches", "# lines", "# a comment") are comments.
+    path.write_text(text.replace("35000 #/ft", "35000 # lb"))
+    assert load_case(path).rig.lines == 10
+
+
+def test_a_lost_unit_is_caught_in_a_block_mapping_of_an_si_case(tmp_path):
+    # In an SI case the bare 19.5 would be 19.5 kg/m: the unit the user meant is lost.
+    text = (
+        "units: si\n"
+        "well: {plan: {type: vertical, total_depth: 2000}, hole_diameter: 0.2159}\n"
+        "string:\n"
+        "  - kind: drill_pipe\n"
+        "    length: 1800\n"
+        "    od: 5 in\n"
+        "    weight: 19.5 #/ft\n"
+        "  - {kind: bit, od: 8.5 in}\n"
+        "fluid: {density: 1200}\n"
+    )
+    path = tmp_path / "si.yaml"
+    path.write_text(text)
+    with pytest.raises(InputError) as info:
+        load_case(path)
+    assert info.value.where == "string[0].weight"
+    assert "`#` starts a YAML comment" in info.value.message
+    assert "write '19.5 lb/ft'" in info.value.message
+    # Quoted, or without the space, `#` is no comment: "#/ft" is a unit name (lb/ft).
+    for written in ('"19.5 #/ft"', "19.5#/ft"):
+        path.write_text(text.replace("19.5 #/ft", written))
+        assert load_case(path).string[0].weight == pytest.approx(19.5 * 0.45359237 / 0.3048)
+
+
+def test_a_pound_sign_comment_in_a_flow_mapping_names_its_line(tmp_path):
+    # In a flow mapping the comment hides the rest of the line: broken YAML, and the error
+    # says which line's `#` did it.
+    text = (
+        "units: oilfield\n"
+        "well: {plan: {type: vertical, total_depth: 6000}, hole_diameter: 8.5}\n"
+        "string:\n"
+        "  - {kind: drill_pipe, length: 5000, od: 5, weight: 19.5 #/ft,\n"
+        "     joint_length: 31}\n"
+        "  - {kind: bit, od: 8.5}\n"
+        "fluid: {density: 10}\n"
+    )
+    path = tmp_path / "flow.yaml"
+    path.write_text(text)
+    with pytest.raises(InputError, match="broken YAML") as info:
+        load_case(path)
+    assert "line 4: `#` starts a YAML comment" in info.value.message
+    assert "'19.5 lb/ft'" in info.value.message
+
+
+# ------------------------------------------------------------------------------------------
+# Every schema problem is reported, not only the first
+# ------------------------------------------------------------------------------------------
+
+
+def broken_in_three_places():
+    data = minimal()
+    data["string"][1]["id"] = 7  # id >= od
+    data["friction"]["cased"] = -0.1
+    data["string"][0]["colour"] = "red"
+    return data
+
+
+def test_every_schema_problem_is_reported():
+    from drillwave.case import InputErrors
+
+    with pytest.raises(InputErrors) as info:
+        case_from_mapping(broken_in_three_places(), source="case.yaml")
+    err = info.value
+    assert [p.where for p in err.problems] == [
+        "string[0].colour",
+        "string[1].id",
+        "friction.cased",
+    ]
+    assert all(p.file == "case.yaml" and isinstance(p, InputError) for p in err.problems)
+    assert isinstance(err, InputError)  # callers catching InputError still do
+    # str() stays one line: the first problem and how many more.
+    text = str(err)
+    assert "\n" not in text
+    assert text.startswith("case.yaml:string[0].colour: unknown field")
+    assert text.endswith("(and 2 more)")
+    assert err.where == "string[0].colour" and err.file == "case.yaml"
+
+
+def test_a_single_problem_is_a_plain_input_error():
+    from drillwave.case import InputErrors, problems_of
+
+    data = minimal()
+    data["string"][1]["id"] = 7
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data, source="case.yaml")
+    assert not isinstance(info.value, InputErrors)
+    assert problems_of(info.value) == (info.value,)
+
+
+def test_replace_reports_every_problem_under_its_section(vibounce_case):
+    from drillwave.case import InputErrors
+
+    with pytest.raises(InputErrors) as info:
+        vibounce_case.replace(operation={"bit_depth": "-5 ft", "wob": "1 Mm"})
+    wheres = [p.where for p in info.value.problems]
+    assert wheres == ["operation.bit_depth", "operation.wob"]
+    assert {p.parameter for p in info.value.problems} == {"operation"}
+    assert info.value.parameter == "operation"
+
+
+def test_a_comment_problem_and_schema_problems_together(tmp_path):
+    from drillwave.case import InputErrors
+
+    text = FRACTION_CASE.replace("weight: 19.5 LB/FT}", "weight: 19.5 #/ft\n     }")
+    text = text.replace("id: 4.276 in", "id: 6 in")  # id >= od
+    path = tmp_path / "two.yaml"
+    path.write_text(text)
+    with pytest.raises(InputErrors) as info:
+        load_case(path)
+    assert [p.where for p in info.value.problems] == ["string[0].weight", "string[0].id"]

@@ -41,7 +41,7 @@ from drillwave.analysis.modes import modes
 from drillwave.analysis.spectra import formation_spectra, spectra
 from drillwave.analysis.torque_drag import broomstick, torque_drag
 from drillwave.case import Case, as_case, embedded_case_names, load_case
-from drillwave.errors import InputError
+from drillwave.errors import InputError, InputErrors
 from drillwave.io.surveys import read_survey as survey
 from drillwave.model import StringModel, build_model
 from drillwave.reporting import demo, demo_cases, report
@@ -52,6 +52,7 @@ __version__ = "0.1.0"
 __all__ = [
     "Case",
     "InputError",
+    "InputErrors",
     "Result",
     "StringModel",
     "__version__",

@@ -7,7 +7,20 @@ with its unit (``"5 in"``, ``"19.5 lb/ft"``, ``"10 ppg"``). Relative paths are r
 case file.
 
 Every error is an :class:`~drillwave.errors.InputError` naming the file, the field path
-(``string[2].id``) and the rule, e.g. ``id (5 in) must be smaller than od (4 in)``.
+(``string[2].id``) and the rule, e.g. ``id (5 in) must be smaller than od (4 in)``. A case with
+several problems raises :class:`InputErrors`: every problem found, each an InputError in
+``problems`` (the command line prints one ``error:`` line each, at most 10); ``str()`` is the
+first problem and ``(and N more)``.
+
+``#`` starts a YAML comment, also right after a number: ``weight: 19.5 #/ft`` is the bare
+number 19.5 with the comment ``#/ft``. The loader reads the raw line behind every plain number
+of a case file and refuses a number followed by a comment that starts ``#/`` (``write 19.5
+lb/ft``); in a flow mapping (``{weight: 19.5 #/ft, ...}``) the comment hides the rest of the
+line, which is usually broken YAML, and the error names the line with the ``#``. Not
+detectable: a quoted ``"19.5 #/ft"`` is not a comment and is read as lb/ft (``#/ft`` is a unit
+name); ``19.5#/ft`` (no space) is not a comment either; a mapping handed to
+:func:`case_from_mapping` has no lines to look at; and a comment that does not start with
+``#/`` (``19.5 # lb/ft``) is taken as a comment.
 
 Defaults that a field takes when it is left out are stated in its description below; nothing
 the user wrote is ever replaced. Friction factors have **no** default: an analysis that needs
@@ -16,6 +29,7 @@ them refuses a case without a ``friction`` section.
 
 from __future__ import annotations
 
+import re
 from importlib import resources
 from os import PathLike
 from pathlib import Path
@@ -25,8 +39,20 @@ import pydantic
 import yaml
 from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo
 
-from drillwave.errors import InputError
+from drillwave.errors import MAX_PROBLEMS, InputError, InputErrors, problems_of  # noqa: F401
 from drillwave.units import DEFAULT_UNITS, from_si, to_si
+
+
+def _combined(problems: list[InputError]) -> InputError:
+    """The one problem, or :class:`InputErrors` for several (at least one)."""
+    return problems[0] if len(problems) == 1 else InputErrors(problems)
+
+
+def _raise_all(problems: list[InputError]) -> None:
+    """Raise :func:`_combined` of the problems, if there are any."""
+    if problems:
+        raise _combined(problems)
+
 
 COMPONENT_KINDS = (
     "drill_pipe",
@@ -524,10 +550,13 @@ class Case(_Model):
         try:
             case = _validated(data, source=self.source)
         except InputError as exc:
-            top = (exc.where or "").split(".")[0].split("[")[0]
-            if top in sections:
-                raise InputError(exc.message, parameter=top, where=exc.where) from None
-            raise
+            problems = []
+            for problem in problems_of(exc):
+                top = (problem.where or "").split(".")[0].split("[")[0]
+                if top in sections:
+                    problem = InputError(problem.message, parameter=top, where=problem.where)
+                problems.append(problem)
+            raise _combined(problems) from None
         return case.model_copy(update={"source": self.source, "base_dir": self.base_dir})
 
 
@@ -647,9 +676,16 @@ def _message(err: dict) -> str:
     return msg
 
 
-def _raise_validation(exc: pydantic.ValidationError, source: str) -> None:
-    err = exc.errors()[0]
-    raise InputError(_message(err), file=source, where=_format_loc(err["loc"]) or None) from None
+def _validation_problems(exc: pydantic.ValidationError, source: str) -> list[InputError]:
+    """Every error pydantic found, as InputErrors naming the field (duplicates dropped)."""
+    problems: list[InputError] = []
+    seen: set[tuple[str, str]] = set()
+    for err in exc.errors():
+        where, message = _format_loc(err["loc"]), _message(err)
+        if (where, message) not in seen:
+            seen.add((where, message))
+            problems.append(InputError(message, file=source, where=where or None))
+    return problems
 
 
 def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None = None) -> Case:
@@ -667,27 +703,43 @@ def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None
     Raises
     ------
     InputError
-        Naming ``source``, the field path and the rule broken.
+        Naming ``source``, the field path and the rule broken; :class:`InputErrors` (every
+        problem in ``problems``) when several rules are broken.
     """
     case = _validated(data, source=source)
     return case.model_copy(update={"source": source, "base_dir": base_dir})
 
 
 def _validated(data: Any, *, source: str) -> Case:
-    """The schema check of a case mapping (loading and :meth:`Case.replace` alike)."""
+    """The schema check of a case mapping (loading and :meth:`Case.replace` alike): every
+    problem found is raised together (:class:`InputErrors`)."""
     if not isinstance(data, dict):
         raise InputError(
             "a case file must be a YAML mapping (name:, well:, string:, ...)", file=source
         )
+    commented = list(_numbers_before_comments(data))
+    problems = [
+        InputError(_comment_message(number), file=source, where=where or None)
+        for where, number in commented
+    ]
     units = data.get("units", "oilfield")
     if units not in ("oilfield", "si"):
-        raise InputError(
-            f"'{units}' is not allowed: units must be oilfield or si", file=source, where="units"
+        problems.append(
+            InputError(
+                f"'{units}' is not allowed: units must be oilfield or si",
+                file=source,
+                where="units",
+            )
         )
+        _raise_all(problems)
     try:
-        return Case.model_validate(data, context={"units": units})
+        case = Case.model_validate(data, context={"units": units})
     except pydantic.ValidationError as exc:
-        _raise_validation(exc, source)
+        flagged = {where for where, _ in commented}
+        problems += [p for p in _validation_problems(exc, source) if p.where not in flagged]
+        raise _combined(problems) from None
+    _raise_all(problems)
+    return case
 
 
 def embedded_case_names() -> list[str]:
@@ -738,15 +790,98 @@ def _load_file(path: Path, *, source: str) -> Case:
         mark = getattr(exc, "problem_mark", None)
         where = f"line {mark.line + 1}" if mark is not None else None
         problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        raise InputError(f"broken YAML: {problem}", file=source, where=where) from None
+        hint = _comment_hint(text, mark.line if mark is not None else None)
+        raise InputError(f"broken YAML: {problem}{hint}", file=source, where=where) from None
     if data is None:
         raise InputError("the file is empty", file=source)
     return case_from_mapping(data, source=source, base_dir=str(path.parent.resolve()))
 
 
+_UNIT_COMMENT = re.compile(r"[ \t]+(#/[^\s,\]}]*)")
+"""A comment right after a number that reads as the pound sign of a unit: `` #/ft``."""
+_NUMBER_THEN_UNIT_COMMENT = re.compile(
+    r"(?:^|[\s:,\[{-])([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)[ \t]+(#/[^\s,\]}]*)"
+)
+
+
+class _CommentedNumber:
+    """Mixin of a YAML number that a ``#/...`` comment follows on its line (the unit lost)."""
+
+    comment: str = ""
+    text: str = ""
+
+
+class _CommentedFloat(_CommentedNumber, float):
+    pass
+
+
+class _CommentedInt(_CommentedNumber, int):
+    pass
+
+
+def _comment_message(number: _CommentedNumber) -> str:
+    written = f"{number.text} {number.comment}"
+    return (
+        f"'{written}': `#` starts a YAML comment, so this was read as the bare number "
+        f"{number.text} and '{number.comment}' was lost; write '{number.text} "
+        f'lb{number.comment[1:]}\' (or quote it: "{written}")'
+    )
+
+
+def _numbers_before_comments(data: Any, where: str = ""):
+    """(field path, number) for every number of the loaded data that the loader marked as
+    followed by a ``#/...`` comment (:class:`_CommentedNumber`)."""
+    if isinstance(data, _CommentedNumber):
+        yield where, data
+    elif isinstance(data, dict):
+        for key, value in data.items():
+            yield from _numbers_before_comments(value, f"{where}.{key}" if where else str(key))
+    elif isinstance(data, list):
+        for i, value in enumerate(data):
+            yield from _numbers_before_comments(value, f"{where}[{i}]")
+
+
+def _comment_hint(text: str, line: int | None) -> str:
+    """For broken YAML: the last line up to the error's that has a number followed by a
+    ``#/...`` comment, which hid the rest of that line."""
+    lines = text.splitlines()
+    last = len(lines) - 1 if line is None else min(line, len(lines) - 1)
+    for number in range(last, -1, -1):
+        if lines[number].lstrip().startswith("#"):
+            continue  # a comment line: nothing of it is read
+        match = _NUMBER_THEN_UNIT_COMMENT.search(lines[number])
+        if match:
+            value, comment = match.groups()
+            return (
+                f" (line {number + 1}: `#` starts a YAML comment, so '{value} {comment}' lost "
+                f"its unit and the rest of the line; write '{value} lb{comment[1:]}')"
+            )
+    return ""
+
+
 class _UniqueKeyLoader(yaml.SafeLoader):
     """PyYAML's safe loader, refusing a key given twice in one mapping (YAML says keys are
-    unique; PyYAML would silently keep the last)."""
+    unique; PyYAML would silently keep the last), and marking a plain number that a ``#/...``
+    comment follows on its line (:class:`_CommentedNumber`)."""
+
+    def _commented(self, node, value):
+        mark = node.end_mark
+        buffer = getattr(mark, "buffer", None)
+        if node.style is not None or buffer is None or isinstance(value, bool):
+            return value
+        end = buffer.find("\n", mark.pointer)
+        match = _UNIT_COMMENT.match(buffer[mark.pointer : end if end >= 0 else None])
+        if match is None:
+            return value
+        marked = (_CommentedInt if isinstance(value, int) else _CommentedFloat)(value)
+        marked.comment, marked.text = match.group(1), node.value
+        return marked
+
+    def construct_yaml_int(self, node):
+        return self._commented(node, super().construct_yaml_int(node))
+
+    def construct_yaml_float(self, node):
+        return self._commented(node, super().construct_yaml_float(node))
 
     def construct_mapping(self, node, deep=False):
         seen = set()
@@ -758,6 +893,10 @@ class _UniqueKeyLoader(yaml.SafeLoader):
                 )
             seen.add(key)
         return super().construct_mapping(node, deep=deep)
+
+
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
+_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:float", _UniqueKeyLoader.construct_yaml_float)
 
 
 def resolve_path(case: Case, relative: str) -> Path:

@@ -145,3 +145,54 @@ def whole_number_argument(
     if not number.is_integer() or number < minimum or (maximum is not None and number > maximum):
         raise InputError(message, parameter=parameter)
     return int(number)
+
+
+MAX_PROBLEMS = 10
+"""How many problems of one input the command line prints (then ``... and N more``)."""
+
+
+class InputErrors(InputError):
+    """Several problems of one input (a case file): every one found, in order.
+
+    ``str()`` and :meth:`one_line` give the first problem with ``(and N more)``; ``file``,
+    ``where`` and ``parameter`` are the first problem's.
+
+    Parameters
+    ----------
+    problems : sequence of InputError
+        At least one; each names its own file and field.
+
+    Attributes
+    ----------
+    problems : tuple of InputError
+        All the problems.
+    """
+
+    def __init__(self, problems):
+        problems = tuple(problems)
+        if not problems:
+            raise ValueError("InputErrors needs at least one problem")
+        first = problems[0]
+        more = len(problems) - 1
+        super().__init__(
+            f"{first.message} (and {more} more)" if more else first.message,
+            file=first.file,
+            where=first.where,
+        )
+        self.parameter = first.parameter
+        self.problems = problems
+
+
+def problems_of(error: InputError) -> tuple[InputError, ...]:
+    """Every problem an error carries: its ``problems``, or the error itself.
+
+    Parameters
+    ----------
+    error : InputError
+        Any input error (an :class:`InputErrors` or a single one).
+
+    Returns
+    -------
+    tuple of InputError
+    """
+    return tuple(getattr(error, "problems", None) or (error,))

@@ -5,14 +5,34 @@ the case's unit system or as strings with their unit (``"19.5 lb/ft"``, ``"10 pp
 converted once, here, by :func:`to_si`.
 
 Unit names are looked up in an exact synonym table (:data:`SYNONYMS`) before pint parses them;
-nothing is matched by substring.
+nothing is matched by substring. A name written in other capitals (``GPM``, ``PPG``, ``FT``,
+``KLBF``, ``CP``) is accepted only where case cannot change its meaning (see
+:func:`case_insensitive_names`): never for a single letter (``m``/``M``, ``s``/``S``,
+``g``/``G``, ``N``/``n``), an SI prefix on an SI unit (``mm``/``Mm``, ``kN``, ``MPa``/``mPa``,
+``kg``), a name whose lower case is shared by different units, or a spelling that is itself
+another unit (``PA`` is the petaampere, ``Gal`` the galileo, ``Min`` the megainch).
+
+Numbers are decimals (``8.5``, ``2.85e6``) or, as engineers write diameters, a whole number
+and a fraction: ``8-1/2 in``, ``8 1/2 in``, ``2 13/16 in``, ``5/8 in``, ``1-1/2 ft`` (whole
+numbers only, a denominator > 0, the fraction of a mixed number below 1). ``"`` is the inch
+(``12-1/4"``): YAML keeps it in a plain scalar (``od: 12-1/4"``) or a single-quoted one
+(``'12-1/4"'``); inside a double-quoted scalar it must be escaped (``"12-1/4\\""``).
+
+Conversions are exact where the units' definitions are: the number is read as the decimal or
+fraction written, each unit's factor is taken exactly from pint's definitions (the decimals
+and ratios they are written with: 1 yd = 0.9144 m, 1 ft = 1/3 yd, 1 grain = 64.79891 mg,
+1 lb = 7000 grain, g₀ = 9.80665 m/s², 1 gal = 231 in³), and the product is rounded once to a
+float: ``8-1/2 in`` and ``8.5 in`` are both 0.2159 m, ``1-1/2 ft`` is 0.4572 m, ``10300 ft``
+is 3139.44 m. A factor with π in it (degrees, rpm) is pint's float.
 """
 
 from __future__ import annotations
 
+import functools
 import math
 import re
 from collections.abc import Mapping
+from fractions import Fraction
 
 import pint
 
@@ -300,40 +320,215 @@ cases and metres in SI cases; WOB is klbf in oilfield cases; damping per length 
 # Kinds that are aliases of a physical dimension for conversion purposes.
 _KIND_DIMENSION = {"diameter": "length", "modulus": "pressure", "wob": "force"}
 
-_NUMBER_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
+MD_TOLERANCE = 1e-9
+"""Relative tolerance of a bit depth compared with the end of a well path: a depth at most
+``MD_TOLERANCE × MD`` beyond the last MD (float round-off: 10300 ft reaches metres by several
+routes, a plan's end is a sum of sections) is accepted, and the string is placed with the bit
+at the last MD (``drillwave.string.builder.build_grid``); beyond that it is refused."""
+
+_DECIMAL = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+_NUMBER_UNIT = re.compile(rf"^\s*({_DECIMAL})\s*(.*?)\s*$")
+
+# A whole number and a fraction as engineers write them: "8-1/2", "8 1/2", "2 13/16", "5/8",
+# with an optional sign in front. Whatever follows the denominator starts the unit; it may not
+# be another digit, point, slash or sign ("8-1/2.5", "1/2/3", "-1/2-3" are malformed).
+_FRACTION = re.compile(r"^\s*([-+]?)(?:(\d+)(?:-|\s+))?(\d+)/(\d+)(?![\d./+-])\s*(.*?)\s*$")
+# What is left for the unit after a number when the text was a malformed fraction: "/2 in"
+# (of "1//2 in", "-1/2-3 in"), "-1/2 in" (of "8.5-1/2 in"), "1/2/3 in" (of "8 1/2/3 in").
+_BROKEN_FRACTION = re.compile(r"^(?:[-+]\s*\d|[\d.]*/+\s*[\d.])")
+_FRACTION_FORMS = (
+    "write a whole number and a fraction as 8-1/2, 8 1/2, 2 13/16 or 5/8 (whole numbers, "
+    "a denominator > 0) or a decimal (8.5), followed by the unit"
+)
+_LONGEST_EXACT = 60
+"""Longer number texts (or exponents beyond ±400) are read as floats, not exact fractions."""
+
+
+def _split(value: str) -> tuple[Fraction | float, str]:
+    """A quantity text as its number (exact where possible) and its unit name (maybe "")."""
+    match = _FRACTION.match(value)
+    if match is not None:
+        sign, whole, numerator, denominator, unit = match.groups()
+        if int(denominator) == 0:
+            raise InputError(
+                f"'{value}' is not a number with a unit: the denominator of "
+                f"{numerator}/{denominator} is 0; {_FRACTION_FORMS}"
+            )
+        fraction = Fraction(int(numerator), int(denominator))
+        if whole is not None and fraction >= 1:
+            raise InputError(
+                f"'{value}' is not a number with a unit: the fraction of {whole} and "
+                f"{numerator}/{denominator} must be below 1; {_FRACTION_FORMS}"
+            )
+        number = int(whole or 0) + fraction
+        return (-number if sign == "-" else number), unit
+    match = _NUMBER_UNIT.match(value)
+    if match is None:
+        hint = f"; {_FRACTION_FORMS}" if "/" in value else " (e.g. '5 in', '10 ppg')"
+        raise InputError(f"'{value}' is not a number with a unit{hint}")
+    text, unit = match.groups()
+    if _BROKEN_FRACTION.match(unit):
+        raise InputError(f"'{value}' is not a number with a unit: {_FRACTION_FORMS}")
+    number = float(text)
+    if not math.isfinite(number) or number == 0 or len(text) > _LONGEST_EXACT:
+        return number, unit
+    if not 1e-300 < abs(number) < 1e300:  # keep exact powers of ten small
+        return number, unit
+    return Fraction(text), unit
+
+
+_SI_PREFIXES = ("da", "Y", "Z", "E", "P", "T", "G", "M", "k", "h", "d", "c", "m", "µ", "u", "n")
+_SI_PREFIXES += ("p", "f", "a", "z", "y")
+_SI_SYMBOLS = frozenset(
+    {"m", "g", "s", "A", "K", "mol", "cd", "N", "Pa", "J", "W", "Hz", "L", "l", "V", "C", "T"}
+)
+"""SI unit symbols; one with an SI prefix (``mm``, ``kN``, ``MPa``) is case-sensitive."""
+_WORD = re.compile(r"[A-Za-zµ]+")
+
+
+def _symbols(word: str) -> bool:
+    """Whether ``word`` is one or more SI symbols, each maybe prefixed (``N``, ``kN``, ``Nm``)."""
+    if word in _SI_SYMBOLS:
+        return True
+    for prefix in ("", *_SI_PREFIXES):
+        for symbol in _SI_SYMBOLS:
+            head = prefix + symbol
+            if word.startswith(head) and len(head) < len(word) and _symbols(word[len(head) :]):
+                return True
+    return False
+
+
+def _case_matters(name: str) -> bool:
+    """Whether a table name's meaning could change with its case: one of its words is a single
+    letter (``m``, ``s``, ``N``), an SI prefix on an SI symbol (``mm``, ``kN``, ``MPa``) or SI
+    symbols run together (``Nm``, which is ``nm`` in other capitals)."""
+    for word in _WORD.findall(name):
+        if len(word) == 1:
+            return True
+        if word in _SI_SYMBOLS:
+            continue  # "Pa", "Hz", "mol": their other spellings pint knows are refused
+        if any(word.startswith(p) and word[len(p) :] in _SI_SYMBOLS for p in _SI_PREFIXES):
+            return True
+        if _symbols(word):
+            return True
+    return False
+
+
+@functools.cache
+def case_insensitive_names() -> Mapping[str, str]:
+    """The table names accepted in any capitals: lower-case spelling → the name in the table.
+
+    Built from :data:`SYNONYMS` itself. A name is in it when every table name with the same
+    lower case means the same unit (``cp`` and ``cP``, ``hz`` and ``Hz``; not ``mPa.s`` and
+    ``MPa``) and no word of it is a single letter or an SI prefix on an SI symbol
+    (:func:`_case_matters`: ``mm``, ``kN``, ``MPa``, ``kg``, ``N.m``, ``rad/s`` are not in it).
+    :func:`unit_of` also refuses a spelling that pint knows as another unit (``PA``, ``Gal``).
+
+    Returns
+    -------
+    Mapping of str to str
+        E.g. ``{"gpm": "gpm", "klbf": "klbf", "ft": "ft", "cp": "cP", ...}``.
+    """
+    meanings: dict[str, set[str]] = {}
+    for key, spelled in SYNONYMS.items():
+        meanings.setdefault(key.lower(), set()).add(spelled)
+    out: dict[str, str] = {}
+    for key in SYNONYMS:
+        folded = key.lower()
+        if folded == key.upper() or len(meanings[folded]) > 1:
+            continue  # nothing to fold (no letters), or an ambiguous lower case
+        if any(_case_matters(k) for k in SYNONYMS if k.lower() == folded):
+            continue
+        out.setdefault(folded, key)
+    return out
+
+
+def _pint_knows(spelling: str) -> bool:
+    """Whether pint reads ``spelling`` (exactly as written) as a unit."""
+    try:
+        ureg.parse_units(spelling)
+    except Exception:  # noqa: BLE001 - any refusal means "not a unit pint knows"
+        return False
+    return True
+
+
+@functools.lru_cache(maxsize=4096)
+def _table_name(name: str) -> str | None:
+    """The :data:`SYNONYMS` key a unit name is: exactly, without spaces, or in other capitals
+    where :func:`case_insensitive_names` allows it (and pint does not know the spelling as
+    another unit). None if it is none of these."""
+    key = " ".join(name.split())
+    for candidate in (key, key.replace(" ", "")):
+        if candidate in SYNONYMS:
+            return candidate
+    folded = case_insensitive_names()
+    for candidate in (key, key.replace(" ", "")):
+        found = folded.get(candidate.lower())
+        if found is None:
+            continue
+        written = _WORD.findall(candidate)
+        table = _WORD.findall(found)
+        if any(w != t and _pint_knows(w) for w, t in zip(written, table, strict=False)):
+            return None  # "PA" is the petaampere, "Gal" the galileo: not pascal, gallon
+        return found
+    return None
+
+
+def _unknown(name: str, part: str | None = None) -> InputError:
+    """An unknown-unit error, pointing at a different case of a case-sensitive table name."""
+    part = name if part is None else part
+    same = sorted(k for k in SYNONYMS if k.lower() == " ".join(part.split()).lower() and k != part)
+    hint = ""
+    if same:
+        hint = (
+            f" ('{part}' is not {' or '.join(repr(k) for k in same)}: unit names whose case"
+            " changes the meaning, such as mm/Mm, m/M, s/S, N/n, g/G, are case-sensitive)"
+        )
+    return InputError(f"unknown unit '{name}'{hint}")
 
 
 _TOKEN = re.compile(r"^([A-Za-z°\"%#µ]+)(?:\^|\*\*)?(-?\d+)?$")
 
 
 def unit_of(name: str) -> pint.Unit:
-    """The pint unit for an exactly spelled unit name.
+    """The pint unit for a unit name spelled as in the table.
 
-    The name is looked up in :data:`SYNONYMS`; failing that, it may be a product or quotient
-    of synonyms with integer powers (``"lbf*s/ft^2"``, ``"kN.m"``, ``"m3/s"``), each factor
-    spelled exactly as in the table. Nothing else is guessed (pint's plural and prefix
-    guessing, which would read ``"fts"`` as feet, is not used).
+    The name is looked up in :data:`SYNONYMS` (exactly, or in other capitals where
+    :func:`case_insensitive_names` allows it: ``GPM``, ``KLBF``, ``CP``); failing that, it may
+    be a product or quotient of such names with integer powers (``"lbf*s/ft^2"``, ``"kN.m"``,
+    ``"m3/s"``). Nothing else is guessed (pint's plural and prefix guessing, which would read
+    ``"fts"`` as feet, is not used).
+
+    Parameters
+    ----------
+    name : str
+        The unit name.
+
+    Returns
+    -------
+    pint.Unit
 
     Raises
     ------
     InputError
         If the name is not made of known unit names.
     """
-    key = " ".join(name.split())
-    if key in SYNONYMS:
-        return _parse(SYNONYMS[key], name)
-    compact = key.replace(" ", "")
-    if compact in SYNONYMS:
-        return _parse(SYNONYMS[compact], name)
+    table = _table_name(name)
+    if table is not None:
+        return _parse(SYNONYMS[table], name)
+    compact = "".join(name.split())
     unit = ureg.dimensionless
     for i, part in enumerate(compact.split("/")):
         for factor in re.split(r"[*·.]", part):
             if factor == "1" and i == 0:
                 continue
             match = _TOKEN.match(factor)
-            if not factor or match is None or match.group(1) not in SYNONYMS:
-                raise InputError(f"unknown unit '{name}'")
-            base = _parse(SYNONYMS[match.group(1)], name) ** int(match.group(2) or 1)
+            if not factor or match is None:
+                raise _unknown(name)
+            found = _table_name(match.group(1))
+            if found is None:
+                raise _unknown(name, match.group(1))
+            base = _parse(SYNONYMS[found], name) ** int(match.group(2) or 1)
             unit = unit / base if i > 0 else unit * base
     return unit
 
@@ -361,8 +556,102 @@ def _si_unit(kind: str) -> pint.Unit:
         raise KeyError(f"unknown quantity kind {kind!r}") from None
 
 
+_DENOMINATOR = 10**6
+"""Largest denominator of a ratio in a unit definition (``foot = yard / 3``, 1/180 of π)."""
+
+
+@functools.cache
+def _definition_value(scale: float) -> Fraction:
+    """The exact number a unit definition's float stands for: the decimal it was written as
+    (``0.9144``, ``64.79891``: the float's shortest repr, at most 15 digits) or a ratio of
+    small whole numbers (``1/3``, ``1/36``) when it rounds to exactly this float; else the
+    float's own binary value (π)."""
+    exact = Fraction(scale)
+    if scale == 0 or not math.isfinite(scale):
+        return exact
+    text = repr(scale)
+    digits = text.lower().split("e")[0].replace("-", "").replace(".", "").strip("0")
+    if len(digits) <= 15:
+        return Fraction(text)
+    ratio = exact.limit_denominator(_DENOMINATOR)
+    return ratio if float(ratio) == scale else exact
+
+
+@functools.cache
+def _root_scale(name: str) -> Fraction:
+    """A pint unit name's size in pint's root units, exactly, from its definition chain
+    (pound = 7000 grain, grain = 64.79891 mg, foot = yard / 3, yard = 0.9144 m ...).
+
+    Raises
+    ------
+    ValueError
+        For a unit that is not a plain multiple (an offset or logarithmic unit).
+    """
+    definition = ureg._units[ureg.get_name(name)]
+    if definition.is_base or name.startswith("["):
+        return Fraction(1)
+    if type(definition.converter).__name__ != "ScaleConverter":
+        raise ValueError(f"{name} is not a multiple of its reference")
+    scale = _definition_value(float(definition.converter.scale))
+    for part, power in (definition.reference or {}).items():
+        if part.startswith("["):
+            continue
+        if float(power) != int(power):
+            raise ValueError(f"{name}: a fractional power")
+        scale *= _root_scale(part) ** int(power)
+    return scale
+
+
+@functools.cache
+def _exact_factor(unit: pint.Unit, target: pint.Unit) -> Fraction | float:
+    """The factor from ``unit`` to ``target``, exact from the units' definitions
+    (:func:`_root_scale`), or pint's float where that cannot be formed or disagrees with pint
+    beyond round-off.
+
+    Raises
+    ------
+    pint.errors.DimensionalityError
+        The units do not convert.
+    """
+    approximate = float(Q_(1.0, unit).to(target).magnitude)
+    factor = Fraction(1)
+    try:
+        for container, sign in ((unit, 1), (target, -1)):
+            for part, power in container._units.items():
+                if float(power) != int(power):
+                    return approximate
+                factor *= _root_scale(part) ** (sign * int(power))
+    except (AttributeError, KeyError, TypeError, ValueError, ZeroDivisionError, RecursionError):
+        return approximate
+    except pint.errors.PintError:
+        return approximate
+    if approximate == 0 or abs(float(factor) / approximate - 1.0) > 1e-12:
+        return approximate
+    return factor
+
+
+def _times(number: Fraction | float, factor: Fraction | float) -> float:
+    """``number × factor`` rounded once to a float (inf where it overflows)."""
+    if isinstance(number, Fraction) and isinstance(factor, Fraction):
+        product = number * factor
+        try:
+            return float(product)
+        except OverflowError:
+            return math.inf if product > 0 else -math.inf
+    return float(number) * float(factor)
+
+
+def _exact_number(value: float) -> Fraction | float:
+    """A finite number as the exact fraction of its value (ints and floats alike)."""
+    if isinstance(value, int) or math.isfinite(value):
+        return Fraction(value)
+    return value
+
+
 def convert(value: float, from_unit: str, to_unit: str) -> float:
     """Convert a plain number between two unit names (both looked up by :func:`unit_of`).
+
+    Exact where the units' definitions are (``convert(1, "ft", "m")`` is 0.3048).
 
     Parameters
     ----------
@@ -381,11 +670,14 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
     InputError
         On an unknown unit or units of different dimensions.
     """
-    quantity = Q_(value, unit_of(from_unit))
+    source, target = unit_of(from_unit), unit_of(to_unit)
     try:
-        return float(quantity.to(unit_of(to_unit)).magnitude)
+        factor = _exact_factor(source, target)
     except pint.errors.DimensionalityError as exc:
         raise InputError(f"cannot convert '{from_unit}' to '{to_unit}'") from exc
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        return float(Q_(value, source).to(target).magnitude)
+    return _times(_exact_number(value), factor)
 
 
 def to_si(value: object, kind: str, system: str = "si") -> float:
@@ -395,7 +687,9 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
     ----------
     value : float, int or str
         A bare number (taken in the default unit of ``kind`` in ``system``, see
-        :data:`DEFAULT_UNITS`) or a string ``"<number> <unit>"`` such as ``"19.5 lb/ft"``.
+        :data:`DEFAULT_UNITS`) or a string ``"<number> <unit>"`` such as ``"19.5 lb/ft"``; the
+        number may be a whole number and a fraction (``"8-1/2 in"``, ``"2 13/16 in"``,
+        ``"5/8 in"``).
     kind : str
         The quantity kind: ``length``, ``diameter``, ``force``, ``density``, ``torque`` ...
     system : {'oilfield', 'si'}
@@ -404,47 +698,48 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
     Returns
     -------
     float
-        The value in SI (angles in radians, rotary speeds in rad/s, frequencies in Hz).
+        The value in SI (angles in radians, rotary speeds in rad/s, frequencies in Hz), exact
+        where the unit's definition is (module docstring).
 
     Raises
     ------
     InputError
-        On an unknown unit, a unit of the wrong dimension, or a value that is not a number.
+        On an unknown unit, a unit of the wrong dimension, a malformed fraction, or a value
+        that is not a number.
     """
     if system not in DEFAULT_UNITS:
         raise InputError(f"unit system '{system}' is not one of oilfield, si")
     if isinstance(value, bool):
         raise InputError(f"expected a number or a quantity with unit, got {value!r}")
+    number: Fraction | float
     if isinstance(value, int | float):
-        number, unit_name = float(value), DEFAULT_UNITS[system][kind]
+        if not math.isfinite(value):
+            raise InputError(f"value {value!r} is not finite")
+        number, unit_name = _exact_number(value), DEFAULT_UNITS[system][kind]
     elif isinstance(value, str):
-        match = _NUMBER_UNIT.match(value)
-        if match is None:
-            raise InputError(f"'{value}' is not a number with a unit (e.g. '5 in', '10 ppg')")
-        number = float(match.group(1))
-        unit_name = match.group(2) or DEFAULT_UNITS[system][kind]
+        number, unit_name = _split(value)
+        unit_name = unit_name or DEFAULT_UNITS[system][kind]
     else:
         raise InputError(f"expected a number or a quantity with unit, got {value!r}")
     if not math.isfinite(number):
         raise InputError(f"value {value!r} is not finite")
     unit = unit_of(unit_name)
     target = _si_unit(kind)
-    key = " ".join(unit_name.split())
+    key = _table_name(unit_name)
     # pint takes the radian as dimensionless, so it would read 1 Hz as 1 rad/s. A cycle is
     # 2π rad: convert between cycle rates and angular rates explicitly.
     if kind == "frequency" and key in ANGULAR_RATE_UNITS:
-        return float(Q_(number, unit).to("radian / second").magnitude) / (2.0 * math.pi)
+        return float(Q_(float(number), unit).to("radian / second").magnitude) / (2.0 * math.pi)
     if kind == "angular_velocity" and key in CYCLE_RATE_UNITS:
-        return float(Q_(number, unit).to("hertz").magnitude) * 2.0 * math.pi
-    quantity = Q_(number, unit)
+        return float(Q_(float(number), unit).to("hertz").magnitude) * 2.0 * math.pi
     try:
-        converted = quantity.to(target)
+        factor = _exact_factor(unit, target)
     except pint.errors.DimensionalityError:
         raise InputError(
             f"unit '{unit_name}' of {value!r} is not a {kind.replace('_', ' ')} unit"
             f" (expected something convertible to {target:~})"
         ) from None
-    return float(converted.magnitude)
+    return _times(number, factor)
 
 
 def from_si(value, kind: str, unit_name: str):

@@ -234,3 +234,21 @@ def test_every_analysis_takes_a_model(vibounce_case, horizontal_aot_case):
     ]
     for function, model, kwargs in calls:
         assert function(model, **kwargs).to_json() == function(model.case, **kwargs).to_json()
+
+
+def test_a_model_keeps_its_motion_and_depth(vibounce_case):
+    # A torsional model handed to modes is analysed in torsion (not silently as axial), a
+    # name builds a model like a case does, and a model with another depth is refused by the
+    # single-depth analyses that take a depth.
+    import drillwave as dw
+
+    torsion = dw.build_model("vibounce", motion="torsional")
+    assert torsion.case == vibounce_case
+    by_model = dw.modes(torsion, count=3).frequencies_hz
+    by_case = dw.modes(vibounce_case, motion="torsional", count=3).frequencies_hz
+    np.testing.assert_array_equal(by_model, by_case)
+    axial = dw.build_model(vibounce_case)
+    for function in (dw.bounce, dw.formation_spectra, dw.modes, dw.aot_response):
+        with pytest.raises(InputError) as err:
+            function(axial, bit_depth_m=2000.0)
+        assert err.value.parameter == "bit_depth_m"

@@ -34,6 +34,11 @@ crossings between RPM samples; a window that reaches an end of the RPM range sto
 
 Default RPM range: 20–250 RPM (surface), which covers the rotary speeds of the ViBounce
 demonstration (Fig. 4.7–4.8) and of roller-cone drilling generally; 500 points.
+
+A curve with no damping at all (a level of 0 with no loss factor, no mud or Coulomb damping
+and no damper in the rig; :func:`drillwave.analysis.modes.undamped`) is computed with a
+warning: its ``z`` is real, the phase jumps between 0° and 180° at each resonance and ``|z|``
+near one depends on how close the RPM grid falls to it.
 """
 
 from __future__ import annotations
@@ -724,18 +729,25 @@ def bounce(
             )
         variants = [(float(x), case_with_collar_below_shock_sub(case, float(x))) for x in lengths]
 
+    from drillwave.analysis.modes import undamped
+
     frequency = _frequencies(case, rpm, n_lobes)
     labels: list[str] = []
     zs: list[np.ndarray] = []
     curve_levels: list[float] = []
     curve_lengths: list[float] = []
+    without_damping: list[int] = []  # curves with no damping at all
     for length, variant in variants:
         model = build_model(variant, bit_depth_m=bit_depth_m, motion="axial", top=top)
         boundary, params = model.top, model.line
         k_rock = rock_stiffness(variant, "axial") if rock_spring else None
         # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
         other = model.damping_per_length(frequency, constant=0.0)
+        # z looks up the string from the bit: the rig is the only end that counts
+        bare = undamped(model, frequency, damping_per_length=other, ends=(boundary,))
         for level in level_values:
+            if bare and float(level) == 0.0:
+                without_damping.append(len(zs))
             damping = other + float(level)
             zs.append(
                 bit_dynamic_stiffness(
@@ -759,7 +771,7 @@ def bounce(
     phase = phase_deg(z)
     by_curve = tuple(tuple((lo, hi) for lo, hi in unsafe_intervals(rpm, row, thr)) for row in phase)
     union = tuple((lo, hi) for lo, hi in union_of_intervals([w for c in by_curve for w in c]))
-    return BounceResult(
+    result = BounceResult(
         rpm=rpm,
         frequency_hz=frequency,
         labels=tuple(labels),
@@ -777,4 +789,25 @@ def bounce(
         bit_depth_m=float(model.grid.bit_depth_m),
         case_name=case.name,
         case_units=case.units,
+    )
+    return result.with_warnings(*_undamped_warnings(result, without_damping))
+
+
+def _undamped_warnings(result: BounceResult, curves: list[int]) -> tuple[str, ...]:
+    """The warning of the curves (row indices) computed without any damping; none if none."""
+    from drillwave.analysis.modes import undamped_text
+
+    if not curves:
+        return ()
+    shown = result.curve_labels()
+    names = ", ".join(dict.fromkeys(shown[i] for i in curves))
+    return (
+        undamped_text(
+            "axial",
+            "the bit stiffness is real, so the phase only jumps between 0 and 180 deg at each "
+            "resonance and |z| near one depends on how close the RPM grid falls to it",
+            f" of curve{'s' if len(curves) > 1 else ''} {names}",
+            fields="a damping level above 0 (damping.levels, or the levels argument), "
+            "material.loss_factor, damping.mud or damping.coulomb",
+        ),
     )

@@ -14,6 +14,19 @@ Boundaries (:data:`drillwave.attachments.KINDS`): ``top`` is ``fixed``, ``free``
 (default: ``rig`` for axial motion when the case has a rig section, else ``fixed``); ``bit`` is
 ``free``, ``fixed`` or ``rock`` (default: ``rock`` for axial motion when the bit has an
 ``axial_stiffness``, else ``free``).
+
+Undamped motion
+---------------
+A response analysis of a motion in which nothing dissipates energy — no loss factor in the
+line, no viscous, mud or Coulomb damping per length, no damper at either end — has infinite
+resonance peaks, so the heights it shows depend only on how close its frequency grid falls to
+each resonance: the maps of :mod:`~drillwave.analysis.spectra` and the bit stiffness of
+:mod:`~drillwave.analysis.bounce` are then computed with a warning (:func:`undamped` tells,
+:func:`undamped_text` words it); ``vibounce`` in torsion is such a motion (its damping is axial
+only). :func:`modes` itself does not warn: it reports no peak heights, its natural
+frequencies and mode shapes are undamped by definition, and without damping the peaks of the
+driving-point mobility are the natural frequencies (to the scan's resolution, 1e-6 relative for
+``vibounce`` in torsion), so nothing it returns depends on the missing damping.
 """
 
 from __future__ import annotations
@@ -23,7 +36,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.errors import InputError, whole_number_argument
-from drillwave.model import as_model
+from drillwave.model import StringModel, as_model
 from drillwave.results import Result
 from drillwave.string.line import check_motion
 
@@ -37,6 +50,77 @@ _CHUNK = 4096
 """Frequencies per engine call in the damped-peak scan [-] (bounds memory)."""
 MAX_MODES = 200
 """Most modes one call computes."""
+
+
+_DAMPING_FIELDS = {
+    "axial": "material.loss_factor, damping.constant, damping.mud or damping.coulomb",
+    "torsional": "material.loss_factor, damping.torsional_constant, damping.mud or damping.coulomb",
+}
+"""Where a case can give each motion damping (the hint of :func:`undamped_text`)."""
+
+
+def undamped(model, frequency_hz, *, damping_per_length=None, ends=None) -> bool:
+    """Whether nothing dissipates energy in the model's motion at these frequencies.
+
+    True when the line has no loss factor, the damping per length (viscous, mud, Coulomb) is
+    zero everywhere and no end attachment has a damping part (``Im K(ω) > 0``).
+
+    Parameters
+    ----------
+    model : drillwave.model.StringModel
+        The model of the motion analysed (:attr:`~drillwave.model.StringModel.line`,
+        :meth:`~drillwave.model.StringModel.damping_per_length`, its attachments).
+    frequency_hz : array_like, shape (nf,)
+        Frequencies of the analysis [Hz], > 0 (a few are enough: every damping source is
+        non-zero at every frequency or at none).
+    damping_per_length : array_like, optional
+        The damping per length the analysis used, shape ``(n, nf)``, instead of the model's
+        at ``frequency_hz``.
+    ends : sequence of drillwave.attachments.Attachment, optional
+        The attachments the analysis uses; default the model's top and bit.
+
+    Returns
+    -------
+    bool
+    """
+    if np.any(np.asarray(model.line.loss_factor, dtype=float) > 0.0):
+        return False
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    c = model.damping_per_length(f) if damping_per_length is None else damping_per_length
+    if np.any(np.asarray(c, dtype=float) > 0.0):
+        return False
+    omega = 2.0 * np.pi * f
+    for end in (model.top, model.bit) if ends is None else ends:
+        if end.kind == "impedance" and np.any(np.imag(end.dynamic_stiffness(omega)) > 0.0):
+            return False
+    return True
+
+
+def undamped_text(motion: str, consequence: str, where: str = "", *, fields=None) -> str:
+    """The warning of an undamped resonance analysis (module docstring), one line.
+
+    Parameters
+    ----------
+    motion : {'axial', 'torsional'}
+        The motion analysed.
+    consequence : str
+        What is suspect in this analysis's numbers (``"the damped peaks ..."``).
+    where : str
+        Where in the analysis, with a leading space (``" at 3 of 40 bit depths"``); default
+        everywhere.
+    fields : str, optional
+        What in the case would give damping; default the case fields of ``motion``
+        (``material.loss_factor, damping.constant, ...``).
+
+    Returns
+    -------
+    str
+    """
+    hint = fields if fields is not None else _DAMPING_FIELDS.get(motion, "damping")
+    return (
+        f"no damping at all in the {motion} motion{where} (no loss factor, no viscous, mud or "
+        f"Coulomb damping, no damper at the ends): {consequence}; give the case {hint}"
+    )
 
 
 def driving_node(top_kind: str, bit_kind: str, first_shape: np.ndarray) -> int:
@@ -222,7 +306,7 @@ class ModesResult(Result):
 def modes(
     case,
     *,
-    motion: str = "axial",
+    motion: str | None = None,
     top: str | None = None,
     bit: str | None = None,
     count: int = 5,
@@ -235,7 +319,8 @@ def modes(
     case : Case, str or drillwave.model.StringModel
         The case (or an embedded case's name, or a case file), or a model of it
         (:func:`drillwave.model.build_model`) to reuse.
-    motion : {'axial', 'torsional'}
+    motion : {'axial', 'torsional'}, optional
+        Default ``axial``, or the motion of the model given.
     top : {'fixed', 'free', 'rig'}, optional
         Top boundary; default ``rig`` for axial motion with a rig section, else ``fixed``.
     bit : {'free', 'fixed', 'rock'}, optional
@@ -259,6 +344,8 @@ def modes(
     from drillwave.frequency.modes import mode_shapes, natural_frequencies, peak_frequencies
     from drillwave.frequency.solve import driving_point_mobility
 
+    if motion is None:
+        motion = case.motion if isinstance(case, StringModel) else "axial"
     check_motion(motion)
     count = whole_number_argument(count, "count", minimum=1, maximum=MAX_MODES)
     model = as_model(case, bit_depth_m=bit_depth_m, motion=motion, top=top, bit=bit)

@@ -28,7 +28,11 @@ top drill pipe remains (the builder adds or removes pipe at the top).
 
 Damping is the case's (:meth:`drillwave.model.StringModel.damping_per_length`) at every
 frequency;
-Coulomb wall friction (eq. 4.5) uses the torque-and-drag normal force of each bit depth.
+Coulomb wall friction (eq. 4.5) uses the torque-and-drag normal force of each bit depth. A map
+or formation response of a motion with no damping at all (no loss factor, no viscous, mud or
+Coulomb damping, no damper at the ends; :func:`drillwave.analysis.modes.undamped`) is computed
+with a warning: its peak heights depend on how close the frequency grid falls to each
+resonance.
 """
 
 from __future__ import annotations
@@ -781,13 +785,18 @@ def spectra(
         survey=survey,
     )
 
+    from drillwave.analysis.modes import undamped
+
     rows = np.empty((depths.size, f.size))
     sensor_md = np.empty(depths.size)
     modes: list[np.ndarray] = []
+    without_damping = 0
     for i, model in enumerate(models):
         grid = model.grid
         top_b, bit_b = model.top, model.bit
         node = sensor_node(grid, mode, value)
+        damping = model.damping_per_length(f)
+        without_damping += undamped(model, f, damping_per_length=damping)
         response = solve(
             grid,
             f,
@@ -795,7 +804,7 @@ def spectra(
             top=top_b,
             bit=bit_b,
             sources=(model.bit_source(amplitude),),
-            damping_per_length=model.damping_per_length(f),
+            damping_per_length=damping,
         )
         rows[i] = np.abs(
             sensor_quantity(response.displacement[node], response.force[node], f, quantity)
@@ -831,6 +840,25 @@ def spectra(
         sensor_position_m=value,
         case_units=case.units,
         case_label=case.name,
+        warnings=_undamped_warnings(motion, without_damping, depths.size, "map's"),
+    )
+
+
+def _undamped_warnings(motion: str, count: int, total: int, whose: str) -> tuple[str, ...]:
+    """The warning of a map (or formation curves) computed without any damping at ``count``
+    of ``total`` bit depths; none when ``count`` is 0. ``whose``: ``"map's"``."""
+    from drillwave.analysis.modes import undamped_text
+
+    if not count:
+        return ()
+    where = "" if count == total else f" at {count} of the {total} bit depths"
+    return (
+        undamped_text(
+            motion,
+            f"the {whose} peak heights depend on how close the frequency grid falls to each "
+            "resonance, not on the string",
+            where,
+        ),
     )
 
 
@@ -905,10 +933,14 @@ def formation_spectra(
     (model,) = models_for_depths(
         case, [depth], motion="axial", top=top, bit="free", survey=survey, parameter="bit_depth_m"
     )
+    from drillwave.analysis.modes import undamped
+
     grid = model.grid
     node = sensor_node(grid, mode, value)
     top_b = model.top
     damping = model.damping_per_length(f)
+    # the rock springs below are undamped: only the line, the damping and the top count
+    without_damping = undamped(model, f, damping_per_length=damping, ends=(top_b,))
     magnitude = {}
     for name, k in springs.items():
         response = solve(
@@ -938,6 +970,7 @@ def formation_spectra(
         sensor_position_m=value,
         case_units=case.units,
         case_label=case.name,
+        warnings=_undamped_warnings("axial", int(without_damping), 1, "formation curves'"),
     )
 
 

@@ -28,7 +28,7 @@ import sys
 from collections.abc import Sequence
 from pathlib import Path
 
-from drillwave.cli.parse import CLI
+from drillwave.cli.parse import CLI, error_lines
 from drillwave.cli.table import VERBS, Verb
 from drillwave.errors import InputError
 from drillwave.io.json import jsonable
@@ -302,7 +302,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         run(parser.parse_args(argv))
     except InputError as exc:
-        print(f"error: {exc.one_line()}", file=sys.stderr)
+        for line in error_lines(exc):  # one line per problem, at most 10
+            print(f"error: {line}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("error: interrupted", file=sys.stderr)

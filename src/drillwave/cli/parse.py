@@ -1,9 +1,10 @@
 """Command-line values to the SI arguments of the API.
 
 Lengths on the command line are bare numbers in the **case's** length unit (ft for an oilfield
-case) or quantities with a unit (``"900 m"``); lists are comma-separated; bit-rock springs are
-``name=stiffness`` items in the case's stiffness unit. The API takes SI numbers; the parsers
-here are the only place that reads the case's unit system for a command-line value.
+case) or quantities with a unit (``"900 m"``, ``"10300 FT"``, ``"8-1/2 in"``: read as a case
+file's quantities are, :func:`drillwave.units.to_si`); lists are comma-separated; bit-rock
+springs are ``name=stiffness`` items in the case's stiffness unit. The API takes SI numbers;
+the parsers here are the only place that reads the case's unit system for a command-line value.
 
 Every parser is a :class:`CaseParser` (made with :func:`case_parser`): the command line calls
 it with the option's text and the loaded case (None for a verb without one) after argparse has
@@ -24,10 +25,33 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.errors import InputError
+from drillwave.errors import MAX_PROBLEMS, InputError, problems_of
 
 CLI = "<command line>"
 """The ``file`` of an error in a command-line option."""
+
+
+def error_lines(error: InputError, limit: int = MAX_PROBLEMS) -> list[str]:
+    """The lines the command line prints after ``error:`` for an input error: one per problem
+    (``<file>[:<where>]: <what>``), at most ``limit``, then ``... and N more``.
+
+    Parameters
+    ----------
+    error : InputError
+        A single error, or :class:`drillwave.case.InputErrors` with several problems.
+    limit : int
+        How many problems to print at most (default :data:`drillwave.case.MAX_PROBLEMS`).
+
+    Returns
+    -------
+    list of str
+        Without the ``error:`` prefix.
+    """
+    problems = problems_of(error)
+    lines = [problem.one_line() for problem in problems[:limit]]
+    if len(problems) > limit:
+        lines.append(f"... and {len(problems) - limit} more")
+    return lines
 
 
 @dataclass(frozen=True)
@@ -361,6 +385,7 @@ def frequency_grid(values: Mapping[str, float]) -> np.ndarray:
 __all__ = [
     "CaseParser",
     "case_parser",
+    "error_lines",
     "frequency_grid",
     "length",
     "lengths",

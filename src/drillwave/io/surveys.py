@@ -38,6 +38,11 @@ resolved).
 Tie-in: the first station's position is the file's listed TVD / north / east on its first row
 when those columns exist, else TVD = first MD (a vertical hole above the first station) and
 north = east = 0; the ``tie_in_*`` arguments override both.
+
+A listed dogleg column is checked against the minimum-curvature DLS of the file's own angles:
+where they differ by more than rounding to two decimals explains
+(:func:`drillwave.well.survey.listed_dls_tolerance_deg_per_30m`), :func:`read_survey`'s survey
+carries a warning (:func:`drillwave.well.survey.listed_dls_warnings`), in the file's unit system.
 """
 
 from __future__ import annotations
@@ -55,7 +60,12 @@ import numpy as np
 
 from drillwave.errors import InputError
 from drillwave.units import convert, unit_of
-from drillwave.well.survey import Survey, survey_from_stations
+from drillwave.well.survey import (
+    LISTED_ROUNDING,
+    Survey,
+    listed_dls_warnings,
+    survey_from_stations,
+)
 
 WITSML_NAMESPACE = "http://www.witsml.org/schemas/1series"
 
@@ -259,7 +269,7 @@ def read_survey(
     tie_e = tie_in_east_m
     if tie_e is None:
         tie_e = _first(table.east_m) or 0.0
-    return survey_from_stations(
+    survey = survey_from_stations(
         table.md_m,
         table.inc_deg,
         table.azi_deg,
@@ -269,6 +279,26 @@ def read_survey(
         tie_in_north_m=tie_n,
         tie_in_east_m=tie_e,
         station_labels=list(table.labels) if table.labels else None,
+    )
+    return survey.with_warnings(*_dls_warnings(table, survey))
+
+
+def _dls_warnings(table: SurveyTable, survey: Survey) -> tuple[str, ...]:
+    """The warning of a listed DLS column that disagrees with the computed one, in the file's
+    unit system (feet: oilfield)."""
+    if table.dls_deg_per_30m is None:
+        return ()
+    try:
+        metres = _length_factor(table.depth_unit, file=table.path, where="depth unit")
+    except InputError:
+        metres = 1.0
+    units = "oilfield" if abs(metres - 0.3048) < 1e-5 else "si"  # ft or US survey ft
+    return listed_dls_warnings(
+        survey,
+        table.dls_deg_per_30m,
+        labels=list(table.labels) if table.labels else None,
+        units=units,
+        md_step_m=LISTED_ROUNDING * metres,
     )
 
 

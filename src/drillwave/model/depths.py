@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.units import MD_TOLERANCE
 
 
 def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m") -> np.ndarray:
@@ -21,7 +22,9 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
     case : drillwave.case.Case
     bit_depths_m : float or array_like
         Bit depths [m]: one, or a non-empty list. Each must lie deeper than the components
-        below the top drill pipe and not beyond the well path's last MD.
+        below the top drill pipe and not beyond the well path's last MD (by more than
+        :data:`drillwave.units.MD_TOLERANCE` × the MD: float round-off, which the grid builder
+        places at the last MD).
     survey : drillwave.well.survey.Survey
         The case's well path.
     parameter : str
@@ -45,7 +48,7 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
     fixed = case.string[0].kind != "drill_pipe"
     lowest = case.string_length_m if fixed else sum(c.length for c in case.string[1:])
     for d in depths:
-        if d > last + 1e-6:
+        if d > last + MD_TOLERANCE * max(last, 1.0):  # beyond float round-off (units)
             raise InputError(
                 f"bit depth {d:.2f} m is beyond the well path, which ends at {last:.2f} m",
                 parameter=parameter,

@@ -386,8 +386,8 @@ def build_model(
 
     Parameters
     ----------
-    case : drillwave.case.Case
-        A validated case.
+    case : drillwave.case.Case, str or Path
+        A validated case, an embedded case's name or a case file.
     bit_depth_m : float, optional
         Bit depth [m]; default the case's operating point (``operation.bit_depth``, else the
         string's length). A given depth is checked by
@@ -415,6 +415,7 @@ def build_model(
         An unknown motion or attachment kind (``motion``, ``top``, ``bit``), an attachment the
         case cannot supply, a bit depth the string cannot reach (``bit_depth_m``).
     """
+    case = as_case(case)
     check_motion(motion)
     attachment_for(case, "top", motion, top)  # attachment errors before the grid is built
     attachment_for(case, "bit", motion, bit, rock_stiffness_n_per_m=rock_stiffness_n_per_m)
@@ -542,7 +543,13 @@ def case_and_depth(case_or_model, bit_depth_m: float | None = None):
     case : drillwave.case.Case
     bit_depth_m : float or None
         ``bit_depth_m``, else the model's bit depth, else None (the case's operating point).
+
+    Raises
+    ------
+    InputError
+        A model with another bit depth than ``bit_depth_m`` (``parameter="bit_depth_m"``).
     """
-    if isinstance(case_or_model, StringModel) and bit_depth_m is None:
-        return case_or_model.case, case_or_model.bit_depth_m
+    if isinstance(case_or_model, StringModel):
+        model = as_model(case_or_model, bit_depth_m=bit_depth_m, motion=case_or_model.motion)
+        return model.case, model.bit_depth_m
     return as_case(case_or_model), bit_depth_m

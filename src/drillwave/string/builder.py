@@ -31,7 +31,7 @@ import numpy as np
 from drillwave.case import Case, Component, resolve_path
 from drillwave.errors import InputError
 from drillwave.string.grid import Grid, LumpedItem, PlacedComponent
-from drillwave.units import to_si
+from drillwave.units import MD_TOLERANCE, to_si
 
 
 def well_survey(case: Case):
@@ -283,12 +283,13 @@ def build_grid(
             where=_path_field(case),
         )
     last_md = float(survey.md_m[-1])
-    if depth > last_md + 1e-6:
+    if depth > last_md + MD_TOLERANCE * max(last_md, 1.0):  # beyond round-off (units)
         raise InputError(
             f"the bit depth {depth:.2f} m is beyond the well path, which ends at {last_md:.2f} m",
             file=case.source,
             where="operation.bit_depth",
         )
+    depth = min(depth, last_md)  # at the end of the well path up to round-off
     lengths = placed_lengths(case, depth)
 
     cols: dict[str, list[np.ndarray]] = {}

@@ -32,6 +32,11 @@ _SERIES_BELOW = 1e-4
 _OPPOSITE_LIMIT = np.pi * (1.0 - 1e-9)
 """Doglegs [rad] at or above this are two opposite tangents: the arc is undefined."""
 
+LISTED_ROUNDING = 0.01
+"""Rounding step of a survey file's listed numbers: MD (in the file's depth unit), inclination
+and azimuth [deg] and DLS [deg/30 m or deg/100 ft] (a vendor report lists two decimals), the
+basis of :func:`listed_dls_tolerance_deg_per_30m`."""
+
 
 # ---------------------------------------------------------------------------------------------
 # Pure array functions
@@ -571,6 +576,122 @@ class Survey(Result):
 # ---------------------------------------------------------------------------------------------
 # Validating wrapper
 # ---------------------------------------------------------------------------------------------
+
+
+def listed_dls_tolerance_deg_per_30m(
+    survey: Survey, *, md_step_m: float = LISTED_ROUNDING, step: float = LISTED_ROUNDING
+) -> np.ndarray:
+    """How far a file's listed DLS may lie from the computed one by rounding alone [deg/30 m].
+
+    With every listed number rounded to ``step`` (MD to ``md_step_m``), at the station that
+    ends an interval of ``ΔMD``:
+
+    - absolute, the listed DLS itself: ``step / 2``;
+    - absolute, the angles: each inclination and azimuth is within ``step / 2`` degrees of the
+      true one, so each station's direction within ``step / √2`` degrees and the interval's
+      dogleg within ``√2 step`` degrees (triangle inequality on the sphere), i.e.
+      ``√2 step · 30 m / ΔMD`` of DLS;
+    - relative, the MD: ``ΔMD`` is within ``md_step_m`` of the true interval, a relative
+      ``md_step_m / ΔMD`` of the DLS.
+
+    The sum is a worst case: for the vendor report of the tests (two decimals, stations
+    ~28 m apart) it is about 0.02 deg/30 m, and the listed DLS of 78 of its 80 stations lie
+    within 0.005 of the computed ones.
+
+    Parameters
+    ----------
+    survey : Survey
+        The survey computed from the file's MD, inclination and azimuth.
+    md_step_m : float
+        Rounding step of the listed MD [m] (0.01 of the file's depth unit, in metres).
+    step : float
+        Rounding step of the listed angles [deg] and DLS [deg/30 m]; default
+        :data:`LISTED_ROUNDING`.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Per station; ``inf`` at the first (no interval ends there).
+    """
+    dmd = np.diff(np.asarray(survey.md_m, dtype=float))
+    computed = np.abs(np.asarray(survey.dls_deg_per_30m, dtype=float))[1:]
+    tolerance = np.full(survey.n_stations, np.inf)
+    tolerance[1:] = (
+        0.5 * step + np.sqrt(2.0) * step * 30.0 / dmd + computed * float(md_step_m) / dmd
+    )
+    return tolerance
+
+
+def listed_dls_warnings(
+    survey: Survey,
+    listed_deg_per_30m,
+    *,
+    labels: Sequence[str] | None = None,
+    units: str = "si",
+    md_step_m: float = LISTED_ROUNDING,
+) -> tuple[str, ...]:
+    """A warning when a file's DLS column disagrees with the survey's minimum-curvature DLS.
+
+    A station disagrees when ``|listed − computed|`` exceeds
+    :func:`listed_dls_tolerance_deg_per_30m` (what rounding the file's numbers to
+    :data:`LISTED_ROUNDING` can explain). Such a column was computed from other angles or in
+    another unit than it says, or the angles were edited: the well path drillwave uses comes
+    from the angles, not from the listed DLS.
+
+    Parameters
+    ----------
+    survey : Survey
+        Computed from the file's MD, inclination and azimuth.
+    listed_deg_per_30m : array_like, shape (n,) or None
+        The listed DLS [deg/30 m]; NaN for an empty cell (not checked). None: nothing to check.
+    labels : sequence of str, optional
+        Where each station is in the file (``"row 84"``); default ``station i``.
+    units : {'si', 'oilfield'}
+        Unit system of the text (MD in m or ft, DLS per 30 m or per 100 ft).
+    md_step_m : float
+        Rounding step of the listed MD [m].
+
+    Returns
+    -------
+    tuple of str
+        One line, or empty when the column agrees (or there is none).
+    """
+    if listed_deg_per_30m is None:
+        return ()
+    listed = np.asarray(listed_deg_per_30m, dtype=float)
+    if listed.shape != (survey.n_stations,):
+        return ()
+    computed = np.asarray(survey.dls_deg_per_30m, dtype=float)
+    tolerance = listed_dls_tolerance_deg_per_30m(survey, md_step_m=md_step_m)
+    checked = np.isfinite(listed)
+    checked[0] = False
+    bad = np.flatnonzero(checked & (np.abs(listed - computed) > tolerance))
+    if bad.size == 0:
+        return ()
+    from drillwave.units import convert, display_units
+
+    shown = display_units(units)
+    length, dls = shown["length"], shown["dogleg"]
+    factor = convert(1.0, "deg/30m", dls)
+
+    def where(i: int) -> str:
+        place = labels[i] if labels is not None else f"station {i}"
+        md = float(from_si(survey.md_m[i], "length", length))
+        return (
+            f"{place} (MD {md:.2f} {length}) lists {listed[i] * factor:.2f}, computed "
+            f"{computed[i] * factor:.2f}"
+        )
+
+    shown_count = 3
+    listing = "; ".join(where(int(i)) for i in bad[:shown_count])
+    if bad.size > shown_count:
+        listing += f"; and {bad.size - shown_count} more"
+    return (
+        f"the file's DLS column disagrees with the minimum-curvature DLS of its own MD, "
+        f"inclination and azimuth at {bad.size} of {int(checked.sum())} stations, by more than "
+        f"rounding to {LISTED_ROUNDING:g} explains: {listing} {dls}; the well path follows the "
+        "angles, so check those stations' angles and the DLS column's unit",
+    )
 
 
 def _dls_deg_per_30m(beta, dmd) -> np.ndarray:
