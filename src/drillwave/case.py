@@ -396,6 +396,13 @@ class DampingSpec(_Model):
         default=0.01, gt=0, description="[rad] for the torsional Coulomb equivalent"
     )
     self_consistent: bool = False
+    coulomb_regime: Literal["reversing", "from_operation"] = Field(
+        default="reversing",
+        description="reversing: eq. 4.5, the wall friction reverses with the oscillation "
+        "(Shor's); from_operation: a rotating string (operation.mode rotating, rpm > 0) slides "
+        "across the axis, which lowers axial Coulomb damping and removes torsional Coulomb "
+        "damping where the rotation outruns the oscillation",
+    )
 
 
 class GridSpec(_Model):

@@ -271,12 +271,61 @@ def coulomb_reversal_factor(steady_speed, velocity_amplitude) -> np.ndarray:
     return np.sqrt(np.clip(1.0 - ratio**2, 0.0, 1.0))
 
 
+_SERIES_FROM = 20.0
+"""Cross-sliding ratio above which :func:`coulomb_cross_sliding_factor` uses its series."""
+
+
+def coulomb_cross_sliding_factor(cross_speed, velocity_amplitude) -> np.ndarray:
+    """Share of the reversing Coulomb damping left when the contact also slides steadily
+    across the oscillation (an axial oscillation of a rotating pipe).
+
+    The friction force ``μN`` points against the resultant sliding velocity
+    ``(V cos ωt, V_c)``: the oscillation speed ``V = ωX`` along the oscillation and a steady
+    ``V_c`` across it (the pipe's surface speed ``r Ω`` for an axial oscillation of a rotating
+    string). Its component along the oscillation, ``μN V cos ωt / √(V² cos² ωt + V_c²)``, does
+    the work ``4 μN X I(k)`` per cycle, ``k = V_c / V``, with
+
+        I(k) = ∫₀^{π/2} cos²s / √(cos²s + k²) ds
+             = √(1 + k²) E(m) − k² K(m) / √(1 + k²),   m = 1 / (1 + k²)
+
+    (complete elliptic integrals of the parameter ``m``; docs/models/damping.md). ``I(0) = 1``:
+    no cross sliding, the reversing regime of Shor (2016) eq. 4.5; for ``k ≫ 1``
+    ``I ≈ π / (4k) (1 − 3/(8k²) + 15/(64k⁴))``, so the equivalent damping tends to the
+    linearised ``μN / V_c``: a rotating string damps axial waves by ``μ N′ / (r Ω)`` per length.
+
+    Parameters
+    ----------
+    cross_speed : array_like
+        Steady sliding speed across the oscillation ``V_c`` [m/s] (sign irrelevant).
+    velocity_amplitude : array_like
+        Oscillation velocity amplitude ``V = ω X`` [m/s], > 0.
+
+    Returns
+    -------
+    ndarray
+        ``I(k)`` in (0, 1], the broadcast shape of the inputs.
+    """
+    from scipy.special import ellipe, ellipk
+
+    k = np.abs(np.asarray(cross_speed, dtype=float)) / np.asarray(velocity_amplitude, dtype=float)
+    small = np.minimum(k, _SERIES_FROM)
+    m = 1.0 / (1.0 + small**2)
+    with np.errstate(invalid="ignore"):
+        closed = np.sqrt(1.0 + small**2) * ellipe(m) - np.where(
+            small > 0, small**2 * ellipk(m) / np.sqrt(1.0 + small**2), 0.0
+        )
+    big = np.maximum(k, _SERIES_FROM)
+    series = np.pi / (4.0 * big) * (1.0 - 3.0 / (8.0 * big**2) + 15.0 / (64.0 * big**4))
+    return np.where(k < _SERIES_FROM, closed, series)
+
+
 def coulomb_equivalent_axial(
     normal_force_per_length_n_per_m,
     friction,
     omega,
     displacement_amplitude_m,
     steady_speed_m_s=0.0,
+    cross_speed_m_s=0.0,
 ) -> np.ndarray:
     """Energy-equivalent viscous damping per length of axial Coulomb wall friction.
 
@@ -305,6 +354,10 @@ def coulomb_equivalent_axial(
         a 1-D array is one value per element.
     steady_speed_m_s : float or array_like, shape (n,) or (n, nf), optional
         Steady axial sliding speed v₀ [m/s]; 0 (default) is the dissertation's regime.
+    cross_speed_m_s : float or array_like, shape (n,) or (n, nf), optional
+        Steady sliding speed across the axis at the contact, ``r Ω`` of a rotating string
+        [m/s]; the damping is multiplied by :func:`coulomb_cross_sliding_factor`. 0 (default):
+        none. Not combined with ``steady_speed_m_s`` (one steady sliding at a time).
 
     Returns
     -------
@@ -317,6 +370,10 @@ def coulomb_equivalent_axial(
     damping = 4.0 * force / (np.pi * w * amplitude)
     if np.any(np.asarray(steady_speed_m_s) != 0.0):
         damping = damping * coulomb_reversal_factor(_per_element(steady_speed_m_s), w * amplitude)
+    if np.any(np.asarray(cross_speed_m_s) != 0.0):
+        damping = damping * coulomb_cross_sliding_factor(
+            _per_element(cross_speed_m_s), w * amplitude
+        )
     return damping
 
 
@@ -429,6 +486,10 @@ class DampingModel:
         Steady rotary speed [rad/s] for the Coulomb reversal factor; 0: the string is not
         rotated (the reversing regime). Pass the operating rotary speed to see that steady
         rotation faster than the oscillation removes Coulomb damping.
+    rotation_speed_rad_s : float
+        Rotary speed of the string [rad/s] seen by *axial* Coulomb damping: the contact slides
+        across the axis at ``r Ω`` (``r`` half the contact OD), and the axial equivalent is
+        multiplied by :func:`coulomb_cross_sliding_factor`; 0: not rotating.
     """
 
     constant_per_length_axial: float = 0.0
@@ -440,6 +501,7 @@ class DampingModel:
     angle_amplitude_rad: float | None = None
     steady_speed_axial_m_s: float = 0.0
     steady_speed_torsional_rad_s: float = 0.0
+    rotation_speed_rad_s: float = 0.0
 
     def __post_init__(self):
         _check_number(self.constant_per_length_axial, "damping.constant_per_length_axial")
@@ -461,7 +523,11 @@ class DampingModel:
         _check_number(
             self.angle_amplitude_rad, "damping.angle_amplitude_rad", positive=True, allow_none=True
         )
-        for name in ("steady_speed_axial_m_s", "steady_speed_torsional_rad_s"):
+        for name in (
+            "steady_speed_axial_m_s",
+            "steady_speed_torsional_rad_s",
+            "rotation_speed_rad_s",
+        ):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(
                 value, int | float | np.floating | np.integer
@@ -482,6 +548,7 @@ class DampingModel:
             "angle_amplitude_rad": self.angle_amplitude_rad,
             "steady_speed_axial_m_s": float(self.steady_speed_axial_m_s),
             "steady_speed_torsional_rad_s": float(self.steady_speed_torsional_rad_s),
+            "rotation_speed_rad_s": float(self.rotation_speed_rad_s),
         }
 
 
@@ -722,6 +789,9 @@ def damping_breakdown(
                 omega,
                 amplitude,
                 model.steady_speed_axial_m_s,
+                cross_speed_m_s=0.5
+                * np.asarray(grid.contact_od_m, dtype=float)
+                * model.rotation_speed_rad_s,
             )
         else:
             if model.angle_amplitude_rad is None:

@@ -68,6 +68,15 @@ class DampingSources:
         Analyses that support it iterate X to the computed amplitude.
     source : str
         The case file, for errors.
+    coulomb_regime : {'reversing', 'from_operation'}
+        ``reversing``: the wall friction reverses with the oscillation (Shor 2016 eq. 4.5).
+        ``from_operation``: a rotating string's contact slides steadily across the axis at
+        ``r Ω``, so axial Coulomb damping is reduced
+        (:func:`~drillwave.mechanics.damping.coulomb_cross_sliding_factor`) and torsional
+        Coulomb damping follows the reversal factor of the rotation.
+    rotation_speed_rad_s : float
+        The string's steady rotation the ``from_operation`` regime uses [rad/s]: the operating
+        ``rpm`` in the ``rotating`` mode, else 0.
     """
 
     viscous_axial_n_s_per_m2: float
@@ -81,6 +90,8 @@ class DampingSources:
     angle_amplitude_rad: float
     self_consistent: bool
     source: str = "<case>"
+    coulomb_regime: str = "reversing"
+    rotation_speed_rad_s: float = 0.0
 
     @classmethod
     def from_case(cls, case) -> DampingSources:
@@ -103,6 +114,8 @@ class DampingSources:
             angle_amplitude_rad=spec.torsional_amplitude,
             self_consistent=spec.self_consistent,
             source=case.source,
+            coulomb_regime=spec.coulomb_regime,
+            rotation_speed_rad_s=(case.operation.rpm if case.operation.mode == "rotating" else 0.0),
         )
 
     def damping_model(
@@ -141,7 +154,13 @@ class DampingSources:
                 else displacement_amplitude_m
             ),
             angle_amplitude_rad=self.angle_amplitude_rad,
+            rotation_speed_rad_s=self._rotation(),
+            steady_speed_torsional_rad_s=self._rotation(),
         )
+
+    def _rotation(self) -> float:
+        """The steady rotation the Coulomb equivalent sees [rad/s] (0 when reversing)."""
+        return self.rotation_speed_rad_s if self.coulomb_regime == "from_operation" else 0.0
 
 
 @dataclass(frozen=True, eq=False)
