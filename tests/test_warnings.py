@@ -248,8 +248,12 @@ def test_report_shows_the_warnings_of_each_analysis(tmp_path):
         assert written["warnings"] == texts, name
         for text in texts:
             assert html.escape(text) in index, (name, text)
-    assert index.count("<strong>warning:</strong>") == sum(map(len, by_name.values()))
-    # under the analysis's own heading
-    heading = index.index("Soft-string torque and drag")
-    assert heading < index.index("cannot be delivered") < index.index("(broomstick)")
+    # each warning once in the findings table at the top and once under its analysis's heading
+    table_end = index.index("</table>")
+    table, sections = index[:table_end], index[table_end:]
+    expected = sum(map(len, by_name.values()))
+    assert table.count("<strong>warning:</strong>") == expected
+    assert sections.count("<strong>warning:</strong>") == expected
+    heading = sections.index("Soft-string torque and drag")
+    assert heading < sections.index("cannot be delivered") < sections.index("(broomstick)")
     assert report.to_dataframe().shape[0] == len(report.analyses) + len(report.skipped)

@@ -393,6 +393,7 @@ def report(
                 "figure": f"{analysis.name}.png",
                 "json": f"{analysis.name}.json",
                 "warnings": list(getattr(result, "warnings", ())),
+                "findings": list(result.findings(units)),
             }
         )
     _write_index(folder, case, done, skipped)
@@ -445,8 +446,11 @@ def demo(
             print(f"{item.name if isinstance(item, Case) else item}:", file=sys.stderr)
         reports.append(report(item, folder / label.stem, units=units, progress=progress))
     links = "\n".join(
-        f"<li><a href='{Path(r.folder).name}/index.html'>{html.escape(r.case)}</a>: "
-        f"{html.escape(', '.join(a['name'] for a in r.analyses))}</li>"
+        f"<li><a href='{Path(r.folder).name}/index.html'>{html.escape(r.case)}</a>"
+        + _findings_table(list(r.analyses))
+        .replace("<h2>Findings</h2>", "")
+        .replace("href='#", f"href='{Path(r.folder).name}/index.html#")
+        + "</li>"
         for r in reports
     )
     (folder / "index.html").write_text(
@@ -469,6 +473,22 @@ def demo_cases() -> CaseNames:
     return CaseNames(names=tuple(embedded_case_names()))
 
 
+def _findings_table(done: list[dict]) -> str:
+    """The findings of every analysis (its summary lines, warnings marked) as an HTML table."""
+    rows = []
+    for d in done:
+        lines = [html.escape(line.strip()) for line in d.get("findings", ()) if line.strip()]
+        lines += [f"<strong>warning:</strong> {html.escape(w)}" for w in d.get("warnings", ())]
+        rows.append(
+            f"<tr><td><a href='#{d['name']}'>{html.escape(d['title'])}</a></td>"
+            f"<td>{'<br>'.join(lines)}</td></tr>"
+        )
+    return (
+        "<h2>Findings</h2><table class='findings'><tr><th>analysis</th><th>what it found</th>"
+        "</tr>" + "".join(rows) + "</table>"
+    )
+
+
 def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, str]) -> None:
     parts = [
         "<!doctype html><html><head><meta charset='utf-8'>",
@@ -476,12 +496,16 @@ def _write_index(folder: Path, case: Case, done: list[dict], skipped: dict[str, 
         "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
         "img{max-width:100%;border:1px solid #ddd}"
         ".warnings{background:#fff4e5;border-left:4px solid #e67e00;padding:.5em 1.5em}"
+        "table.findings{border-collapse:collapse}table.findings td,table.findings th{"
+        "border:1px solid #ddd;padding:.3em .6em;vertical-align:top;text-align:left}"
         "</style></head><body>",
         f"<h1>drillwave report — {html.escape(case.name)}</h1>",
         f"<p>{html.escape(case.description)}</p>",
+        _findings_table(done),
     ]
     for d in done:
-        parts.append(f"<h2>{html.escape(d['title'])}</h2>")
+        parts.append(f"<h2 id='{d['name']}'>{html.escape(d['title'])}</h2>")
+        parts.append(f"<pre>{html.escape(chr(10).join(d['findings']))}</pre>")
         if d.get("warnings"):
             parts.append("<ul class='warnings'>")
             parts.extend(

@@ -254,6 +254,21 @@ class Result:
             parameter="plot",
         )
 
+    def findings(self, units: str | None = None) -> list[str]:
+        """What the result found, as lines for a report's findings table: the summary's lines
+        without its warnings (results whose summary is a table give a shorter account).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system; None for :attr:`case_units`.
+
+        Returns
+        -------
+        list of str
+        """
+        return plain_summary(self, units).splitlines()
+
     def _repr_html_(self) -> str:
         """Notebook view: the summary as preformatted text."""
         return f"<pre>{html.escape(self.summary())}</pre>"

@@ -249,6 +249,76 @@ def test_recorder_acceleration_is_omega_squared_u_of_a_direct_solve(distance, ho
         assert len(data[key]) == 2
 
 
+def test_recorder_reports_peak_and_rms_and_its_sign(horizontal_aot_case):
+    # Source: the response is steady harmonic, a(t) = A cos(ωt + φ), whose RMS over a period
+    # is A/√2 (exactly: the mean of cos² is 1/2). Positive distances are above the tool
+    # (smaller MD), negative below it (the dissertation's MWD): within half an element of the
+    # asked distance. Tolerance 1e-15 relative (one multiplication).
+    case = horizontal_aot_case
+    depths = [2500.0, case.bit_depth_m]
+    above = recorder(case, recorder_from_aot_m=100.0, bit_depths_m=depths)
+    below = recorder(case, recorder_from_aot_m=-10.0, bit_depths_m=depths)
+    half = 0.5 * case.grid.element_length + 1e-9
+    np.testing.assert_allclose(above.aot_md_m - above.recorder_md_m, 100.0, atol=half)
+    np.testing.assert_allclose(below.recorder_md_m - below.aot_md_m, 10.0, atol=half)
+    assert np.all(above.recorder_md_m < above.aot_md_m)
+    assert np.all(below.recorder_md_m > below.aot_md_m)
+    # the RMS against a sampled period of the harmonic signal
+    t = np.linspace(0.0, 1.0 / above.frequency_hz, 4001)[:-1]
+    signal = above.acceleration_m_s2[0] * np.cos(2 * np.pi * above.frequency_hz * t + 0.3)
+    assert above.acceleration_rms_m_s2[0] == pytest.approx(np.sqrt(np.mean(signal**2)), rel=1e-12)
+    np.testing.assert_allclose(
+        above.acceleration_rms_m_s2, above.acceleration_m_s2 / np.sqrt(2.0), rtol=1e-15
+    )
+    data = above.to_json()
+    np.testing.assert_allclose(data["acceleration_rms_m_s2"], above.acceleration_rms_m_s2)
+    np.testing.assert_allclose(
+        data["acceleration_rms_g"], np.array(data["acceleration_rms_m_s2"]) / GRAVITY, rtol=1e-15
+    )
+    assert data["rms_per_peak"] == pytest.approx(2**-0.5, rel=1e-15)
+    np.testing.assert_allclose(data["acceleration_m_s2"], above.acceleration_m_s2)  # peak, kept
+    assert (data["top"], data["bit"]) == ("rig", "rock")
+    assert data["damping_sources"] == ["loss factor", "mud", "Coulomb"]
+    frame = above.to_dataframe()
+    assert {"acceleration_rms_m_s2", "acceleration_rms_g"} <= set(frame.columns)
+    peak = float(np.max(above.acceleration_g))
+    rms = float(np.max(above.acceleration_rms_g))
+    assert above.summary() == (
+        f"horizontal-aot: AOT acceleration at the recorder, max {peak:.3f} g over 2 bit depths "
+        f"(peak; RMS {rms:.3f} g = peak/√2, harmonic)"
+    )
+
+
+def test_recorder_default_has_200_depths(horizontal_aot_case):
+    # Source: the documented default (RECORDER_DEPTH_COUNT): 200 depths from 30 % of TD to TD.
+    result = recorder(horizontal_aot_case, recorder_from_aot_m=100.0)
+    assert result.bit_depth_m.size == 200
+    assert result.bit_depth_m[0] == pytest.approx(0.3 * horizontal_aot_case.bit_depth_m)
+    assert result.bit_depth_m[-1] == pytest.approx(horizontal_aot_case.bit_depth_m)
+
+
+def test_bit_source_accelerations_are_per_unit_force(horizontal_aot_case):
+    # Source: the bit source is a unit force (1 N), so its accelerations are transfer
+    # functions (per N); the AOT source is the case's AOT force (eq. 4.8-4.9), the same total
+    # the recorder reports.
+    case = horizontal_aot_case
+    kwargs = dict(
+        upper_sensor_from_bit_m=300.0, lower_sensor_from_bit_m=60.0, bit_depths_m=[3000.0]
+    )
+    bit = attenuation(case, **kwargs, friction_scales=(1.0,))
+    data = bit.to_json()
+    assert data["acceleration_unit"] == "m/s^2 per N" and data["per_unit_force"] is True
+    assert data["force_amplitude_n"] == 1.0
+    assert bit.summary().endswith("sensor accelerations for a unit force at the bit [m/s^2 per N]")
+    aot = attenuation(case, **kwargs, friction_scales=(1.0,), source="aot")
+    data = aot.to_json()
+    assert data["acceleration_unit"] == "m/s^2" and data["per_unit_force"] is False
+    rec = recorder(case, recorder_from_aot_m=0.0, bit_depths_m=[3000.0])
+    assert data["force_amplitude_n"] == pytest.approx(rec.force_n, rel=1e-12)
+    assert "sensor accelerations for the AOT force " in aot.summary()
+    assert data["damping_sources"] == ["loss factor", "mud", "Coulomb"]
+
+
 def test_plots_draw(horizontal_aot_case):
     # Source: smoke test of the figures (Agg backend).
     case = horizontal_aot_case

@@ -303,6 +303,55 @@ def test_plot_returns_figure(vibounce_case):
         result.plot(units="furlongs")
 
 
+def test_legend_gives_the_total_damping(vibounce_case):
+    # Source: bounce() adds the case's mud (and Coulomb) damping to every constant level
+    # (docstring of bounce); the legend, the summary and the JSON say so. Mud damping is
+    # switched on here with a viscosity (Lee 1991 needs one); vibounce is vertical, so the
+    # Coulomb equivalent (normal force 0) adds nothing and is not named.
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    plain = bounce(vibounce_case, levels=[25.0, 100.0], n_rpm=20)
+    assert plain.added_damping == ()
+    assert plain.to_json()["added_damping"] == []
+    texts = [t.get_text() for t in plain.plot(units="si").axes[0].get_legend().get_texts()]
+    assert texts[:2] == ["C = 25 N·s/m²", "C = 100 N·s/m²"]
+
+    mud = vibounce_case.replace(
+        damping={"mud": True, "coulomb": True}, fluid={"viscosity": "20 cP"}
+    )
+    result = bounce(mud, levels=[25.0, 100.0], n_rpm=20)
+    assert result.added_damping == ("mud",)
+    data = result.to_json()
+    assert data["added_damping"] == ["mud"]
+    assert list(data["phase_deg"]) == ["C = 25 N·s/m²", "C = 100 N·s/m²"]  # keys as they were
+    assert data["damping_per_length_n_s_per_m2"]["C = 25 N·s/m²"] == 25.0  # the level alone
+    texts = [t.get_text() for t in result.plot(units="si").axes[0].get_legend().get_texts()]
+    assert texts[:2] == ["C = 25 N·s/m² + mud", "C = 100 N·s/m² + mud"]
+    assert result.total_damping_labels() == texts[:2]
+    assert "curves C = 25 N·s/m², C = 100 N·s/m² (each level + mud);" in result.summary()
+    # more mud damping than none: the phase differs (the mud is really in the curves)
+    assert not np.allclose(result.phase_deg, plain.phase_deg)
+
+    collars = bounce(mud, levels=[50.0], n_rpm=20, shock_sub_collar_lengths_m=[9.144, 27.432])
+    legend = collars.plot(units="oilfield").axes[0].get_legend()
+    assert legend.get_title().get_text().startswith("damping C = ")
+    assert legend.get_title().get_text().endswith(" lbf·s/ft² + mud")
+    assert "(damping C = 50 N·s/m² + mud)" in collars.summary()
+    plt.close("all")
+
+
+def test_title_names_the_lobes_and_the_rock_spring(vibounce_case):
+    result = bounce(vibounce_case, n_rpm=10)
+    title = result.plot(units="oilfield").axes[0].get_title()
+    assert title.startswith("Bit bounce phase diagram — vibounce, bit at 8487.2 ft\n3 lobes")
+    assert "bit–rock spring 2.85e+06 lbf/in in series" in title
+    no_spring = bounce(vibounce_case, n_rpm=10, rock_spring=False)
+    assert "spring" not in no_spring.plot().axes[0].get_title()
+
+
 @pytest.mark.parametrize(
     "kwargs, where",
     [

@@ -90,6 +90,47 @@ def test_heavier_damping_still_finds_peaks_near_modes(uniform_case):
     np.testing.assert_allclose(nearest, result.frequencies_hz, rtol=1e-2)
 
 
+def test_damped_peaks_pair_with_their_modes(uniform_case):
+    # Source: the same modal argument as test_light_damping_peaks_close_to_undamped: with
+    # ζ ≤ 1.2 % every mode of the fixed–free rod shows a peak at the free bit within 1e-3 of
+    # its natural frequency, so the pairing gives each mode its own peak. Undamped, the peaks
+    # are the natural frequencies to the scan's resolution (module docstring: 1e-6).
+    result = modes(uniform_case(constant=5.0), count=5)
+    paired = result.damped_peak_of_modes()
+    np.testing.assert_allclose(paired, result.frequencies_hz, rtol=1e-3)
+    assert set(paired) <= set(result.damped_peak_frequencies_hz)
+    assert result.damping_sources == ("constant",)
+    data = result.to_json()
+    assert data["damped_peak_by_mode_hz"] == pytest.approx(paired.tolist())
+    assert data["damping_sources"] == ["constant"]
+    assert result.driving_point == "the bit"
+    bare = modes(uniform_case(), count=3)
+    assert bare.damping_sources == ()
+    np.testing.assert_allclose(bare.damped_peak_of_modes(), bare.frequencies_hz, rtol=1e-6)
+
+
+def test_a_mode_without_a_peak_is_left_unpaired():
+    # Source: the pairing rule (nearest within half the spacing to the neighbours) on made-up
+    # numbers: a peak far from every mode is nobody's; a mode with none gets NaN.
+    from drillwave.analysis.modes import ModesResult
+
+    r = ModesResult(
+        frequencies_hz=np.array([1.0, 2.0, 3.0]),
+        mode_shapes=np.zeros((3, 2)),
+        md_m=np.array([0.0, 10.0]),
+        motion="axial",
+        top="fixed",
+        bit="free",
+        damped_peak_frequencies_hz=np.array([1.98, 2.96, 9.0]),
+        driving_node=1,
+        bit_depth_m=10.0,
+    )
+    paired = r.damped_peak_of_modes()
+    assert np.isnan(paired[0]) and paired[1] == 1.98 and paired[2] == 2.96
+    assert r.to_json()["damped_peak_by_mode_hz"] == [None, 1.98, 2.96]
+    assert r.to_json()["damping_sources"] is None  # not recorded
+
+
 def test_vibounce_modes_json_and_plot(vibounce_case):
     # Source: the embedded case; the defaults follow drillwave.attachments.default_kind (rig
     # on top, rock spring at the bit), frequencies ascending, one shape per frequency along MD.

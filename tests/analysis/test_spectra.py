@@ -357,3 +357,198 @@ def test_bad_quantity_motion_and_stiffness(vibounce_case):
     with pytest.raises(InputError) as err:
         formation_spectra(case, stiffnesses_n_per_m={"x": -1.0}, frequency_hz=[1.0])
     assert err.value.parameter == "stiffnesses_n_per_m"
+
+
+# ------------------------------------------------------------------------------------------
+# Per unit force, a given force, zero at a boundary
+# ------------------------------------------------------------------------------------------
+
+LBF = 4.4482216152605  # [N], exact definition
+
+
+def test_default_map_is_per_unit_force_and_a_given_force_scales_it(vibounce_case):
+    # Source: linearity of the steady harmonic response (the engine solves a linear system
+    # whose right-hand side is the force): a force F gives F times the unit-force map. The
+    # damping is linear too (vibounce: a constant level, no Coulomb term). Tolerance 1e-12
+    # relative (round-off of one multiplication).
+    f = [1.0, 7.0, 30.0]
+    unit = spectra(vibounce_case, bit_depths_m=[2000.0, 2500.0], frequency_hz=f)
+    data = unit.to_json()
+    assert data["unit"] == "m/s^2"  # the quantity's unit, as it was
+    assert data["magnitude_unit"] == "m/s^2 per N" and data["per_unit_force"] is True
+    assert data["force_amplitude"] == 1.0 and data["force_amplitude_n"] == 1.0
+    assert data["force_unit"] == "N" and "torque_amplitude_nm" not in data
+    assert "per unit force at the bit [m/s^2 per N]" in unit.summary()
+    assert unit.to_dataframe().attrs["magnitude_unit"] == "m/s^2 per N"
+
+    force = 5000 * LBF
+    given = spectra(vibounce_case, bit_depths_m=[2000.0, 2500.0], frequency_hz=f, force_n=force)
+    np.testing.assert_allclose(given.magnitude, force * unit.magnitude, rtol=1e-12)
+    data = given.to_json()
+    assert data["magnitude_unit"] == "m/s^2" and data["per_unit_force"] is False
+    assert data["force_amplitude_n"] == pytest.approx(force, rel=1e-15)
+    # the level is for that force, shown in the case's units (oilfield: klbf)
+    assert "for a 5 klbf force at the bit [m/s^2]" in given.summary()
+    assert given.magnitude_label("si") == "|acceleration| for a 22.24 kN force at the bit [m/s^2]"
+    # the generic force argument is the same amplitude
+    same = spectra(vibounce_case, bit_depths_m=[2000.0, 2500.0], frequency_hz=f, force=force)
+    np.testing.assert_array_equal(same.magnitude, given.magnitude)
+
+
+def test_torsional_map_is_per_unit_torque(vibounce_case):
+    f = [0.7, 3.3]
+    unit = spectra(vibounce_case, motion="torsional", bit_depths_m=[2500.0], frequency_hz=f)
+    data = unit.to_json()
+    assert data["magnitude_unit"] == "rad/s^2 per N.m" and data["force_unit"] == "N.m"
+    assert data["torque_amplitude_nm"] == 1.0 and "force_amplitude_n" not in data
+    assert unit.excitation_text() == "per unit torque at the bit"
+    torque = 1000.0
+    given = spectra(
+        vibounce_case, motion="torsional", bit_depths_m=[2500.0], frequency_hz=f, torque_nm=torque
+    )
+    np.testing.assert_allclose(given.magnitude, torque * unit.magnitude, rtol=1e-12)
+    # 1000 N.m = 737.56 ft-lbf (1 ft-lbf = 1.3558179483314004 N.m)
+    assert given.excitation_text() == "for a 737.6 ft-lbf torque at the bit"
+
+
+@pytest.mark.parametrize(
+    "kwargs, where, text",
+    [
+        ({"motion": "torsional", "force_n": 10.0}, "force_n", "driven by a torque"),
+        ({"torque_nm": 10.0}, "torque_nm", "driven by a force"),
+        ({"force": 2.0, "force_n": 10.0}, "force_n", "not both"),
+        ({"force_n": -10.0}, "force_n", "> 0"),
+        ({"force_n": 0.0}, "force_n", "non-zero"),
+        ({"force_n": float("inf")}, "force_n", "finite"),
+    ],
+)
+def test_bad_excitation(kwargs, where, text, vibounce_case):
+    with pytest.raises(InputError) as err:
+        spectra(vibounce_case, bit_depths_m=[2500.0], frequency_hz=[1.0], **kwargs)
+    assert err.value.parameter == where and text in err.value.message
+
+
+def test_formation_response_takes_a_force_and_is_per_unit_force_otherwise(vibounce_case):
+    # Source: linearity, as for the map.
+    f = [2.0, 13.0]
+    unit = formation_spectra(vibounce_case, frequency_hz=f)
+    given = formation_spectra(vibounce_case, frequency_hz=f, force_n=1e4)
+    for name in unit.magnitude:
+        np.testing.assert_allclose(given.magnitude[name], 1e4 * unit.magnitude[name], rtol=1e-12)
+    assert unit.to_json()["magnitude_unit"] == "m/s^2 per N"
+    assert given.to_json()["magnitude_unit"] == "m/s^2"
+    assert given.to_json()["force_amplitude_n"] == 1e4
+    assert unit.to_json()["top"] == "rig"
+    with pytest.raises(InputError) as err:
+        formation_spectra(vibounce_case, frequency_hz=f, force=1.0, force_n=2.0)
+    assert err.value.parameter == "force_n"
+
+
+def test_torsional_surface_is_zero_with_the_fixed_top_and_warned(vibounce_case):
+    # Source: the boundary conditions. The torsional defaults are a fixed top (twist 0 there)
+    # and a free bit (torque 0 there), so the surface acceleration and the bit torque are zero
+    # at every frequency: the result says so. A free top moves: no such warning.
+    f = [0.5, 1.7, 4.2]
+    depths = [2000.0, 2500.0]
+    surface = spectra(
+        vibounce_case, motion="torsional", sensor="surface", bit_depths_m=depths, frequency_hz=f
+    )
+    assert surface.top == "fixed" and surface.bit == "free"
+    assert not np.any(surface.magnitude)
+    zero = [w for w in surface.warnings if "zero at every frequency" in w]
+    assert zero == [
+        "the torsional acceleration at the surface is zero at every frequency because the top "
+        "is fixed (it does not move), so the map is blank; use a free top (top='free', --top "
+        "free) or a sensor below the surface"
+    ]
+    assert any(w.startswith("no damping at all") for w in surface.warnings)  # still undamped
+    free = spectra(
+        vibounce_case,
+        motion="torsional",
+        sensor="surface",
+        top="free",
+        bit_depths_m=depths,
+        frequency_hz=f,
+    )
+    assert free.top == "free" and np.all(free.magnitude > 0)
+    assert not [w for w in free.warnings if "zero at every frequency" in w]
+
+    torque = spectra(
+        vibounce_case, motion="torsional", quantity="force", bit_depths_m=depths, frequency_hz=f
+    )
+    assert not np.any(torque.magnitude)
+    assert any("at the bit is zero" in w and "the bit is free" in w for w in torque.warnings)
+
+
+def test_torsional_free_top_matches_the_free_free_rod(uniform_case):
+    # Source: closed form for a uniform shaft free at both ends with a torque T at x = L:
+    # θ = A cos(kx), GJ θ'(L) = T gives |θ(0)| = T / (GJ k |sin kL|), k = ω sqrt(ρ/G); the
+    # acceleration is ω²|θ(0)|. Frequencies within 3 % of a resonance (n c/2L) or of an
+    # antiresonance of the top's response are left out (ill-conditioned undamped magnitude).
+    # Tolerance 1e-9 relative (round-off, as for the axial closed forms).
+    case = uniform_case()
+    g_modulus, rho = 79.3e9, 7850.0
+    j = np.pi / 32 * (OD**4 - ID**4)
+    c = np.sqrt(g_modulus / rho)
+    f = default_frequencies_hz()[::7]
+    phase = (f / (c / (2 * LENGTH))) % 1.0
+    f = f[(phase > 0.03) & (phase < 0.97)]
+    result = spectra(
+        case,
+        motion="torsional",
+        sensor="surface",
+        top="free",
+        bit_depths_m=[LENGTH],
+        frequency_hz=f,
+    )
+    omega = 2 * np.pi * f
+    k = omega / c
+    expected = omega**2 / (g_modulus * j * k * np.abs(np.sin(k * LENGTH)))
+    np.testing.assert_allclose(result.magnitude[0], expected, rtol=1e-9)
+    assert result.magnitude_unit == "rad/s^2 per N.m"
+
+
+@pytest.mark.parametrize(
+    "kwargs, reason",
+    [
+        ({"bit": "fixed"}, "the bit is fixed"),  # acceleration at a fixed bit
+        ({"sensor": "surface", "top": "fixed"}, "the top is fixed"),
+        ({"sensor": 0.0, "top": "fixed"}, "the top is fixed"),  # an MD of 0 is the top node
+        ({"sensor": "surface", "top": "free", "quantity": "force"}, "the top is free"),
+        ({"bit": "free", "quantity": "force"}, "the bit is free"),
+    ],
+)
+def test_axial_zero_at_a_boundary_is_warned(kwargs, reason, vibounce_case):
+    r = spectra(vibounce_case, bit_depths_m=[2500.0], frequency_hz=[1.0, 9.0], **kwargs)
+    assert not np.any(r.magnitude)
+    (text,) = [w for w in r.warnings if "zero at every frequency" in w]
+    assert reason in text and "axial" in text
+
+
+def test_no_zero_warning_where_the_sensor_moves(vibounce_case):
+    # the defaults (rig on top, rock spring at the bit), a sensor inside the string and the
+    # force in the rock spring are all non-zero: no warning at all (vibounce is damped axially)
+    for kwargs in ({}, {"sensor": "surface"}, {"quantity": "force"}, {"sensor": 1000.0}):
+        r = spectra(vibounce_case, bit_depths_m=[2500.0], frequency_hz=[1.0, 9.0], **kwargs)
+        assert np.all(r.magnitude > 0) and r.warnings == (), kwargs
+
+
+def test_formation_surface_sensor_under_a_fixed_top_is_warned(vibounce_case):
+    r = formation_spectra(vibounce_case, frequency_hz=[1.0, 9.0], sensor="surface", top="fixed")
+    assert all(not np.any(m) for m in r.magnitude.values())
+    (text,) = r.warnings
+    assert text.startswith("the axial acceleration at the surface is zero at every frequency")
+    assert "so the figure is blank" in text
+
+
+def test_map_records_boundaries_and_damping(vibounce_case, horizontal_aot_case):
+    r = spectra(vibounce_case, bit_depths_m=[2500.0], frequency_hz=[1.0])
+    assert (r.top, r.bit, r.damping_sources) == ("rig", "rock", ("constant",))
+    data = r.to_json()
+    assert (data["top"], data["bit"], data["damping_sources"]) == ("rig", "rock", ["constant"])
+    torsion = spectra(vibounce_case, motion="torsional", bit_depths_m=[2500.0], frequency_hz=[1.0])
+    assert torsion.damping_sources == ()  # undamped: the warning's case
+    assert torsion.assumptions_text() == "top fixed, bit free; no damping"
+    # horizontal-aot: loss factor, mud and Coulomb friction (the well has a build and a lateral)
+    lateral = spectra(horizontal_aot_case, bit_depths_m=[3000.0], frequency_hz=[16.0])
+    assert lateral.damping_sources == ("loss factor", "mud", "Coulomb")

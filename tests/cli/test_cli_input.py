@@ -9,7 +9,7 @@
 - ``--sensor``, ``--sensor-md`` and ``--sensor-from-bit`` place one sensor: two of them is an
   error naming both flags.
 - ``-o`` writes ``check``'s figure; a verb or result without a figure refuses ``-o``.
-- Flags are never abbreviated (``--bit`` is not ``--bit-depths``).
+- Flags are never abbreviated (``--form`` is not ``--formations``).
 - An API error about a value the command line converted from the case's units quotes the text
   as typed (``(given '-5')``); errors about unconverted values are as the API said.
 """
@@ -118,11 +118,25 @@ def test_options_of_the_other_variant_are_refused(capsys):
             "2000",
         )
     )
-    assert line == "error: <command line>:--bit-depths: does not apply with --formations"
+    assert line == (
+        "error: <command line>:--bit-depths: does not apply with --formations: the formation "
+        "response is at one bit depth; give --bit-depth"
+    )
+    # the formation response is axial: torsion is refused, saying why (not computed axially)
     line = one_error_line(
         *run(capsys, "spectra", "horizontal-aot", "--formations", "--motion", "torsional")
     )
-    assert line == "error: <command line>:--motion: does not apply with --formations"
+    assert line == (
+        "error: <command line>:--motion: does not apply with --formations: the formation "
+        "response is axial only (the formations are axial bit-rock springs); leave --motion out"
+    )
+    line = one_error_line(*run(capsys, "spectra", "vibounce", "--formations", "--torque", "5"))
+    assert line.startswith("error: <command line>:--torque: does not apply with --formations")
+    line = one_error_line(*run(capsys, "spectra", "vibounce", "--formations", "--bit", "free"))
+    assert line == (
+        "error: <command line>:--bit: does not apply with --formations: each formation is its "
+        "own bit-rock spring"
+    )
     line = one_error_line(*run(capsys, "spectra", "vibounce", "--bit-depth", "6000"))
     assert line == "error: <command line>:--bit-depth: applies only with --formations"
     line = one_error_line(*run(capsys, "demo", "--list", "--case", "vibounce"))
@@ -281,7 +295,7 @@ def test_a_result_without_a_figure_is_an_error_under_o(tmp_path):
 @pytest.mark.parametrize(
     "argv",
     [
-        ["spectra", "vibounce", "--bit", "fixed"],
+        ["spectra", "vibounce", "--form"],
         ["torque-drag", "vibounce", "--bit-d", "9000"],
         ["modes", "vibounce", "--mot", "torsional"],
         ["check", "vibounce", "--js"],

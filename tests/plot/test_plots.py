@@ -133,13 +133,23 @@ def test_modes_figure(modes_result, units):
     assert ax.get_xlabel() == "normalised axial displacement"
     assert ax.yaxis_inverted()
     labels = [t.get_text() for t in ax.get_legend().get_texts()]
-    assert labels[0] == f"mode 1: {r.frequencies_hz[0]:.4g} Hz"
+    damped = r.damped_peak_of_modes()
+    for i, label in enumerate(labels):
+        expected = f"mode {i + 1}: {r.frequencies_hz[i]:.4g} Hz"
+        if np.isfinite(damped[i]):
+            expected += f", damped peak {damped[i]:.4g} Hz"
+        assert label == expected
+    title = ax.get_title()
+    assert title.startswith(f"vibounce: Axial modes, top {r.top}, bit {r.bit}, bit at ")
+    assert "damped peaks at the bit (dots); damping: constant" in title
 
 
 def test_modes_on_given_axes_and_case_units(modes_result):
     fig, ax = _given_axes()
     assert plot_modes(modes_result, ax=ax) is fig
-    assert len(ax.lines) == 4
+    # a dot at the driving point for each mode with a damped peak
+    dots = int(np.isfinite(modes_result.damped_peak_of_modes()).sum())
+    assert len(ax.lines) == 4 + dots
     # the result's plot() resolves units=None to the case's unit system
     oil = dataclasses.replace(modes_result, case_units="oilfield")
     assert oil.plot().axes[0].get_ylabel() == "MD [ft]"
@@ -223,7 +233,11 @@ def test_spectra_map(spectra_result, units):
     assert ax.get_ylabel() == f"bit depth [{LENGTH_NAME[units]}]"
     assert ax.get_xlabel() == "frequency [Hz]"
     assert ax.yaxis_inverted()
-    assert fig.axes[1].get_ylabel() == f"|{r.quantity}| [{r.unit}]"
+    # a unit force at the bit: the colour bar says the map is per unit force
+    assert fig.axes[1].get_ylabel() == "|acceleration| per unit force at the bit [m/s^2 per N]"
+    assert ax.get_title() == (
+        "vibounce: axial acceleration at the bit\ntop rig, bit rock; damping: constant"
+    )
 
 
 def test_spectra_single_depth_is_a_curve(vibounce):
@@ -233,9 +247,14 @@ def test_spectra_single_depth_is_a_curve(vibounce):
     (line,) = ax.lines
     _close(line.get_xdata(), r.frequency_hz)
     _close(line.get_ydata(), r.magnitude[0])
-    # the curve is the magnitude; the bit depth (2586 m = 8484.25 ft) goes to the title
-    assert ax.get_yscale() == "log" and ax.get_ylabel() == f"|{r.quantity}| [{r.unit}]"
-    assert ax.get_title() == "axial acceleration at the bit, bit at 8484.25 ft"
+    # the curve is the magnitude (not "bit depth"); the bit depth (2586 m = 8484.25 ft) goes
+    # to the title
+    assert ax.get_yscale() == "log"
+    assert ax.get_ylabel() == "|acceleration| per unit force at the bit [m/s^2 per N]"
+    assert ax.get_title() == (
+        "vibounce: axial acceleration at the bit, bit at 8484.25 ft\n"
+        "top rig, bit rock; damping: constant"
+    )
 
 
 # Sensor places as the command line gives them for vibounce (oilfield): --sensor-from-bit 100
@@ -256,12 +275,17 @@ def test_spectra_titles_show_the_sensor_in_the_display_units(vibounce, where):
     kwargs, in_ft, in_m = SENSORS[where]
     f = [1.0, 2.0]
     r = spectra(vibounce, bit_depths_m=[2200.0, 2500.0], frequency_hz=f, **kwargs)
-    assert r.plot().axes[0].get_title() == f"axial acceleration at {in_ft}"  # case: oilfield
-    assert r.plot(units="si").axes[0].get_title() == f"axial acceleration at {in_m}"
+    first = r.plot().axes[0].get_title().splitlines()[0]
+    assert first == f"vibounce: axial acceleration at {in_ft}"  # case: oilfield
+    first = r.plot(units="si").axes[0].get_title().splitlines()[0]
+    assert first == f"vibounce: axial acceleration at {in_m}"
     assert r.to_json()["sensor"] == in_m.removeprefix("the ")  # JSON: SI, as it was
     formations = formation_spectra(vibounce, frequency_hz=f, **kwargs)
     title = formations.plot().axes[0].get_title()
-    assert title == f"axial acceleration at {in_ft}, bit at 8487.2 ft"
+    assert title == (
+        f"vibounce: axial acceleration at {in_ft}, bit at 8487.2 ft\n"
+        "top rig, bit rock; damping: constant"
+    )
     assert formations.to_json()["sensor"] == in_m.removeprefix("the ")
 
 
@@ -402,13 +426,24 @@ def test_recorder_figure(horizontal, units):
     r = recorder(horizontal, recorder_from_aot_m=100.0, bit_depths_m=[2500.0, 3000.0])
     fig = plot_recorder(r, units=units)
     (ax,) = fig.axes
-    (line,) = ax.lines
-    _close(line.get_xdata(), r.bit_depth_m / LENGTH[units])
-    _close(line.get_ydata(), r.acceleration_g)
+    peak, rms = ax.lines
+    _close(peak.get_xdata(), r.bit_depth_m / LENGTH[units])
+    _close(peak.get_ydata(), r.acceleration_g)
+    # the RMS of the harmonic response is the peak over sqrt(2)
+    _close(rms.get_xdata(), r.bit_depth_m / LENGTH[units])
+    _close(rms.get_ydata(), r.acceleration_g / np.sqrt(2.0))
+    texts = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert texts == ["peak (amplitude)", "RMS = peak/√2 (harmonic)"]
     assert ax.get_xlabel() == f"bit depth [{LENGTH_NAME[units]}]"
     assert ax.get_ylabel().endswith("[g]")
     distance = {"si": "100 m", "oilfield": f"{100 / 0.3048:g} ft"}[units]  # 328.084 ft
-    assert ax.get_title() == f"AOT at {r.frequency_hz:g} Hz, recorder {distance} above it"
+    force = {"si": f"{r.force_n / 1000:.3g} kN", "oilfield": f"{r.force_n / 1000 / LBF:.3g} klbf"}
+    assert ax.get_title() == (
+        f"horizontal-aot: AOT {force[units]} at {r.frequency_hz:g} Hz, recorder {distance} "
+        "above it\ntop rig, bit rock; damping: loss factor + mud + Coulomb"
+    )
+    below = recorder(horizontal, recorder_from_aot_m=-10.0, bit_depths_m=[2500.0])
+    assert "recorder 10 m below it" in below.plot(units="si").axes[0].get_title()
     fig2, ax2 = _given_axes()
     assert plot_recorder(r, ax=ax2, units=units) is fig2
 
@@ -453,8 +488,33 @@ def test_torque_drag_figure(horizontal, units):
     per_length = {"si": 1.0, "oilfield": LBF / 0.3048}[units]  # N/m per N/m or lbf/ft
     _close(normal.lines[0].get_xdata(), r.normal_force_n["trip_out"] / r.length_m / per_length)
     _close(normal.lines[0].get_ydata(), r.element_md_m / LENGTH[units])
-    (rot,) = torque.lines
+    rot, torque_shoe = torque.lines
     _close(rot.get_xdata(), r.torque_nm["rotating"] / TORQUE[units])
+    # the buckling limits: minus the critical forces per element (none where it cannot buckle)
+    sinusoidal, helical = tension.lines[2:4]
+    b = r.buckling
+    for line, critical in ((sinusoidal, b.sinusoidal_n), (helical, b.helical_n)):
+        expected = np.where(np.isfinite(critical), -critical, np.nan) / FORCE[units]
+        np.testing.assert_allclose(line.get_xdata(), expected, rtol=RTOL)
+        _close(line.get_ydata(), b.element_md_m / LENGTH[units])
+    assert sinusoidal.get_label() == "sinusoidal buckling limit"
+    assert helical.get_label() == "helical buckling limit"
+    # the casing shoe, from the change of friction (0.2 cased, 0.3 open hole): within half an
+    # element of the case's 4000 ft, on every panel
+    shoe = horizontal.well.casing_shoe_md
+    for a in fig.axes:
+        (marked,) = [line for line in a.lines if line.get_linestyle() == "-."]
+        md_shown = marked.get_ydata()[0] * LENGTH[units]
+        assert abs(md_shown - shoe) <= 0.5 * horizontal.grid.element_length + 1e-9
+    assert torque_shoe.get_linestyle() == "-."
+    title = fig.get_suptitle()
+    assert title.startswith("horizontal-aot: Soft-string torque and drag, bit at ")
+    assert "friction factors 0.2 cased, 0.3 open hole; casing shoe ≈ " in title
+    # given the shoe, the figure marks it there exactly
+    exact = plot_torque_drag(r, units=units, shoe_md_m=shoe)
+    (marked,) = [line for line in exact.axes[0].lines if line.get_linestyle() == "-."]
+    _close(marked.get_ydata()[0], shoe / LENGTH[units])
+    assert "casing shoe at " in exact.get_suptitle()
     assert tension.get_ylabel() == f"MD [{LENGTH_NAME[units]}]"
     assert tension.get_xlabel() == f"axial force [{FORCE_NAME[units]}] (tension +)"
     force_per_length = {"si": "N/m", "oilfield": "lbf/ft"}[units]
@@ -465,6 +525,17 @@ def test_torque_drag_figure(horizontal, units):
     assert plot_torque_drag(r, ax=given, units=units) is fig2
     with pytest.raises(InputError):
         plot_torque_drag(r, ax=given[:2])
+
+
+def test_torque_drag_figure_without_a_shoe(vibounce):
+    # vibounce has no casing (shoe MD 0): every element has the open-hole factor 0.3, so
+    # nothing marks a shoe and the title gives the one factor
+    r = torque_drag(vibounce, modes=("trip_out",))
+    fig = plot_torque_drag(r, units="oilfield")
+    assert not [line for a in fig.axes for line in a.lines if line.get_linestyle() == "-."]
+    title = fig.get_suptitle()
+    assert title.startswith("vibounce: Soft-string torque and drag, bit at 8487.2 ft\n")
+    assert "friction factor 0.3;" in title and "shoe" not in title
 
 
 @pytest.mark.parametrize("units", UNITS)

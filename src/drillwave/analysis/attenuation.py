@@ -17,9 +17,19 @@ include Coulomb wall friction, whether or not the case's damping section switche
 is the analysis of frictional damping); scale 0 removes it. The case's other damping (constant,
 mud, structural η) is kept in every curve.
 
-Shor (2016) §4.9.2, Fig. 4.24: the acceleration amplitude the AOT produces at a recorder a fixed
+With the bit source (``source="bit"``) the force at the bit is a unit force, so the sensors'
+accelerations are transfer functions, **per unit force** at the bit (``m/s^2 per N``;
+:attr:`AttenuationResult.acceleration_unit`); the ratio ``Z_U/L`` does not depend on the force.
+With the AOT source they are the levels for the case's AOT force.
+
+Shor (2016) §4.9.2, Fig. 4.24: the acceleration the AOT produces at a recorder a fixed
 distance from it in the string, as the bit — and the tool with it — moves through the curve:
-:func:`recorder`, with the case's own damping.
+:func:`recorder`, with the case's own damping. The recorder's distance is **positive above
+the tool** and negative below it; the dissertation's recorder is the MWD between the AOT and
+the bit (§4.9.2), i.e. a negative distance. The response is steady harmonic at the AOT's
+frequency, so the acceleration is reported as its amplitude (the peak, ``ω² |U|``) and as its
+RMS, ``peak / √2``: downhole recorders store RMS and averaged values over a time window (§4.9.1,
+Fig. 4.18–4.19, 4.24), not the peak of one cycle.
 
 Sensors are taken at the grid node nearest to the asked position; the node MDs are reported.
 """
@@ -40,6 +50,14 @@ from drillwave.string.grid import GRAVITY
 
 SOURCES = ("bit", "aot")
 """Where the harmonic force acts: a unit force at the bit, or the case's AOTs."""
+
+RECORDER_DEPTH_COUNT = 200
+"""Bit depths of the default recorder curve (from 30 % of TD to TD): one engine call of one
+frequency per depth, so 200 depths cost well under a second and resolve the curve's rise as
+the AOT transits the build (Fig. 4.24)."""
+
+RMS_PER_PEAK = 1.0 / np.sqrt(2.0)
+"""RMS of a harmonic signal per its amplitude (peak) [-]."""
 
 DEFAULT_FRICTION_SCALES = (1.0, 2.0, 4.0, 8.0)
 """Multiples of the Coulomb-equivalent damping drawn by default (Fig. 4.20: "as calculated by
@@ -100,8 +118,29 @@ def _label(scale: float) -> str:
     return f"coulomb x{scale:g}"
 
 
+class _Assumptions:
+    """``assumptions_text()`` of a result with ``top``, ``bit`` and ``damping_sources``."""
+
+    def assumptions_text(self) -> str:
+        """Boundaries and damping for a title: ``top rig, bit rock; damping: mud + Coulomb``
+        (what the result recorded; empty when it recorded neither).
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.analysis.modes import damping_sources_text
+
+        parts = []
+        if self.top is not None and self.bit is not None:
+            parts.append(f"top {self.top}, bit {self.bit}")
+        if self.damping_sources is not None:
+            parts.append(damping_sources_text(self.damping_sources))
+        return "; ".join(parts)
+
+
 @dataclass(frozen=True, eq=False)
-class AttenuationResult(Result):
+class AttenuationResult(_Assumptions, Result):
     """Attenuation between two sensors against bit depth (Shor 2016 Fig. 4.20).
 
     Attributes
@@ -121,7 +160,16 @@ class AttenuationResult(Result):
     attenuation : dict of str to ndarray (nd,)
         ``Z_U/L`` per friction level [-].
     upper_acceleration_m_s2, lower_acceleration_m_s2 : dict of str to ndarray (nd,)
-        Acceleration amplitudes at the sensors [m/s²] for the source's force.
+        Acceleration amplitudes at the sensors [m/s²] for the source's force: per unit force
+        (``m/s^2 per N``) with the bit source (:attr:`acceleration_unit`).
+    force_amplitude_n : float or None
+        The source's force amplitude [N]: 1 for the bit source, the AOTs' total for the AOT
+        source; None when not recorded.
+    top, bit : str or None
+        Boundary kinds used; None when not recorded.
+    damping_sources : tuple of str or None
+        The case's damping in every curve besides the scaled Coulomb equivalent
+        (:func:`drillwave.analysis.modes.damping_sources`); None when not recorded.
     """
 
     bit_depth_m: np.ndarray
@@ -135,9 +183,42 @@ class AttenuationResult(Result):
     attenuation: dict
     upper_acceleration_m_s2: dict
     lower_acceleration_m_s2: dict
+    force_amplitude_n: float | None = None
+    top: str | None = None
+    bit: str | None = None
+    damping_sources: tuple | None = None
+
+    @property
+    def per_unit_force(self) -> bool:
+        """Whether the accelerations are per unit force at the bit (the bit source)."""
+        return self.source == "bit"
+
+    @property
+    def acceleration_unit(self) -> str:
+        """``m/s^2 per N`` for the bit source, ``m/s^2`` for the AOT source."""
+        return "m/s^2 per N" if self.per_unit_force else "m/s^2"
+
+    def excitation_text(self, units: str | None = None) -> str:
+        """``a unit force at the bit`` or ``the AOT force 5.2 klbf``, for human lines.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the force; None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        if self.per_unit_force or self.force_amplitude_n is None:
+            return "a unit force at the bit" if self.per_unit_force else "the AOT force"
+        return f"the AOT force {_force_text(self.force_amplitude_n, self.display_units(units))}"
 
     def to_json(self) -> dict:
-        """``{"bit_depth_m", "attenuation": {"<label>": [...]}, ...}``."""
+        """``{"bit_depth_m", "attenuation": {"<label>": [...]}, ...}``; the accelerations'
+        unit (``acceleration_unit``: ``m/s^2 per N`` with the bit source), ``per_unit_force``,
+        ``force_amplitude_n``, ``top``, ``bit`` and ``damping_sources`` after the keys of
+        old."""
         return {
             "bit_depth_m": self.bit_depth_m.tolist(),
             "attenuation": {k: v.tolist() for k, v in self.attenuation.items()},
@@ -154,6 +235,12 @@ class AttenuationResult(Result):
             "lower_acceleration_m_s2": {
                 k: v.tolist() for k, v in self.lower_acceleration_m_s2.items()
             },
+            "acceleration_unit": self.acceleration_unit,
+            "per_unit_force": self.per_unit_force,
+            "force_amplitude_n": self.force_amplitude_n,
+            "top": self.top,
+            "bit": self.bit,
+            "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
         }
 
     def to_dataframe(self):
@@ -190,7 +277,7 @@ class AttenuationResult(Result):
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (the line has no lengths); None for the case's.
+            Unit system of the AOT force; None for the case's.
 
         Returns
         -------
@@ -198,11 +285,12 @@ class AttenuationResult(Result):
         """
         from drillwave.results import heading
 
-        self.display_units(units)
+        shown = self.display_units(units)
         return heading(
             self,
             f"attenuation Z_U/L at {self.bit_depth_m.size} bit depths, curves "
-            f"{', '.join(self.attenuation)}",
+            f"{', '.join(self.attenuation)}; sensor accelerations for "
+            f"{self.excitation_text(shown)} [{self.acceleration_unit}]",
         )
 
     def plot(self, ax=None, units: str | None = None):
@@ -228,7 +316,7 @@ class AttenuationResult(Result):
 
 
 @dataclass(frozen=True, eq=False)
-class RecorderResult(Result):
+class RecorderResult(_Assumptions, Result):
     """Acceleration the AOT produces at a recorder as the tool moves (Shor 2016 Fig. 4.24).
 
     Attributes
@@ -236,13 +324,20 @@ class RecorderResult(Result):
     bit_depth_m, aot_md_m, recorder_md_m : ndarray, shape (nd,)
         Bit depth, MD of the AOT's force node and of the recorder node [m].
     acceleration_m_s2 : ndarray, shape (nd,)
-        Axial acceleration amplitude ``ω² |U|`` at the recorder [m/s²].
+        Axial acceleration amplitude (peak) ``ω² |U|`` at the recorder [m/s²]; its RMS is
+        :attr:`acceleration_rms_m_s2`.
     frequency_hz : float
         AOT frequency [Hz].
     force_n : float
         Total AOT force amplitude [N].
     recorder_from_aot_m : float
-        Asked distance of the recorder above the AOT [m] (negative: below).
+        Asked distance of the recorder from the AOT's force node [m]: positive above the
+        tool, negative below it (the MWD of Shor 2016 §4.9.2, between the AOT and the bit).
+    top, bit : str or None
+        Boundary kinds used; None when not recorded.
+    damping_sources : tuple of str or None
+        What dissipated energy at any bit depth
+        (:func:`drillwave.analysis.modes.damping_sources`); None when not recorded.
     """
 
     bit_depth_m: np.ndarray
@@ -252,15 +347,46 @@ class RecorderResult(Result):
     frequency_hz: float
     force_n: float
     recorder_from_aot_m: float
+    top: str | None = None
+    bit: str | None = None
+    damping_sources: tuple | None = None
+
+    def force_text(self, units: str | None = None) -> str:
+        """The AOT force for human lines: ``"4.48 klbf"``, ``"19.9 kN"``.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        return _force_text(self.force_n, self.display_units(units))
 
     @property
     def acceleration_g(self) -> np.ndarray:
-        """Acceleration amplitude in standard gravities [-]."""
+        """Acceleration amplitude (peak) in standard gravities [-]."""
         return self.acceleration_m_s2 / GRAVITY
+
+    @property
+    def acceleration_rms_m_s2(self) -> np.ndarray:
+        """RMS of the acceleration at the recorder [m/s²]: ``peak / √2``, the RMS of the
+        steady harmonic signal (what downhole recorders store, Shor 2016 §4.9.1)."""
+        return self.acceleration_m_s2 * RMS_PER_PEAK
+
+    @property
+    def acceleration_rms_g(self) -> np.ndarray:
+        """RMS of the acceleration in standard gravities [-] (:attr:`acceleration_rms_m_s2`)."""
+        return self.acceleration_rms_m_s2 / GRAVITY
 
     def to_json(self) -> dict:
         """``{"bit_depth_m", "aot_md_m", "recorder_md_m", "acceleration_m_s2",
-        "acceleration_g", ...}``."""
+        "acceleration_g", ...}``: ``acceleration_m_s2`` and ``acceleration_g`` are the peak
+        (amplitude), ``acceleration_rms_m_s2`` and ``acceleration_rms_g`` the RMS (peak / √2,
+        the signal being harmonic); ``recorder_from_aot_m`` is positive above the tool,
+        negative below; ``top``, ``bit``, ``damping_sources`` where recorded."""
         return {
             "bit_depth_m": self.bit_depth_m.tolist(),
             "aot_md_m": self.aot_md_m.tolist(),
@@ -270,11 +396,18 @@ class RecorderResult(Result):
             "frequency_hz": self.frequency_hz,
             "force_n": self.force_n,
             "recorder_from_aot_m": self.recorder_from_aot_m,
+            "acceleration_rms_m_s2": self.acceleration_rms_m_s2.tolist(),
+            "acceleration_rms_g": self.acceleration_rms_g.tolist(),
+            "rms_per_peak": float(RMS_PER_PEAK),
+            "top": self.top,
+            "bit": self.bit,
+            "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
         }
 
     def to_dataframe(self):
         """One row per bit depth: ``bit_depth_m, aot_md_m, recorder_md_m,
-        acceleration_m_s2, acceleration_g``.
+        acceleration_m_s2, acceleration_g`` (the peak), ``acceleration_rms_m_s2,
+        acceleration_rms_g`` (peak / √2).
 
         Returns
         -------
@@ -289,12 +422,14 @@ class RecorderResult(Result):
                 "recorder_md_m": self.recorder_md_m,
                 "acceleration_m_s2": self.acceleration_m_s2,
                 "acceleration_g": self.acceleration_g,
+                "acceleration_rms_m_s2": self.acceleration_rms_m_s2,
+                "acceleration_rms_g": self.acceleration_rms_g,
             }
         )
 
     def summary(self, units: str | None = None) -> str:
-        """The largest acceleration at the recorder over the bit depths (``drillwave
-        recorder``).
+        """The largest acceleration at the recorder over the bit depths, peak and RMS
+        (``drillwave recorder``).
 
         Parameters
         ----------
@@ -311,11 +446,12 @@ class RecorderResult(Result):
         return heading(
             self,
             f"AOT acceleration at the recorder, max {float(np.max(self.acceleration_g)):.3f} g "
-            f"over {self.bit_depth_m.size} bit depths",
+            f"over {self.bit_depth_m.size} bit depths (peak; RMS "
+            f"{float(np.max(self.acceleration_rms_g)):.3f} g = peak/√2, harmonic)",
         )
 
     def plot(self, ax=None, units: str | None = None):
-        """Acceleration amplitude [g] at the recorder against bit depth
+        """Acceleration at the recorder [g] against bit depth, peak and RMS
         (:func:`drillwave.plot.attenuation.plot_recorder`).
 
         Parameters
@@ -371,6 +507,14 @@ def _aot_frequency(case: Case, where: str = "frequency_hz") -> float:
     return freqs.pop()
 
 
+def _force_text(force_n: float, units: str) -> str:
+    """A force for human lines in a unit system: ``"5.2 klbf"``, ``"23.1 kN"``."""
+    from drillwave.units import display_units, from_si
+
+    unit = display_units(units)["force"]
+    return f"{float(from_si(float(force_n), 'force', unit)):.3g} {unit}"
+
+
 def _distance(value, where: str) -> float:
     try:
         d = float(value)
@@ -422,6 +566,8 @@ def attenuation(
     Returns
     -------
     AttenuationResult
+        With the bit source its accelerations are per unit force at the bit (``m/s^2 per
+        N``); the ratio does not depend on the force.
 
     Raises
     ------
@@ -482,8 +628,12 @@ def attenuation(
             parameter="upper_sensor_from_bit_m",
         )
     models = models_for_depths(case, depths, motion="axial", top=top, bit=bit, survey=survey)
+    from drillwave.analysis.modes import damping_sources, merge_damping_sources
+
     omega = 2.0 * np.pi * frequency
     f_columns = np.full(scales.size, frequency)  # the engine's frequency axis carries the levels
+    found: list[tuple[str, ...]] = []
+    force = 1.0
     z = np.empty((depths.size, scales.size))
     au = np.empty_like(z)
     al = np.empty_like(z)
@@ -496,7 +646,10 @@ def attenuation(
         parts = model.damping_breakdown(np.array([frequency]), coulomb=True)
         base = (parts.constant + parts.mud)[:, 0]
         damping = friction_damping_levels(base, parts.coulomb[:, 0], scales)
+        found.append(damping_sources(model, [frequency], breakdown=parts))
         sources = model.aot_sources() if source == "aot" else (model.bit_source(1.0),)
+        if source == "aot":
+            force = float(abs(sum(s.amplitude for s in sources)))
         response = solve(
             grid,
             f_columns,
@@ -533,6 +686,10 @@ def attenuation(
         attenuation={lab: z[:, k] for k, lab in enumerate(labels)},
         upper_acceleration_m_s2={lab: au[:, k] for k, lab in enumerate(labels)},
         lower_acceleration_m_s2={lab: al[:, k] for k, lab in enumerate(labels)},
+        force_amplitude_n=force,
+        top=model.top_kind,
+        bit=model.bit_kind,
+        damping_sources=merge_damping_sources(*found),
         case_units=case.units,
         case_label=case.name,
     )
@@ -552,18 +709,21 @@ def recorder(
     part of the BHA or the string and travels with the tool); the AOT's force (eq. 4.8–4.9 or
     as given) acts at its node at its frequency, with the case's damping (Coulomb friction
     from the torque-and-drag normal force of every bit depth when the case asks for it). With
-    several AOTs all act; the distance is measured from the uppermost.
+    several AOTs all act; the distance is measured from the uppermost. The acceleration is
+    reported as its amplitude (peak) and as its RMS (peak / √2, the response being harmonic):
+    Fig. 4.24 and §4.9.1 speak of averaged / RMS recorder values.
 
     Parameters
     ----------
     case : Case
         A case with at least one ``aot`` component.
     recorder_from_aot_m : float
-        Distance of the recorder above the AOT's force node [m]; negative values place it
-        below the tool (e.g. an MWD between the AOT and the bit, as in §4.9.2). It must lie
+        Distance of the recorder from the AOT's force node [m], **positive above the tool**
+        (towards the surface), negative below it. The dissertation's recorder, the MWD between
+        the AOT and the bit (§4.9.2), is below the tool: a negative distance. It must lie
         inside the string at every bit depth.
     bit_depths_m : array_like, optional
-        Bit depths [m]; default 40 from 30 % of TD to TD.
+        Bit depths [m]; default :data:`RECORDER_DEPTH_COUNT` (200) from 30 % of TD to TD.
     top, bit : str, optional
         Boundary kinds (default the case's).
 
@@ -586,9 +746,14 @@ def recorder(
     distance = _distance(recorder_from_aot_m, "recorder_from_aot_m")
     survey = well_survey(case)
     depths = check_bit_depths(
-        case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
+        case,
+        default_bit_depths_m(case, RECORDER_DEPTH_COUNT) if bit_depths_m is None else bit_depths_m,
+        survey,
     )
     models = models_for_depths(case, depths, motion="axial", top=top, bit=bit, survey=survey)
+    from drillwave.analysis.modes import damping_sources, merge_damping_sources
+
+    found: list[tuple[str, ...]] = []
     f = np.array([frequency])
     omega = 2.0 * np.pi * frequency
     first = aots[0][0]
@@ -610,6 +775,8 @@ def recorder(
             )
         sources = model.aot_sources()
         force = float(abs(sum(s.amplitude for s in sources)))
+        parts = model.damping_breakdown(f)
+        found.append(damping_sources(model, f, breakdown=parts))
         response = solve(
             grid,
             f,
@@ -617,7 +784,7 @@ def recorder(
             top=model.top,
             bit=model.bit,
             sources=sources,
-            damping_per_length=model.damping_per_length(f),
+            damping_per_length=parts.total,
         )
         rnode = grid.node_at(target)
         acc[i] = omega**2 * abs(response.displacement[rnode, 0])
@@ -631,6 +798,9 @@ def recorder(
         frequency_hz=frequency,
         force_n=force,
         recorder_from_aot_m=distance,
+        top=model.top_kind,
+        bit=model.bit_kind,
+        damping_sources=merge_damping_sources(*found),
         case_units=case.units,
         case_label=case.name,
     )

@@ -274,6 +274,12 @@ class BounceResult(Result):
     case_name : str
     bit_depth_m : float or None
         Bit depth of the diagram [m]; None when not recorded (the summary then leaves it out).
+    added_damping : tuple of str or None
+        What the case adds to every curve's constant level
+        (:func:`drillwave.analysis.modes.damping_sources` without the constant: ``mud``,
+        ``Coulomb``, ``loss factor``, ``rig``); empty when the level is all the damping, None
+        when not recorded. The curve's total damping is its level plus these
+        (:meth:`total_damping_labels`).
 
     :attr:`labels` are SI (``"9.144 m collar below shock sub"``) and stay so in
     :meth:`to_json`, where they are keys; :meth:`summary` and :meth:`plot` show the curves
@@ -294,9 +300,41 @@ class BounceResult(Result):
     rock_stiffness_n_per_m: float | None
     case_name: str = ""
     bit_depth_m: float | None = None
+    added_damping: tuple | None = None
+
+    def added_damping_suffix(self) -> str:
+        """``" + mud + Coulomb"``: what the case adds to every level, for a label
+        (:func:`added_damping_text`); ``""`` for nothing.
+
+        Returns
+        -------
+        str
+        """
+        return added_damping_text(self.added_damping)
+
+    def total_damping_labels(self, units: str | None = None) -> list[str]:
+        """Each curve's total damping for a legend: its level plus what the case adds,
+        ``"C = 50 N·s/m² + mud + Coulomb"`` (the level in N·s/m², as :attr:`labels` have it;
+        the figure converts it, :func:`drillwave.plot.bounce.curve_labels`).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Accepted for symmetry with :meth:`curve_labels`; None for the case's.
+
+        Returns
+        -------
+        list of str
+            One per curve.
+        """
+        self.display_units(units)
+        added = added_damping_text(self.added_damping)
+        return [damping_label(float(c)) + added for c in self.damping_levels_n_s_per_m2]
 
     def to_json(self) -> dict:
-        """Plain-JSON form, as ``drillwave bounce --json`` prints it."""
+        """Plain-JSON form, as ``drillwave bounce --json`` prints it; ``added_damping`` lists
+        what the case adds to every curve's level (``damping_per_length_n_s_per_m2`` is the
+        level alone)."""
         out = {
             "rpm": self.rpm.tolist(),
             "frequency_hz": self.frequency_hz.tolist(),
@@ -319,6 +357,7 @@ class BounceResult(Result):
             },
             "lobes": int(self.lobes),
             "rock_stiffness_n_per_m": self.rock_stiffness_n_per_m,
+            "added_damping": None if self.added_damping is None else list(self.added_damping),
         }
         if self.collar_below_shock_sub_m is not None:
             out["collar_below_shock_sub_m"] = {
@@ -405,9 +444,18 @@ class BounceResult(Result):
             lu = length_unit(shown)
             where = f"bit at {from_si(float(self.bit_depth_m), 'length', lu):.1f} {lu}, "
         curves = ", ".join(dict.fromkeys(self.curve_labels(shown)))
+        added = added_damping_text(self.added_damping)
+        also = ""
+        if added:
+            one = np.unique(self.damping_levels_n_s_per_m2).size == 1
+            also = (
+                f" (damping {self.total_damping_labels(shown)[0]})"
+                if one and self.collar_below_shock_sub_m is not None
+                else f" (each level{added})"
+            )
         return heading(
             self,
-            f"{where}{self.rpm.size} RPM points, curves {curves}; "
+            f"{where}{self.rpm.size} RPM points, curves {curves}{also}; "
             f"bounce-prone surface RPM: {windows}",
         )
 
@@ -440,6 +488,24 @@ class BounceResult(Result):
 def damping_label(level: float) -> str:
     """Curve label of a damping level [N·s/m²]: ``"C = 50 N·s/m²"``."""
     return f"C = {level:g} N·s/m²"
+
+
+def added_damping_text(added) -> str:
+    """``" + mud + Coulomb"`` for the damping a case adds to every level (``"rig"`` reads
+    ``rig damping``); ``""`` for none or not recorded.
+
+    Parameters
+    ----------
+    added : sequence of str or None
+        :attr:`BounceResult.added_damping`.
+
+    Returns
+    -------
+    str
+    """
+    if not added:
+        return ""
+    return "".join(f" + {'rig damping' if name == 'rig' else name}" for name in added)
 
 
 def collar_label(length_m: float) -> str:
@@ -729,9 +795,10 @@ def bounce(
             )
         variants = [(float(x), case_with_collar_below_shock_sub(case, float(x))) for x in lengths]
 
-    from drillwave.analysis.modes import undamped
+    from drillwave.analysis.modes import damping_sources, merge_damping_sources, undamped
 
     frequency = _frequencies(case, rpm, n_lobes)
+    added: list[tuple[str, ...]] = []
     labels: list[str] = []
     zs: list[np.ndarray] = []
     curve_levels: list[float] = []
@@ -742,9 +809,11 @@ def bounce(
         boundary, params = model.top, model.line
         k_rock = rock_stiffness(variant, "axial") if rock_spring else None
         # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
-        other = model.damping_per_length(frequency, constant=0.0)
+        parts = model.damping_breakdown(frequency, constant=0.0)
+        other = parts.total
         # z looks up the string from the bit: the rig is the only end that counts
         bare = undamped(model, frequency, damping_per_length=other, ends=(boundary,))
+        added.append(damping_sources(model, frequency, breakdown=parts, ends={"top": boundary}))
         for level in level_values:
             if bare and float(level) == 0.0:
                 without_damping.append(len(zs))
@@ -789,6 +858,7 @@ def bounce(
         bit_depth_m=float(model.grid.bit_depth_m),
         case_name=case.name,
         case_units=case.units,
+        added_damping=tuple(n for n in merge_damping_sources(*added) if n != "constant"),
     )
     return result.with_warnings(*_undamped_warnings(result, without_damping))
 

@@ -96,6 +96,101 @@ def undamped(model, frequency_hz, *, damping_per_length=None, ends=None) -> bool
     return True
 
 
+DAMPING_SOURCE_NAMES = (
+    "loss factor",
+    "constant",
+    "mud",
+    "Coulomb",
+    "rig",
+    "top damper",
+    "bit damper",
+)
+"""Names of what can dissipate energy in a motion, in the order :func:`damping_sources` lists
+them: the line's hysteretic loss factor, the viscous parts per length (constant, mud, Coulomb
+equivalent of the wall friction) and a damping part of an end attachment (the rig's ``c``, or
+another damped top or bit)."""
+
+
+def damping_sources(model, frequency_hz, *, breakdown=None, ends=None) -> tuple[str, ...]:
+    """What dissipates energy in the model's motion: names of :data:`DAMPING_SOURCE_NAMES`.
+
+    The figures' titles and the results' ``damping_sources`` say with it which damping a
+    response was computed with; a part that is zero everywhere (Coulomb friction in a vertical
+    hole, where the normal force is zero) is not listed. An empty tuple is an undamped motion
+    (:func:`undamped`).
+
+    Parameters
+    ----------
+    model : drillwave.model.StringModel
+        The model of the motion analysed.
+    frequency_hz : array_like, shape (nf,)
+        Frequencies of the analysis [Hz], > 0.
+    breakdown : drillwave.mechanics.damping.DampingBreakdown, optional
+        The damping per length by source the analysis used (its ``constant``, ``mud`` and
+        ``coulomb`` parts); default the model's at ``frequency_hz``.
+    ends : mapping of str to Attachment, optional
+        The attachments the analysis uses, by end (``{"top": ...}``); default the model's top
+        and bit.
+
+    Returns
+    -------
+    tuple of str
+        In the order of :data:`DAMPING_SOURCE_NAMES`.
+    """
+    f = np.atleast_1d(np.asarray(frequency_hz, dtype=float))
+    parts = model.damping_breakdown(f) if breakdown is None else breakdown
+    names = []
+    if np.any(np.asarray(model.line.loss_factor, dtype=float) > 0.0):
+        names.append("loss factor")
+    for attribute, name in (("constant", "constant"), ("mud", "mud"), ("coulomb", "Coulomb")):
+        if np.any(np.asarray(getattr(parts, attribute), dtype=float) > 0.0):
+            names.append(name)
+    omega = 2.0 * np.pi * f
+    attached = {"top": model.top, "bit": model.bit} if ends is None else dict(ends)
+    for where, end in attached.items():
+        if end.kind == "impedance" and np.any(np.imag(end.dynamic_stiffness(omega)) > 0.0):
+            rig = where == "top" and getattr(model, "top_kind", None) == "rig"
+            names.append("rig" if rig else f"{where} damper")
+    return tuple(names)
+
+
+def merge_damping_sources(*groups) -> tuple[str, ...]:
+    """The union of several :func:`damping_sources` tuples, in the order of
+    :data:`DAMPING_SOURCE_NAMES` (unknown names after, as met).
+
+    Parameters
+    ----------
+    *groups : sequence of str
+        Source names, e.g. one tuple per bit depth of a map.
+
+    Returns
+    -------
+    tuple of str
+    """
+    seen = dict.fromkeys(name for group in groups for name in group)
+    known = [name for name in DAMPING_SOURCE_NAMES if name in seen]
+    return tuple(known + [name for name in seen if name not in DAMPING_SOURCE_NAMES])
+
+
+def damping_sources_text(sources) -> str:
+    """``"damping: constant + mud + Coulomb"`` (``"rig"`` reads ``rig damping``), or
+    ``"no damping"`` for an empty tuple; for titles and summaries.
+
+    Parameters
+    ----------
+    sources : sequence of str
+        :func:`damping_sources` names.
+
+    Returns
+    -------
+    str
+    """
+    if not sources:
+        return "no damping"
+    shown = ["rig damping" if name == "rig" else name for name in sources]
+    return "damping: " + " + ".join(shown)
+
+
 def undamped_text(motion: str, consequence: str, where: str = "", *, fields=None) -> str:
     """The warning of an undamped resonance analysis (module docstring), one line.
 
@@ -213,6 +308,10 @@ class ModesResult(Result):
     bit_depth_m : float
         Bit depth [m].
     case_name : str
+    damping_sources : tuple of str or None
+        What damps the driving-point mobility whose peaks are :attr:`damped_peak_frequencies_hz`
+        (:func:`damping_sources`; empty: undamped, the peaks are then the natural
+        frequencies); None when not recorded.
     """
 
     frequencies_hz: np.ndarray
@@ -225,14 +324,62 @@ class ModesResult(Result):
     driving_node: int
     bit_depth_m: float
     case_name: str = ""
+    damping_sources: tuple | None = None
 
     @property
     def periods_s(self) -> np.ndarray:
         """Periods of the natural frequencies [s]."""
         return 1.0 / self.frequencies_hz
 
+    def damping_text(self) -> str:
+        """``"damping: constant + mud"`` or ``"no damping"`` (:func:`damping_sources_text`);
+        ``""`` when the result did not record its damping.
+
+        Returns
+        -------
+        str
+        """
+        return "" if self.damping_sources is None else damping_sources_text(self.damping_sources)
+
+    @property
+    def driving_point(self) -> str:
+        """Where the damped peaks are taken: ``the bit``, ``the top`` or ``MD <x> m``."""
+        n = self.md_m.size - 1
+        if self.driving_node == n:
+            return "the bit"
+        if self.driving_node == 0:
+            return "the top"
+        return f"MD {float(self.md_m[self.driving_node]):g} m"
+
+    def damped_peak_of_modes(self) -> np.ndarray:
+        """The damped peak that belongs to each mode [Hz], NaN where the mode shows none.
+
+        A peak belongs to the mode whose natural frequency is nearest, within half the
+        spacing to the neighbouring natural frequencies (the spacing below for the highest);
+        a mode with a node at the driving point has no peak there.
+
+        Returns
+        -------
+        ndarray, shape (count,)
+        """
+        f = np.asarray(self.frequencies_hz, dtype=float)
+        peaks = np.asarray(self.damped_peak_frequencies_hz, dtype=float)
+        out = np.full(f.size, np.nan)
+        if f.size == 0 or peaks.size == 0:
+            return out
+        gaps = np.diff(f)
+        below = np.concatenate([[f[0]], gaps]) / 2.0
+        above = np.concatenate([gaps, [gaps[-1] if gaps.size else f[0]]]) / 2.0
+        for i, fi in enumerate(f):
+            inside = peaks[(peaks >= fi - below[i]) & (peaks < fi + above[i])]
+            if inside.size:
+                out[i] = inside[np.argmin(np.abs(inside - fi))]
+        return out
+
     def to_json(self) -> dict:
-        """Plain-JSON form, as ``drillwave modes --json`` prints it."""
+        """Plain-JSON form, as ``drillwave modes --json`` prints it; ``damped_peak_by_mode_hz``
+        pairs the damped peaks with the modes (null where a mode shows none,
+        :meth:`damped_peak_of_modes`), ``damping_sources`` says what damps them."""
         return {
             "frequencies_hz": self.frequencies_hz.tolist(),
             "motion": self.motion,
@@ -243,6 +390,10 @@ class ModesResult(Result):
             "damped_peak_frequencies_hz": self.damped_peak_frequencies_hz.tolist(),
             "driving_node_md_m": float(self.md_m[self.driving_node]),
             "bit_depth_m": float(self.bit_depth_m),
+            "damped_peak_by_mode_hz": [
+                None if np.isnan(v) else float(v) for v in self.damped_peak_of_modes()
+            ],
+            "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
         }
 
     def to_dataframe(self):
@@ -403,4 +554,5 @@ def modes(
         bit_depth_m=float(grid.bit_depth_m),
         case_name=case.name,
         case_units=case.units,
+        damping_sources=damping_sources(model, coarse[-1:]),
     )

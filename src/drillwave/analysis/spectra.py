@@ -1,11 +1,14 @@
 """High-frequency vibration analysis: frequency intensity maps (Shor 2016 §4.8).
 
 A harmonic force of unit (or given) amplitude acts at the bit; the frequency-domain engine
-gives the steady response along the string at every frequency at once. The magnitude of the
-response at one sensor, against frequency and bit depth, is the *frequency intensity map* of
-Shor (2016) Fig. 4.12–4.14: near the bit the peaks are the BHA / bit–rock resonances and shift
-with the formation (the bit–rock spring, §4.8.1); at the surface they are the drill-pipe
-resonances and fall as the string lengthens (§4.8.2).
+gives the steady response along the string at every frequency at once. With the default unit
+amplitude the magnitudes are transfer functions, **per unit force** at the bit (``m/s^2 per
+N``, ``rad/s^2 per N.m`` in torsion: :class:`BitExcitation`); the response is linear in the
+force, so a given force (``force_n``, ``--force``) scales them to physical levels. The
+magnitude of the response at one sensor, against frequency and bit depth, is the *frequency
+intensity map* of Shor (2016) Fig. 4.12–4.14: near the bit the peaks are the BHA / bit–rock
+resonances and shift with the formation (the bit–rock spring, §4.8.1); at the surface they are
+the drill-pipe resonances and fall as the string lengthens (§4.8.2).
 
 Sensor position
 ---------------
@@ -32,7 +35,17 @@ Coulomb wall friction (eq. 4.5) uses the torque-and-drag normal force of each bi
 or formation response of a motion with no damping at all (no loss factor, no viscous, mud or
 Coulomb damping, no damper at the ends; :func:`drillwave.analysis.modes.undamped`) is computed
 with a warning: its peak heights depend on how close the frequency grid falls to each
-resonance.
+resonance. The grid is not refined near the peaks: without damping a peak is infinite, so a
+finer grid only moves the number, and with damping the 0.1 Hz default resolves the drill-pipe
+harmonics.
+
+Zero at the sensor
+------------------
+A fixed end does not move and a free end carries no force, so some sensor and boundary pairs
+give a map that is zero at every frequency: in torsion the defaults (a fixed top, a free bit)
+make the surface acceleration and the bit torque zero. Such a map is computed with a warning
+saying which boundary does it (:func:`zero_at_sensor`); ``top="free"`` (``--top free``) gives
+the torsional response at a free top.
 """
 
 from __future__ import annotations
@@ -229,17 +242,184 @@ def _check_quantity(quantity: str) -> str:
     return quantity
 
 
-def _check_force(force) -> complex:
+def _check_force(force, parameter: str = "force", unit: str = "N or N·m") -> complex:
     try:
         value = complex(force)
     except (TypeError, ValueError):
-        raise InputError("the force amplitude must be a number", parameter="force") from None
+        raise InputError("the force amplitude must be a number", parameter=parameter) from None
     if not np.isfinite(value) or value == 0:
         raise InputError(
-            "the force amplitude must be finite and non-zero [N or N·m]",
-            parameter="force",
+            f"the force amplitude must be finite and non-zero [{unit}]",
+            parameter=parameter,
         )
     return value
+
+
+def bit_excitation(
+    motion: str, force=None, force_n=None, torque_nm=None, *, torque: bool = True
+) -> complex:
+    """The amplitude of the harmonic force (torque) at the bit from the ways to give it.
+
+    ``force`` is the generic amplitude (a force [N] in axial motion, a torque [N·m] in
+    torsion); ``force_n`` an axial force [N], ``torque_nm`` a torsional torque [N·m] (the
+    command line's ``--force`` and ``--torque``, so that a value in the case's force unit
+    cannot be taken as a torque). At most one may be given; none gives 1 (a response *per
+    unit force*, a transfer function).
+
+    Parameters
+    ----------
+    motion : {'axial', 'torsional'}
+    force : complex, optional
+        [N] or [N·m], finite and non-zero.
+    force_n, torque_nm : float, optional
+        [N], [N·m], finite and > 0; ``force_n`` for axial motion only, ``torque_nm`` for
+        torsional motion only.
+    torque : bool
+        Whether ``torque_nm`` is an argument of the caller (its errors name it).
+
+    Returns
+    -------
+    complex
+
+    Raises
+    ------
+    InputError
+        Two of them given, ``force_n`` in torsion or ``torque_nm`` axially, a value that is not
+        finite, zero or (``force_n``, ``torque_nm``) negative.
+    """
+    given = [
+        name
+        for name, value in (("force", force), ("force_n", force_n), ("torque_nm", torque_nm))
+        if value is not None
+    ]
+    if len(given) > 1:
+        raise InputError(
+            f"give the excitation at the bit once: {given[0]} or {given[1]}, not both",
+            parameter=given[1],
+        )
+    if force_n is not None:
+        if motion == "torsional":
+            raise InputError(
+                "a torsional response is driven by a torque at the bit: give a torque (--torque, "
+                "torque_nm [N·m]), not a force",
+                parameter="force_n",
+            )
+        value = _check_force(force_n, "force_n", "N")
+    elif torque_nm is not None:
+        if motion != "torsional":
+            raise InputError(
+                "an axial response is driven by a force at the bit: give a force (--force, "
+                "force_n [N]), not a torque",
+                parameter="torque_nm",
+            )
+        value = _check_force(torque_nm, "torque_nm", "N·m")
+    else:
+        return 1.0 + 0j if force is None else _check_force(force)
+    if value.imag != 0 or value.real < 0:
+        raise InputError(
+            f"the amplitude must be a number > 0, got {value.real:g}",
+            parameter="force_n" if force_n is not None else "torque_nm",
+        )
+    return value
+
+
+def zero_at_sensor(
+    quantity: str, at: str | None, top: str | None, bit: str | None, motion: str = "axial"
+):
+    """Why a sensor's quantity is zero at every frequency because of a boundary, or None.
+
+    A fixed end does not move (displacement and acceleration zero there); a free end carries
+    no force (the force at a free top or free bit is zero). Elsewhere, and at a spring, a rig
+    or a rock spring, nothing is zero by construction.
+
+    Parameters
+    ----------
+    quantity : {'acceleration', 'displacement', 'force'}
+    at : {'surface', 'bit'} or None
+        The end the sensor node is at (None: inside the string).
+    top, bit : str or None
+        Boundary kinds (``fixed``, ``free``, ``rig``; ``free``, ``fixed``, ``rock``).
+    motion : {'axial', 'torsional'}
+        For the advice (the rig is an axial top only).
+
+    Returns
+    -------
+    tuple of (str, str) or None
+        ``(reason, what to do)``: ``("the top is fixed (it does not move)", "use a free top
+        ...")``.
+    """
+    moves = quantity in ("acceleration", "displacement")
+    if at == "surface":
+        if moves and top == "fixed":
+            other = (
+                "a free top (top='free', --top free)"
+                if motion == "torsional"
+                else "a free top or the rig (top='free' or 'rig', --top)"
+            )
+            return (
+                "the top is fixed (it does not move)",
+                f"use {other} or a sensor below the surface",
+            )
+        if not moves and top == "free":
+            return (
+                "the top is free (no force at a free end)",
+                "use quantity acceleration or displacement, or another top",
+            )
+    if at == "bit":
+        if moves and bit == "fixed":
+            return (
+                "the bit is fixed (it does not move)",
+                "use a free bit or a rock spring (bit='free' or 'rock', --bit) or a sensor "
+                "above the bit",
+            )
+        if not moves and bit == "free":
+            return (
+                "the bit is free (no force at a free end)",
+                "use quantity acceleration or displacement, or a rock spring or fixed bit "
+                "(bit='rock' or 'fixed', --bit)",
+            )
+    return None
+
+
+def _zero_warnings(
+    motion: str, quantity: str, rows: np.ndarray, ends: list, top, bit, whose: str
+) -> tuple[str, ...]:
+    """The warning of a sensor whose quantity is zero at every frequency at some (or all) bit
+    depths: because of a boundary (:func:`zero_at_sensor`) or, failing that, found zero."""
+    rows = np.atleast_2d(rows)
+    total = rows.shape[0]
+    texts: list[str] = []
+    reasons: dict[tuple, int] = {}
+    found = 0
+    for row, at in zip(rows, ends, strict=True):
+        why = zero_at_sensor(quantity, at, top, bit, motion)
+        if why is not None:
+            key = (at, *why)
+            reasons[key] = reasons.get(key, 0) + 1
+        elif not np.any(row):
+            found += 1
+    for (at, reason, hint), count in reasons.items():
+        where = "" if count == total else f" at {count} of the {total} bit depths"
+        texts.append(
+            f"the {motion} {quantity} at the {at} is zero at every frequency{where} because "
+            f"{reason}, so the {whose} is blank; {hint}"
+        )
+    if found:
+        where = "" if found == total else f" at {found} of the {total} bit depths"
+        texts.append(
+            f"the {motion} {quantity} at the sensor is zero at every frequency{where}, so the "
+            f"{whose} is blank there; check the sensor's place and the boundaries"
+        )
+    return tuple(texts)
+
+
+def _sensor_end(grid: Grid, node: int) -> str | None:
+    """``surface`` for node 0, ``bit`` for the last node, None inside the string."""
+    if node == 0:
+        return "surface"
+    if node == grid.n_elements:
+        return "bit"
+    return None
 
 
 def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, float, str]:
@@ -376,8 +556,112 @@ def sensor_text(label: str, mode: str | None, position_m: float | None, units: s
 # ------------------------------------------------------------------------------------------
 
 
+class BitExcitation:
+    """What a spectra result's magnitudes are for: the harmonic force (torque) at the bit.
+
+    Shared by :class:`SpectraResult` and :class:`FormationSpectraResult` (which carry
+    ``force_amplitude``, ``motion``, ``quantity`` and ``unit``). With the default unit
+    amplitude the magnitudes are transfer functions, *per unit force* at the bit
+    (``m/s^2 per N``; ``rad/s^2 per N.m`` in torsion); with a force given (``force_n``,
+    ``--force``) they are the levels for that force.
+    """
+
+    @property
+    def per_unit_force(self) -> bool:
+        """Whether the magnitudes are per unit force (torque) at the bit (amplitude 1)."""
+        return float(self.force_amplitude) == 1.0
+
+    @property
+    def force_unit(self) -> str:
+        """Unit of the excitation: ``N`` (axial) or ``N.m`` (torsional)."""
+        return "N.m" if self.motion == "torsional" else "N"
+
+    @property
+    def magnitude_unit(self) -> str:
+        """Unit of the magnitudes as they are meant: ``m/s^2 per N`` per unit force, else
+        :attr:`unit` (the level for :attr:`force_amplitude`)."""
+        return f"{self.unit} per {self.force_unit}" if self.per_unit_force else self.unit
+
+    def excitation_text(self, units: str | None = None) -> str:
+        """``per unit force at the bit`` (``per unit torque`` in torsion), or ``for a 5 klbf
+        force at the bit`` with the amplitude in a unit system.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the force (kN or klbf) or torque (N.m or ft-lbf); None for the
+            case's.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.units import display_units, from_si
+
+        what = "torque" if self.motion == "torsional" else "force"
+        if self.per_unit_force:
+            return f"per unit {what} at the bit"
+        unit = display_units(self.display_units(units))[what]
+        value = float(from_si(float(self.force_amplitude), what, unit))
+        return f"for a {value:.4g} {unit} {what} at the bit"
+
+    def magnitude_label(self, units: str | None = None) -> str:
+        """Axis label of the magnitudes: ``|acceleration| per unit force at the bit [m/s^2 per
+        N]`` or ``|acceleration| for a 5 klbf force at the bit [m/s^2]``.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the force in the label; None for the case's. The magnitudes are
+            SI either way.
+
+        Returns
+        -------
+        str
+        """
+        return f"|{self.quantity}| {self.excitation_text(units)} [{self.magnitude_unit}]"
+
+    def _excitation_json(self) -> dict:
+        amplitude = "torque_amplitude_nm" if self.motion == "torsional" else "force_amplitude_n"
+        return {
+            "magnitude_unit": self.magnitude_unit,
+            "per_unit_force": self.per_unit_force,
+            "force_unit": self.force_unit,
+            amplitude: float(self.force_amplitude),
+        }
+
+    def zero_reason(self) -> str | None:
+        """Why the quantity at the sensor is zero at every frequency (:func:`zero_at_sensor`:
+        ``"the top is fixed (it does not move)"``), or None when no boundary makes it so.
+
+        The sensor is at the surface when its node's MD is 0 at every bit depth, at the bit
+        when it is the bit depth at every one.
+
+        Returns
+        -------
+        str or None
+        """
+        md = np.atleast_1d(np.asarray(self.sensor_md_m, dtype=float))
+        depth = np.atleast_1d(np.asarray(self.bit_depth_m, dtype=float))
+        at = "surface" if np.all(md == 0.0) else "bit" if np.allclose(md, depth, rtol=0.0) else None
+        why = zero_at_sensor(self.quantity, at, self.top, self.bit, self.motion)
+        return None if why is None else why[0]
+
+    def assumptions_text(self) -> str:
+        """Boundaries and damping for a title: ``top rig, bit rock; damping: constant``
+        (what the result recorded; empty when it recorded neither)."""
+        from drillwave.analysis.modes import damping_sources_text
+
+        parts = []
+        if self.top is not None and self.bit is not None:
+            parts.append(f"top {self.top}, bit {self.bit}")
+        if self.damping_sources is not None:
+            parts.append(damping_sources_text(self.damping_sources))
+        return "; ".join(parts)
+
+
 @dataclass(frozen=True, eq=False)
-class SpectraResult(Result):
+class SpectraResult(BitExcitation, Result):
     """A frequency intensity map (Shor 2016 Fig. 4.12–4.14).
 
     Attributes
@@ -409,9 +693,17 @@ class SpectraResult(Result):
         is then read from :attr:`sensor`.
     sensor_position_m : float or None
         The asked MD (``md``) or distance above the bit (``from_bit``) [m].
+    top, bit : str or None
+        Boundary kinds used (``fixed|free|rig``, ``free|fixed|rock``); None when not recorded.
+    damping_sources : tuple of str or None
+        What dissipated energy at any bit depth
+        (:func:`drillwave.analysis.modes.damping_sources`; empty: undamped); None when not
+        recorded.
 
     :attr:`sensor` is SI and stays so in :meth:`to_json`; :meth:`summary` and :meth:`plot`
-    show the place in the display unit system (:meth:`sensor_label`).
+    show the place in the display unit system (:meth:`sensor_label`). With the default unit
+    amplitude the magnitudes are per unit force at the bit (:class:`BitExcitation`): ``unit``
+    stays the unit of the quantity (``m/s^2``), ``magnitude_unit`` says ``m/s^2 per N``.
     """
 
     frequency_hz: np.ndarray
@@ -426,9 +718,18 @@ class SpectraResult(Result):
     natural_frequencies_hz: tuple
     sensor_mode: str | None = None
     sensor_position_m: float | None = None
+    top: str | None = None
+    bit: str | None = None
+    damping_sources: tuple | None = None
 
     def to_json(self) -> dict:
-        """``{"frequency_hz", "bit_depth_m", "magnitude": [[per frequency] per depth], ...}``."""
+        """``{"frequency_hz", "bit_depth_m", "magnitude": [[per frequency] per depth], ...}``.
+
+        ``unit`` is the quantity's unit; ``magnitude_unit`` what the magnitudes are in
+        (``m/s^2 per N`` per unit force), ``per_unit_force``, ``force_unit`` and the amplitude
+        as ``force_amplitude_n`` (axial) or ``torque_amplitude_nm`` (torsional) say it
+        (:class:`BitExcitation`); ``top``, ``bit`` and ``damping_sources`` where recorded.
+        """
         return {
             "frequency_hz": self.frequency_hz.tolist(),
             "bit_depth_m": self.bit_depth_m.tolist(),
@@ -440,6 +741,10 @@ class SpectraResult(Result):
             "motion": self.motion,
             "force_amplitude": self.force_amplitude,
             "natural_frequencies_hz": [np.asarray(f).tolist() for f in self.natural_frequencies_hz],
+            **self._excitation_json(),
+            "top": self.top,
+            "bit": self.bit,
+            "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
         }
 
     def to_dataframe(self):
@@ -456,7 +761,12 @@ class SpectraResult(Result):
             {"bit_depth_m": self.bit_depth_m, "frequency_hz": self.frequency_hz},
             {"magnitude": self.magnitude, "sensor_md_m": self.sensor_md_m},
         )
-        frame.attrs.update(quantity=self.quantity, unit=self.unit, sensor=self.sensor)
+        frame.attrs.update(
+            quantity=self.quantity,
+            unit=self.unit,
+            magnitude_unit=self.magnitude_unit,
+            sensor=self.sensor,
+        )
         return frame
 
     def sensor_label(self, units: str | None = None) -> str:
@@ -505,6 +815,7 @@ class SpectraResult(Result):
         return heading(
             self,
             f"{depths} × {nf} frequenc{'y' if nf == 1 else 'ies'} {band}, "
+            f"{self.excitation_text(shown)} [{self.magnitude_unit}], "
             f"{self.quantity} at {self.sensor_label(shown)}",
         )
 
@@ -545,7 +856,7 @@ class SpectraResult(Result):
 
 
 @dataclass(frozen=True, eq=False)
-class FormationSpectraResult(Result):
+class FormationSpectraResult(BitExcitation, Result):
     """Response against frequency for several bit–rock stiffnesses (Shor 2016 §4.8.1).
 
     Attributes
@@ -562,6 +873,10 @@ class FormationSpectraResult(Result):
         As :class:`SpectraResult` (``sensor_md_m`` a float).
     sensor_mode, sensor_position_m
         As :class:`SpectraResult`: how the sensor was placed, None when not recorded.
+    top : str or None
+        Top boundary kind used; None when not recorded (the bit is each formation's spring).
+    damping_sources : tuple of str or None
+        As :class:`SpectraResult`.
     """
 
     frequency_hz: np.ndarray
@@ -576,6 +891,14 @@ class FormationSpectraResult(Result):
     force_amplitude: float
     sensor_mode: str | None = None
     sensor_position_m: float | None = None
+    top: str | None = None
+    damping_sources: tuple | None = None
+
+    @property
+    def bit(self) -> str | None:
+        """``rock``: every curve has its formation's bit–rock spring (None when the top was
+        not recorded either, as :meth:`assumptions_text` needs both)."""
+        return None if self.top is None else "rock"
 
     def dominant_frequency_hz(self, label: str, fmin_hz: float = 0.0) -> float:
         """Frequency of the largest response at or above ``fmin_hz`` for one formation [Hz].
@@ -592,7 +915,10 @@ class FormationSpectraResult(Result):
         return float(self.frequency_hz[keep][int(np.argmax(row))])
 
     def to_json(self) -> dict:
-        """``{"frequency_hz", "bit_depth_m", "stiffness_n_per_m": {..}, "magnitude": {..}}``."""
+        """``{"frequency_hz", "bit_depth_m", "stiffness_n_per_m": {..}, "magnitude": {..}}``
+        and, as for :meth:`SpectraResult.to_json`, what the magnitudes are per
+        (``magnitude_unit``, ``per_unit_force``, ``force_unit``, ``force_amplitude_n``),
+        ``top`` and ``damping_sources``."""
         return {
             "frequency_hz": self.frequency_hz.tolist(),
             "bit_depth_m": self.bit_depth_m,
@@ -604,6 +930,9 @@ class FormationSpectraResult(Result):
             "unit": self.unit,
             "motion": self.motion,
             "force_amplitude": self.force_amplitude,
+            **self._excitation_json(),
+            "top": self.top,
+            "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
         }
 
     def to_dataframe(self):
@@ -628,7 +957,12 @@ class FormationSpectraResult(Result):
             for name, values in self.magnitude.items()
         ]
         frame = pd.concat(frames, ignore_index=True)
-        frame.attrs.update(quantity=self.quantity, unit=self.unit, sensor=self.sensor)
+        frame.attrs.update(
+            quantity=self.quantity,
+            unit=self.unit,
+            magnitude_unit=self.magnitude_unit,
+            sensor=self.sensor,
+        )
         return frame
 
     def sensor_label(self, units: str | None = None) -> str:
@@ -707,11 +1041,13 @@ def spectra(
     frequency_hz=None,
     motion: str = "axial",
     quantity: str = "acceleration",
-    force: complex = 1.0,
+    force: complex | None = None,
     top: str | None = None,
     bit: str | None = None,
     rock_stiffness_n_per_m: float | None = None,
     natural_frequency_count: int = 0,
+    force_n: float | None = None,
+    torque_nm: float | None = None,
 ) -> SpectraResult:
     """Frequency intensity map: response at a sensor against frequency and bit depth.
 
@@ -736,27 +1072,41 @@ def spectra(
         Acceleration ``−ω²U`` [m/s² or rad/s²], displacement [m or rad] or internal force
         [N or N·m] just below the sensor node (at the bit: the force in the bit–rock spring,
         zero for a free bit).
-    force : complex
-        Amplitude of the harmonic force [N] (torque [N·m]) at the bit; default 1.
+    force : complex, optional
+        Amplitude of the harmonic force [N] (torque [N·m] in torsion) at the bit; default 1,
+        so that the magnitudes are *per unit force* (transfer functions, ``m/s^2 per N``).
+        Responses are linear in it.
     top, bit : str, optional
-        Attachment kinds (:func:`drillwave.model.build_model`);
-        default the case's.
+        Attachment kinds (:func:`drillwave.model.build_model`): top ``fixed``, ``free`` or
+        ``rig``, bit ``free``, ``fixed`` or ``rock``; default the case's (in torsion a fixed
+        top and a free bit, where the surface acceleration and the bit torque are zero: the
+        result then warns, and ``top="free"`` draws the response at a free top).
     rock_stiffness_n_per_m : float, optional
         Bit–rock spring [N/m] overriding the case's.
     natural_frequency_count : int
         Undamped natural frequencies to compute per depth for the overlay (root finding, one
         call per depth); 0 (default) computes none.
+    force_n : float, optional
+        Instead of ``force``: an axial force amplitude at the bit [N], > 0 (``--force``);
+        refused in torsion.
+    torque_nm : float, optional
+        Instead of ``force``: a torque amplitude at the bit [N·m], > 0, torsional motion only
+        (``--torque``).
 
     Returns
     -------
     SpectraResult
+        With a warning where the quantity at the sensor is zero at every frequency because
+        of a boundary (a fixed end does not move, a free end carries no force;
+        :func:`zero_at_sensor`) and where the motion has no damping at all.
 
     Raises
     ------
     InputError
         Sensor outside the string (``sensor``, ``sensor_from_bit_m``), frequencies ≤ 0
         (``frequency_hz``), bit depths outside the well path (``bit_depths_m``), unknown motion
-        or quantity.
+        or quantity, the excitation given twice or for the other motion (``force``,
+        ``force_n``, ``torque_nm``; :func:`bit_excitation`).
     """
     case = as_case(case)
     from drillwave.frequency.modes import natural_frequencies
@@ -765,7 +1115,7 @@ def spectra(
 
     motion = check_motion(motion)
     quantity = _check_quantity(quantity)
-    amplitude = _check_force(force)
+    amplitude = bit_excitation(motion, force, force_n, torque_nm)
     f = default_frequencies_hz() if frequency_hz is None else check_frequencies(frequency_hz)
     natural_frequency_count = whole_number_argument(
         natural_frequency_count, "natural_frequency_count", minimum=0
@@ -785,17 +1135,22 @@ def spectra(
         survey=survey,
     )
 
-    from drillwave.analysis.modes import undamped
+    from drillwave.analysis.modes import damping_sources, merge_damping_sources, undamped
 
     rows = np.empty((depths.size, f.size))
     sensor_md = np.empty(depths.size)
     modes: list[np.ndarray] = []
+    ends: list[str | None] = []
+    sources: list[tuple[str, ...]] = []
     without_damping = 0
     for i, model in enumerate(models):
         grid = model.grid
         top_b, bit_b = model.top, model.bit
         node = sensor_node(grid, mode, value)
-        damping = model.damping_per_length(f)
+        ends.append(_sensor_end(grid, node))
+        parts = model.damping_breakdown(f)
+        damping = parts.total
+        sources.append(damping_sources(model, f, breakdown=parts))
         without_damping += undamped(model, f, damping_per_length=damping)
         response = solve(
             grid,
@@ -825,6 +1180,7 @@ def spectra(
             )
         else:
             modes.append(np.empty(0))
+    top_kind, bit_kind = model.top_kind, model.bit_kind  # the same at every depth
     return SpectraResult(
         frequency_hz=f,
         bit_depth_m=depths,
@@ -838,9 +1194,15 @@ def spectra(
         natural_frequencies_hz=tuple(modes),
         sensor_mode=mode,
         sensor_position_m=value,
+        top=top_kind,
+        bit=bit_kind,
+        damping_sources=merge_damping_sources(*sources),
         case_units=case.units,
         case_label=case.name,
-        warnings=_undamped_warnings(motion, without_damping, depths.size, "map's"),
+        warnings=(
+            *_undamped_warnings(motion, without_damping, depths.size, "map's"),
+            *_zero_warnings(motion, quantity, rows, ends, top_kind, bit_kind, "map"),
+        ),
     )
 
 
@@ -878,8 +1240,9 @@ def formation_spectra(
     sensor_from_bit_m: float | None = None,
     frequency_hz=None,
     quantity: str = "acceleration",
-    force: complex = 1.0,
+    force: complex | None = None,
     top: str | None = None,
+    force_n: float | None = None,
 ) -> FormationSpectraResult:
     """Axial response against frequency for several formations (bit–rock springs).
 
@@ -895,12 +1258,15 @@ def formation_spectra(
         :func:`default_formation_stiffnesses`.
     bit_depth_m : float, optional
         [m]; default the case's.
-    sensor, sensor_from_bit_m, frequency_hz, quantity, force, top
-        As :func:`spectra` (axial motion).
+    sensor, sensor_from_bit_m, frequency_hz, quantity, force, top, force_n
+        As :func:`spectra` (axial motion only: the formations are axial bit–rock springs, so
+        there is no ``motion``; default amplitude 1, magnitudes per unit force).
 
     Returns
     -------
     FormationSpectraResult
+        With a warning where the quantity at the sensor is zero at every frequency because
+        of the top boundary (:func:`zero_at_sensor`), and where nothing damps the motion.
     """
     case, bit_depth_m = case_and_depth(case, bit_depth_m)
     from drillwave.attachments import rock_boundary
@@ -908,7 +1274,7 @@ def formation_spectra(
     from drillwave.string.builder import well_survey
 
     quantity = _check_quantity(quantity)
-    amplitude = _check_force(force)
+    amplitude = bit_excitation("axial", force, force_n)
     f = default_frequencies_hz() if frequency_hz is None else check_frequencies(frequency_hz)
     springs = (
         default_formation_stiffnesses(case)
@@ -933,14 +1299,16 @@ def formation_spectra(
     (model,) = models_for_depths(
         case, [depth], motion="axial", top=top, bit="free", survey=survey, parameter="bit_depth_m"
     )
-    from drillwave.analysis.modes import undamped
+    from drillwave.analysis.modes import damping_sources, undamped
 
     grid = model.grid
     node = sensor_node(grid, mode, value)
     top_b = model.top
-    damping = model.damping_per_length(f)
+    parts = model.damping_breakdown(f)
+    damping = parts.total
     # the rock springs below are undamped: only the line, the damping and the top count
     without_damping = undamped(model, f, damping_per_length=damping, ends=(top_b,))
+    sources = damping_sources(model, f, breakdown=parts, ends={"top": top_b})
     magnitude = {}
     for name, k in springs.items():
         response = solve(
@@ -968,19 +1336,35 @@ def formation_spectra(
         force_amplitude=float(abs(amplitude)),
         sensor_mode=mode,
         sensor_position_m=value,
+        top=model.top_kind,
+        damping_sources=sources,
         case_units=case.units,
         case_label=case.name,
-        warnings=_undamped_warnings("axial", int(without_damping), 1, "formation curves'"),
+        warnings=(
+            *_undamped_warnings("axial", int(without_damping), 1, "formation curves'"),
+            *_zero_warnings(
+                "axial",
+                quantity,
+                np.max(np.vstack(list(magnitude.values())), axis=0),
+                [_sensor_end(grid, node)],
+                model.top_kind,
+                "rock",
+                "figure",
+            ),
+        ),
     )
 
 
 __all__ = [
+    "BitExcitation",
     "FormationSpectraResult",
     "SpectraResult",
+    "bit_excitation",
     "default_formation_stiffnesses",
     "default_frequencies_hz",
     "formation_spectra",
     "sensor_quantity",
     "spectra",
     "uniform_rod_bit_displacement",
+    "zero_at_sensor",
 ]

@@ -186,6 +186,62 @@ integer = whole_number()
 """One whole number, any size (the API checks its range)."""
 
 
+def quantity(kind: str, *, to: str | None = None) -> CaseParser:
+    """A parser of one quantity of ``kind``: a number with a unit in that dimension
+    (``"5 klbf"``), or a bare number in the case's unit of ``kind``.
+
+    Parameters
+    ----------
+    kind : str
+        A kind of :data:`drillwave.units.DEFAULT_UNITS` (``force``, ``frequency``, ``angle``,
+        ``angular_velocity``, ``damping_per_length`` ...).
+    to : str, optional
+        A unit to return the value in instead of SI (``"rpm"`` for an API argument in rpm).
+
+    Returns
+    -------
+    CaseParser
+    """
+
+    def parse_quantity(text: str, case) -> float:
+        value = _quantity(text, kind, case)
+        if to is None:
+            return value
+        from drillwave.units import DEFAULT_UNITS, convert, from_si
+
+        if kind == "angular_velocity" and to == "rpm":
+            return from_si(value, kind, "rpm")
+        return convert(value, _si_unit(kind, DEFAULT_UNITS), to)
+
+    return CaseParser(parse_quantity, converts=True)
+
+
+def quantities(kind: str) -> CaseParser:
+    """A parser of a comma-separated list of quantities of ``kind`` (see :func:`quantity`).
+
+    Parameters
+    ----------
+    kind : str
+        A kind of :data:`drillwave.units.DEFAULT_UNITS`.
+
+    Returns
+    -------
+    CaseParser
+    """
+
+    def parse_quantities(text: str, case) -> list[float]:
+        items = [item.strip() for item in text.split(",")]
+        if any(not item for item in items):
+            raise InputError(f"'{text}' has an empty item")
+        return [_quantity(item, kind, case) for item in items]
+
+    return CaseParser(parse_quantities, converts=True)
+
+
+def _si_unit(kind: str, table) -> str:
+    return table["si"][kind]
+
+
 @case_parser(converts=True)
 def lengths(text: str, case) -> list[float]:
     """A comma-separated list of lengths [m] (bare numbers in the case's length unit).

@@ -158,10 +158,15 @@ class Variant:
         The function called instead. An option given that sets none of its parameters is an
         error (``--bit-depths: does not apply with --formations``); so is an option given
         without the switch that only this function takes (``applies only with ...``).
+    why : mapping of str to str
+        Flag → why it does not apply with this variant, added to that error
+        (``--motion: does not apply with --formations: the formation response is axial
+        ...``).
     """
 
     flag: str
     api: Callable
+    why: Mapping[str, str] = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -266,6 +271,9 @@ class Verb:
                 continue
             if chosen is not None:
                 message = f"does not apply with {chosen}"
+                reason = next(v for v in self.variants if v.flag == chosen).why.get(option.flag)
+                if reason:
+                    message = f"{message}: {reason}"
             else:
                 switches = [v.flag for v in self.variants if _takes(v.api, option.parameter)]
                 message = (
@@ -344,14 +352,28 @@ _TOP = Option(
     "--top",
     parameter="top",
     choices=("fixed", "free", "rig"),
-    help="top boundary (default: rig for axial if the case has one)",
+    help="top boundary (default: rig for axial if the case has one, else fixed)",
 )
 _BIT = Option(
     "--bit",
     parameter="bit",
     choices=("free", "fixed", "rock"),
-    help="bit boundary (default: rock for axial if the bit has a spring)",
+    help="bit boundary (default: rock for axial if the bit has a spring, else free)",
 )
+
+
+def _one_quantity(kind: str) -> parse.CaseParser:
+    """A parser of one quantity of ``kind`` (``force``, ``torque``): a bare number in the
+    case's unit of it (lbf, ft-lbf for an oilfield case) or a number with a unit."""
+
+    def parse_one(text: str, case) -> float:
+        if "," in text:
+            raise InputError(f"give one {kind}")
+        return parse._quantity(text, kind, case)
+
+    return parse.CaseParser(parse_one, converts=True)
+
+
 _MOTION = Option(
     "--motion",
     parameter="motion",
@@ -542,6 +564,22 @@ VERBS: tuple[Verb, ...] = (
                 choices=("acceleration", "displacement", "force"),
                 help="acceleration (default), displacement or force",
             ),
+            Option(
+                "--force",
+                parameter="force_n",
+                parse=_one_quantity("force"),
+                help="axial force amplitude at the bit (case force unit, or '5 klbf'): the "
+                "levels for that force; default a unit force, responses per N",
+            ),
+            Option(
+                "--torque",
+                parameter="torque_nm",
+                parse=_one_quantity("torque"),
+                help="with --motion torsional: torque amplitude at the bit (case torque unit, "
+                "or '1000 ft-lbf'); default a unit torque, responses per N.m",
+            ),
+            _TOP,
+            _BIT,
             _BIT_DEPTHS,
             Option(
                 "--formations",
@@ -560,9 +598,21 @@ VERBS: tuple[Verb, ...] = (
             ),
             *_FREQUENCY_GRID,
         ),
-        variants=(Variant("--formations", formation_spectra),),
+        variants=(
+            Variant(
+                "--formations",
+                formation_spectra,
+                why={
+                    "--motion": "the formation response is axial only (the formations are "
+                    "axial bit-rock springs); leave --motion out",
+                    "--torque": "the formation response is axial only; give --force",
+                    "--bit": "each formation is its own bit-rock spring",
+                    "--bit-depths": "the formation response is at one bit depth; give --bit-depth",
+                },
+            ),
+        ),
         combine={"sensor": parse.sensor, "frequency_hz": parse.frequency_grid},
-        exclusive=(("--sensor", "--sensor-md", "--sensor-from-bit"),),
+        exclusive=(("--sensor", "--sensor-md", "--sensor-from-bit"), ("--force", "--torque")),
     ),
     Verb(
         "aot",
@@ -657,7 +707,7 @@ VERBS: tuple[Verb, ...] = (
     Verb(
         "recorder",
         recorder,
-        "acceleration an AOT produces at a recorder as it moves (Fig. 4.24)",
+        "acceleration (peak and RMS) an AOT produces at a recorder as it moves (Fig. 4.24)",
         CASE,
         (
             Option(
@@ -665,9 +715,17 @@ VERBS: tuple[Verb, ...] = (
                 parameter="recorder_from_aot_m",
                 parse=parse.length,
                 required=True,
-                help="recorder's distance above the AOT (negative: below)",
+                help="recorder's distance from the AOT: positive above the tool, negative "
+                "below it (the dissertation's MWD, between the AOT and the bit, is below: "
+                "negative)",
             ),
-            _BIT_DEPTHS,
+            Option(
+                "--bit-depths",
+                parameter="bit_depths_m",
+                parse=parse.lengths,
+                help="bit depths, comma-separated (case length unit, or '2500 m'); default 200 "
+                "from 30 %% of the operating depth to it",
+            ),
             _TOP,
             _BIT,
         ),

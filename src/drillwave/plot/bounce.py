@@ -10,6 +10,7 @@ from drillwave.plot.axes import (
     light_grid,
     small_legend,
     to_display,
+    unit_names,
 )
 from drillwave.results import length_text
 
@@ -17,8 +18,38 @@ _DAMPING_UNIT = {"si": "N·s/m²", "oilfield": "lbf·s/ft²"}
 _DAMPING_UNIT_NAME = {"si": "N*s/m^2", "oilfield": "lbf*s/ft^2"}
 
 
+def damping_text(result, index: int, units: str = "si") -> str:
+    """The total damping of one curve in a unit system: its constant level plus what the case
+    adds to every level, ``"C = 50 N·s/m² + mud + Coulomb"``
+    (:attr:`~drillwave.analysis.bounce.BounceResult.added_damping`).
+
+    Parameters
+    ----------
+    result : drillwave.analysis.bounce.BounceResult
+        The phase curves.
+    index : int
+        The curve (row of ``result.phase_deg``).
+    units : {'si', 'oilfield'}
+        Unit of the level (N·s/m² or lbf·s/ft²).
+
+    Returns
+    -------
+    str
+    """
+    check_units(units)
+    c = to_display(
+        result.damping_levels_n_s_per_m2[index], "damping_per_length", _DAMPING_UNIT_NAME[units]
+    )
+    return f"C = {c:.3g} {_DAMPING_UNIT[units]}{result.added_damping_suffix()}"
+
+
 def curve_labels(result, units: str = "si") -> list[str]:
     """Legend labels of a :class:`~drillwave.analysis.bounce.BounceResult` in a unit system.
+
+    A damping comparison names each curve's total damping (:func:`damping_text`: the level
+    plus ``mud``, ``Coulomb`` ... when the case adds them); a collar comparison at one level
+    names the collar only (the damping, the same for every curve, is the legend's title,
+    :func:`legend_title`).
 
     Parameters
     ----------
@@ -35,10 +66,7 @@ def curve_labels(result, units: str = "si") -> list[str]:
     check_units(units)
     labels = []
     for i in range(len(result.labels)):
-        c = to_display(
-            result.damping_levels_n_s_per_m2[i], "damping_per_length", _DAMPING_UNIT_NAME[units]
-        )
-        damping = f"C = {c:.3g} {_DAMPING_UNIT[units]}"
+        damping = damping_text(result, i, units)
         if result.collar_below_shock_sub_m is None:
             labels.append(damping)
             continue
@@ -48,11 +76,35 @@ def curve_labels(result, units: str = "si") -> list[str]:
     return labels
 
 
+def legend_title(result, units: str = "si") -> str | None:
+    """``"damping C = 50 N·s/m² + mud"`` for a collar comparison at one level (every curve's
+    damping), None otherwise (the labels carry it).
+
+    Parameters
+    ----------
+    result : drillwave.analysis.bounce.BounceResult
+    units : {'si', 'oilfield'}
+
+    Returns
+    -------
+    str or None
+    """
+    if result.collar_below_shock_sub_m is None:
+        return None
+    if np.unique(result.damping_levels_n_s_per_m2).size > 1:
+        return None
+    return f"damping {damping_text(result, 0, units)}"
+
+
 def plot_bounce(result, ax=None, units: str = "si"):
     """Phase of the bit dynamic stiffness against surface RPM, one line per curve.
 
     The threshold is drawn as a dashed line and the unsafe windows (the union over the curves)
     are shaded.
+
+    The legend gives each curve's total damping (:func:`curve_labels`, :func:`legend_title`);
+    the title names the case, the bit depth, the bit's lobes and the bit–rock spring in series
+    (where there is one).
 
     Parameters
     ----------
@@ -61,8 +113,8 @@ def plot_bounce(result, ax=None, units: str = "si"):
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Units of the legend (damping per length, collar length) and of the bit depth in the
-        title (when the result has one); RPM and degrees either way.
+        Units of the legend (damping per length, collar length), of the bit depth and the
+        rock spring in the title (when the result has them); RPM and degrees either way.
 
     Returns
     -------
@@ -87,11 +139,20 @@ def plot_bounce(result, ax=None, units: str = "si"):
     ax.set_xlabel("surface rotary speed [rpm]")
     ax.set_ylabel("phase of bit dynamic stiffness [deg]")
     light_grid(ax)
-    small_legend(ax)
+    title_of_legend = legend_title(result, units)
+    if title_of_legend is None:
+        small_legend(ax)
+    else:
+        ax.legend(loc="best", fontsize="small", title=title_of_legend, title_fontsize="small")
     title = "Bit bounce phase diagram"
     if result.case_name:
         title += f" — {result.case_name}"
     if result.bit_depth_m is not None:
         title += f", bit at {length_text(result.bit_depth_m, units)}"
-    ax.set_title(title + f" ({result.lobes} lobes; shaded: phase > threshold)")
+    spring = ""
+    if result.rock_stiffness_n_per_m is not None:
+        ku = unit_names(units)["stiffness"]
+        k = to_display(result.rock_stiffness_n_per_m, "stiffness", ku)
+        spring = f", bit–rock spring {k:.3g} {ku} in series"
+    ax.set_title(title + f"\n{result.lobes} lobes{spring}; shaded: phase > threshold", fontsize=10)
     return fig

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import numpy as np
+
 from drillwave.plot.axes import (
     axis_label,
     depth_downwards,
@@ -11,10 +13,17 @@ from drillwave.plot.axes import (
     small_legend,
     to_display,
 )
+from drillwave.results import length_text
 
 
 def plot_modes(result, ax=None, units: str = "si"):
     """Mode shapes against MD (MD downwards), one line per mode.
+
+    The legend gives each mode's undamped natural frequency and, where the result has one,
+    the damped peak of the driving-point mobility that belongs to it
+    (:meth:`~drillwave.analysis.modes.ModesResult.damped_peak_of_modes`); the driving point is
+    marked on the shapes. The title names the case, the bit depth, the boundaries and the
+    damping of the peaks.
 
     Parameters
     ----------
@@ -32,9 +41,21 @@ def plot_modes(result, ax=None, units: str = "si"):
     lu = length_unit(units)
     fig, ax = figure_and_axes(ax, figsize=(6, 7), constrained_layout=True)
     md = to_display(result.md_m, "length", lu)
-    shapes = zip(result.frequencies_hz, result.mode_shapes, strict=True)
-    for i, (f, shape) in enumerate(shapes):
-        ax.plot(shape, md, lw=1.3, label=f"mode {i + 1}: {f:.4g} Hz")
+    damped = result.damped_peak_of_modes()
+    shapes = zip(result.frequencies_hz, result.mode_shapes, damped, strict=True)
+    for i, (f, shape, peak) in enumerate(shapes):
+        label = f"mode {i + 1}: {f:.4g} Hz"
+        if np.isfinite(peak):
+            label += f", damped peak {peak:.4g} Hz"
+        (line,) = ax.plot(shape, md, lw=1.3, label=label)
+        if np.isfinite(peak):  # the shape at the driving point, where the peak is seen
+            ax.plot(
+                shape[result.driving_node],
+                md[result.driving_node],
+                "o",
+                color=line.get_color(),
+                ms=4,
+            )
     ax.axvline(0.0, color="0.5", lw=0.8)
     ax.set_xlim(-1.05, 1.05)
     ax.set_xlabel("normalised " + ("axial displacement" if result.motion == "axial" else "twist"))
@@ -42,8 +63,15 @@ def plot_modes(result, ax=None, units: str = "si"):
     depth_downwards(ax)
     light_grid(ax)
     small_legend(ax)
-    title = f"{result.motion.capitalize()} modes (top {result.top}, bit {result.bit})"
+    title = f"{result.motion.capitalize()} modes, top {result.top}, bit {result.bit}"
+    title += f", bit at {length_text(result.bit_depth_m, units)}"
     if result.case_name:
         title = f"{result.case_name}: {title}"
-    ax.set_title(title)
+    where = result.driving_point
+    if where.startswith("MD "):
+        where = f"MD {length_text(float(result.md_m[result.driving_node]), units)}"
+    second = f"damped peaks at {where} (dots)"
+    if result.damping_text():
+        second += f"; {result.damping_text()}"
+    ax.set_title(f"{title}\n{second}", fontsize=10)
     return fig

@@ -24,8 +24,114 @@ _MODE_STYLE = {
 }
 
 
-def plot_torque_drag(result, ax=None, units: str = "si"):
+def casing_shoe_md_m(result) -> tuple[float | None, bool]:
+    """The casing shoe's MD of a torque-and-drag result [m], and whether it is exact.
+
+    A ``casing_shoe_md_m`` the result carries (exact); else the node where the friction
+    factor of the elements changes once, from the cased to the open-hole factor (an element
+    is cased when its midpoint is above the shoe,
+    :func:`drillwave.mechanics.torque_drag.friction_per_element`), which places the shoe to
+    within half an element (not exact). With equal cased and open-hole factors, or no casing,
+    the friction does not show the shoe: ``(None, False)``.
+
+    Parameters
+    ----------
+    result : drillwave.mechanics.torque_drag.TorqueDragResult
+
+    Returns
+    -------
+    md : float or None
+        [m].
+    exact : bool
+    """
+    given = getattr(result, "casing_shoe_md_m", None)
+    if given is not None:
+        return (float(given), True) if given > 0 else (None, False)
+    mu = np.asarray(result.friction, dtype=float)
+    changes = np.flatnonzero(np.diff(mu) != 0.0)
+    if changes.size != 1:
+        return None, False
+    return float(result.md_m[changes[0] + 1]), False
+
+
+def friction_text(result, shoe_md_m: float | None) -> str:
+    """``friction factors 0.2 cased, 0.3 open hole`` (or ``friction factor 0.3``) from the
+    factors the result used on its elements.
+
+    Parameters
+    ----------
+    result : drillwave.mechanics.torque_drag.TorqueDragResult
+    shoe_md_m : float or None
+        The casing shoe [m] (:func:`casing_shoe_md_m`).
+
+    Returns
+    -------
+    str
+    """
+    mu = np.asarray(result.friction, dtype=float)
+    if mu.size == 0:
+        return ""
+    if shoe_md_m is not None:
+        cased = mu[np.asarray(result.element_md_m) < shoe_md_m]
+        open_hole = mu[np.asarray(result.element_md_m) >= shoe_md_m]
+        if cased.size and open_hole.size:
+            return f"friction factors {cased[0]:g} cased, {open_hole[0]:g} open hole"
+    values = np.unique(mu)
+    if values.size == 1:
+        return f"friction factor {values[0]:g}"
+    return f"friction factors {values.min():g} to {values.max():g}"
+
+
+def torque_drag_title(
+    result, units: str = "si", shoe_md_m: float | None = None, exact: bool = True
+) -> str:
+    """The torque-and-drag figure's title: the case, the bit depth, the friction factors, the
+    casing shoe and the WOB / bit torque of the on-bottom modes.
+
+    Parameters
+    ----------
+    result : drillwave.mechanics.torque_drag.TorqueDragResult
+    units : {'si', 'oilfield'}
+    shoe_md_m : float or None
+        The casing shoe [m].
+    exact : bool
+        False for a shoe read from the change of friction (``casing shoe ≈ ...``, to the
+        element).
+
+    Returns
+    -------
+    str
+    """
+    from drillwave.results import length_text
+
+    u = unit_names(units)
+    head = f"Soft-string torque and drag, bit at {length_text(result.md_m[-1], units)}"
+    if result.case_title:
+        head = f"{result.case_title}: {head}"
+    parts = [friction_text(result, shoe_md_m)]
+    if shoe_md_m is not None:
+        if exact:
+            parts.append(f"casing shoe at {length_text(shoe_md_m, units)}")
+        else:
+            md = to_display(shoe_md_m, "length", u["length"])
+            parts.append(f"casing shoe ≈ {md:.0f} {u['length']} (friction change)")
+    wob = to_display(float(result.wob_n), "force", u["force"])
+    tob = to_display(float(result.bit_torque_nm), "torque", u["torque"])
+    parts.append(f"on bottom: WOB {wob:.3g} {u['force']}, bit torque {tob:.4g} {u['torque']}")
+    return head + "\n" + "; ".join(p for p in parts if p)
+
+
+def plot_torque_drag(result, ax=None, units: str = "si", shoe_md_m: float | None = None):
     """Tension, normal force per length and torque against MD, one panel each.
+
+    The axial-force panel also draws the buckling limits: minus the sinusoidal and helical
+    critical compressive forces of each element (``result.buckling``; Dawson & Paslay 1984,
+    Chen, Lin & Cheatham 1990, with the vertical-well limits, see
+    :mod:`drillwave.mechanics.buckling`), so a mode's force left of a limit is buckled there;
+    an element that cannot buckle (no clearance) has no limit. Every panel marks the casing
+    shoe (:func:`casing_shoe_md_m`) where it can be told. The title names the case, the bit
+    depth, the friction factors, the shoe and the on-bottom WOB and bit torque
+    (:func:`torque_drag_title`).
 
     Parameters
     ----------
@@ -36,6 +142,10 @@ def plot_torque_drag(result, ax=None, units: str = "si"):
     units : {'si', 'oilfield'}
         MD in m or ft, forces in kN or klbf, normal force per length in N/m or lbf/ft,
         torque in N.m or ft-lbf.
+    shoe_md_m : float, optional
+        MD of the casing shoe [m] (``case.well.casing_shoe_md``) when the result does not
+        show it (equal cased and open-hole friction factors); 0 for none. Default
+        :func:`casing_shoe_md_m` of the result.
 
     Returns
     -------
@@ -71,16 +181,50 @@ def plot_torque_drag(result, ax=None, units: str = "si"):
                 color=color,
                 label=label,
             )
+    buckling = result.buckling
+    forces = np.concatenate([np.asarray(t, dtype=float) for t in result.tension_n.values()])
+    helical = np.asarray(buckling.helical_n, dtype=float)
+    finite = helical[np.isfinite(helical)]
+    for critical, style, label in (
+        (buckling.sinusoidal_n, "--", "sinusoidal buckling limit"),
+        (buckling.helical_n, ":", "helical buckling limit"),
+    ):
+        limit = np.where(np.isfinite(critical), -np.asarray(critical, dtype=float), np.nan)
+        axes[0].plot(
+            to_display(limit, "force", u["force"]),
+            to_display(buckling.element_md_m, "length", u["length"]),
+            color="0.35",
+            ls=style,
+            lw=1.0,
+            label=label,
+        )
+    # The axis spans the forces and the drill pipe's limits (the median element's helical
+    # limit); the much larger limits of collars may run off its left edge.
+    lo = min(float(forces.min()), -float(np.median(finite)) if finite.size else 0.0, 0.0)
+    hi = max(float(forces.max()), 0.0)
+    pad = 0.08 * (hi - lo) if hi > lo else 1.0
+    axes[0].set_xlim(
+        to_display(lo - pad, "force", u["force"]), to_display(hi + pad, "force", u["force"])
+    )
     axes[0].axvline(0.0, color="0.5", lw=0.8)
     axes[0].set_xlabel(f"axial force [{u['force']}] (tension +)")
     axes[1].set_xlabel(axis_label("normal force per length", u["force_per_length"]))
     axes[2].set_xlabel(axis_label("torque", u["torque"]))
     axes[0].set_ylabel(axis_label("MD", u["length"]))
+    if shoe_md_m is not None:
+        shoe, exact = (float(shoe_md_m), True) if shoe_md_m > 0 else (None, False)
+    else:
+        shoe, exact = casing_shoe_md_m(result)
+    if shoe is not None:
+        shown = to_display(shoe, "length", u["length"])
+        for i, a in enumerate(axes):
+            label = "casing shoe" if i == 0 else None
+            a.axhline(shown, color="tab:brown", ls="-.", lw=0.9, label=label)
     for a in axes:
         light_grid(a)
     depth_downwards(axes[0])
     small_legend(axes[0])
-    fig.suptitle("Soft-string torque and drag")
+    fig.suptitle(torque_drag_title(result, units, shoe, exact), fontsize=10)
     return fig
 
 

@@ -546,6 +546,34 @@ class Survey(Result):
             )
         return "\n".join(rows)
 
+    def findings(self, units: str | None = None) -> list[str]:
+        """One line on the well path: stations, depth, TVD, horizontal reach, the largest
+        inclination and dogleg severity.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system; None for :attr:`case_units`.
+
+        Returns
+        -------
+        list of str
+        """
+        from drillwave.units import display_units
+
+        shown = display_units(self.display_units(units))
+        length, dls = shown["length"], shown["dogleg"]
+        reach = float(np.hypot(self.north_m[-1], self.east_m[-1]))
+        worst = int(np.argmax(self.dls_rad_per_m))
+        return [
+            f"{self.md_m.size} stations to MD {from_si(self.md_m[-1], 'length', length):.1f} "
+            f"{length}: TVD {from_si(self.tvd_m[-1], 'length', length):.1f} {length}, "
+            f"horizontal reach {from_si(reach, 'length', length):.1f} {length}, inclination up "
+            f"to {float(np.max(self.inc_deg)):.1f} deg, DLS up to "
+            f"{float(from_si(self.dls_rad_per_m[worst], 'dogleg', dls)):.2f} {dls} at MD "
+            f"{from_si(self.md_m[worst], 'length', length):.1f} {length}"
+        ]
+
     def plot(
         self, ax=None, units: str | None = None, *, azimuth_deg: float | None = None, fig=None
     ):
