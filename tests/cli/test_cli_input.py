@@ -335,6 +335,12 @@ def test_argparse_errors_name_the_option(capsys):
         (["spectra", "vibounce", "--formations", "soft=-1"], "--formations: (given 'soft=-1') "),
         (["spectra", "vibounce", "--sensor-md", "99999"], "--sensor-md: (given '99999') "),
         (["torque-drag", "vibounce", "--bit-depth", "100"], "--bit-depth: (given '100') "),
+        # quantities in any unit: the number the API saw is in SI, the text as typed is quoted
+        (
+            ["bounce", "vibounce", "--rpm-min", "200", "--rpm-max", "100"],
+            "--rpm-min: (given '200') ",
+        ),
+        (["aot", "horizontal-aot", "--force", "-5"], "--force: (given '-5') "),
     ],
 )
 def test_errors_about_converted_values_quote_the_text_as_typed(capsys, argv, head):
@@ -346,8 +352,7 @@ def test_errors_about_converted_values_quote_the_text_as_typed(capsys, argv, hea
     "argv",
     [
         ["modes", "vibounce", "--count", "0"],
-        ["bounce", "vibounce", "--rpm-min", "200", "--rpm-max", "100"],
-        ["aot", "horizontal-aot", "--force", "-5"],
+        ["aot", "horizontal-aot", "--aot-index", "7"],
     ],
 )
 def test_errors_about_unconverted_values_are_as_the_api_said(capsys, argv):

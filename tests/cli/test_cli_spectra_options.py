@@ -74,7 +74,7 @@ def test_torque_is_read_in_the_case_torque_unit(capsys):
         (["--torque", "1000"], "--torque", "driven by a force"),
         (["--force", "1", "--torque", "1"], "--torque", "cannot be given with --force"),
         (["--force", "-5"], "--force", "> 0"),
-        (["--force", "1,2"], "--force", "give one force"),
+        (["--force", "1,2"], "--force", "give one value"),
         (["--force", "5 ft"], "--force", ""),
     ],
 )

@@ -204,14 +204,14 @@ def quantity(kind: str, *, to: str | None = None) -> CaseParser:
     """
 
     def parse_quantity(text: str, case) -> float:
+        if "," in text:
+            raise InputError(f"give one value, not a list ('{text.strip()}')")
         value = _quantity(text, kind, case)
         if to is None:
             return value
-        from drillwave.units import DEFAULT_UNITS, convert, from_si
+        from drillwave.units import from_si
 
-        if kind == "angular_velocity" and to == "rpm":
-            return from_si(value, kind, "rpm")
-        return convert(value, _si_unit(kind, DEFAULT_UNITS), to)
+        return float(from_si(value, kind, to))
 
     return CaseParser(parse_quantity, converts=True)
 
@@ -236,10 +236,6 @@ def quantities(kind: str) -> CaseParser:
         return [_quantity(item, kind, case) for item in items]
 
     return CaseParser(parse_quantities, converts=True)
-
-
-def _si_unit(kind: str, table) -> str:
-    return table["si"][kind]
 
 
 @case_parser(converts=True)

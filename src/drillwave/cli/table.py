@@ -362,18 +362,6 @@ _BIT = Option(
 )
 
 
-def _one_quantity(kind: str) -> parse.CaseParser:
-    """A parser of one quantity of ``kind`` (``force``, ``torque``): a bare number in the
-    case's unit of it (lbf, ft-lbf for an oilfield case) or a number with a unit."""
-
-    def parse_one(text: str, case) -> float:
-        if "," in text:
-            raise InputError(f"give one {kind}")
-        return parse._quantity(text, kind, case)
-
-    return parse.CaseParser(parse_one, converts=True)
-
-
 _MOTION = Option(
     "--motion",
     parameter="motion",
@@ -387,9 +375,24 @@ _BIT_DEPTHS = Option(
     help="bit depths, comma-separated (case length unit, or '2500 m')",
 )
 _FREQUENCY_GRID = (
-    Option("--fmin", parameter="frequency_hz", parse=parse.number, help="lowest frequency [Hz]"),
-    Option("--fmax", parameter="frequency_hz", parse=parse.number, help="highest frequency [Hz]"),
-    Option("--df", parameter="frequency_hz", parse=parse.number, help="frequency step [Hz]"),
+    Option(
+        "--fmin",
+        parameter="frequency_hz",
+        parse=parse.quantity("frequency"),
+        help="lowest frequency [Hz, or with a unit]",
+    ),
+    Option(
+        "--fmax",
+        parameter="frequency_hz",
+        parse=parse.quantity("frequency"),
+        help="highest frequency [Hz, or with a unit]",
+    ),
+    Option(
+        "--df",
+        parameter="frequency_hz",
+        parse=parse.quantity("frequency"),
+        help="frequency step [Hz, or with a unit]",
+    ),
 )
 
 
@@ -504,8 +507,18 @@ VERBS: tuple[Verb, ...] = (
         "bit-bounce phase diagram against surface RPM",
         CASE,
         (
-            Option("--rpm-min", parameter="rpm_min", parse=parse.number, help="default 20"),
-            Option("--rpm-max", parameter="rpm_max", parse=parse.number, help="default 250"),
+            Option(
+                "--rpm-min",
+                parameter="rpm_min",
+                parse=parse.quantity("angular_velocity", to="rpm"),
+                help="lowest surface speed [rpm, or with a unit] (default 20)",
+            ),
+            Option(
+                "--rpm-max",
+                parameter="rpm_max",
+                parse=parse.quantity("angular_velocity", to="rpm"),
+                help="highest surface speed [rpm, or with a unit] (default 250)",
+            ),
             Option(
                 "--n-rpm",
                 parameter="n_rpm",
@@ -515,15 +528,15 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--threshold",
                 parameter="threshold_deg",
-                parse=parse.number,
+                parse=parse.quantity("angle", to="deg"),
                 help="phase above which the bit is bounce-prone [deg] (default 90)",
             ),
             Option(
                 "--levels",
                 parameter="levels",
-                parse=parse.numbers,
-                help="constant damping levels [N·s/m²], e.g. '25,50,100' (default: "
-                "the case's damping.levels)",
+                parse=parse.quantities("damping_per_length"),
+                help="constant damping levels [N·s/m², or with a unit], e.g. '25,50,100' or "
+                "'1 lbf*s/ft^2' (default: the case's damping.levels)",
             ),
             Option(
                 "--collar-lengths",
@@ -567,14 +580,14 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--force",
                 parameter="force_n",
-                parse=_one_quantity("force"),
+                parse=parse.quantity("force"),
                 help="axial force amplitude at the bit (case force unit, or '5 klbf'): the "
                 "levels for that force; default a unit force, responses per N",
             ),
             Option(
                 "--torque",
                 parameter="torque_nm",
-                parse=_one_quantity("torque"),
+                parse=parse.quantity("torque"),
                 help="with --motion torsional: torque amplitude at the bit (case torque unit, "
                 "or '1000 ft-lbf'); default a unit torque, responses per N.m",
             ),
@@ -630,8 +643,8 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--force",
                 parameter="force_n",
-                parse=parse.number,
-                help="AOT force amplitude [N] instead of the case's",
+                parse=parse.quantity("force"),
+                help="AOT force amplitude instead of the case's (case force unit, or '5 klbf')",
             ),
             Option(
                 "--move",
@@ -684,8 +697,8 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--frequency",
                 parameter="frequency_hz",
-                parse=parse.number,
-                help="[Hz] (default: the AOT's frequency)",
+                parse=parse.quantity("frequency"),
+                help="[Hz, or with a unit] (default: the AOT's frequency)",
             ),
             Option(
                 "--source",
