@@ -254,3 +254,27 @@ def test_the_case_insensitive_names_follow_from_the_table():
 def test_the_quoted_pound_sign_is_a_unit():
     # "#/ft" in a quoted YAML string is not a comment: it is the synonym of lb/ft.
     assert to_si("19.5 #/ft", "mass_per_length") == to_si("19.5 lb/ft", "mass_per_length")
+
+
+def test_a_cycle_is_a_turn_for_every_rate_unit():
+    # Definition: 1 Hz = 1 cycle/s = 1 rev/s = 2*pi rad/s = 60 rpm = 360 deg/s, whatever unit
+    # names are combined (pint alone takes the radian as dimensionless and would read
+    # 1 rev/s as 2*pi Hz). Exact up to the one 2*pi rounding.
+    import math
+
+    from drillwave.units import convert, from_si, to_si
+
+    two_pi = 2 * math.pi
+    assert to_si("1 rev/s", "frequency") == pytest.approx(1.0, rel=1e-15)
+    assert to_si("360 deg/s", "frequency") == pytest.approx(1.0, rel=1e-15)
+    assert to_si("60 rpm", "frequency") == pytest.approx(1.0, rel=1e-15)
+    assert to_si("6.283185307179586 rad/s", "frequency") == pytest.approx(1.0, rel=1e-15)
+    assert to_si("1 Hz", "angular_velocity") == pytest.approx(two_pi, rel=1e-15)
+    assert to_si("1 1/s", "angular_velocity") == pytest.approx(two_pi, rel=1e-15)
+    assert to_si("60 rpm", "angular_velocity") == pytest.approx(two_pi, rel=1e-15)
+    assert convert(60, "rpm", "Hz") == pytest.approx(1.0, rel=1e-15)
+    assert convert(1, "Hz", "rpm") == pytest.approx(60.0, rel=1e-15)
+    assert convert(30, "rpm", "rad/s") == pytest.approx(math.pi, rel=1e-15)  # both angles
+    assert from_si(1.0, "frequency", "rpm") == pytest.approx(60.0, rel=1e-15)
+    assert from_si(two_pi, "angular_velocity", "Hz") == pytest.approx(1.0, rel=1e-15)
+    assert from_si(two_pi, "angular_velocity", "rpm") == pytest.approx(60.0, rel=1e-15)

@@ -377,7 +377,7 @@ class DampingSpec(_Model):
     constant: Annotated[float, _quantity("damping_per_length")] = Field(
         default=0.0, ge=0, description="Constant axial viscous damping per length [N·s/m²]"
     )
-    levels: list[Annotated[float, _quantity("damping_per_length")]] | None = Field(
+    levels: list[Annotated[float, _quantity("damping_per_length"), Field(ge=0)]] | None = Field(
         default=None,
         min_length=1,
         description="Constant damping levels compared side by side [N·s/m²], each >= 0",

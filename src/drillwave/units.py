@@ -213,10 +213,6 @@ SYNONYMS: dict[str, str] = {
     "%": "percent",
 }
 
-ANGULAR_RATE_UNITS = frozenset({"rpm", "RPM", "rev/min", "rad/s"})
-"""Unit names of angular rates (a turn is 2π rad)."""
-CYCLE_RATE_UNITS = frozenset({"Hz", "hz", "cps"})
-"""Unit names of cycle rates (one cycle per second is 2π rad/s)."""
 
 # The SI unit each physical dimension is converted to.
 _SI_UNITS: dict[str, str] = {
@@ -641,6 +637,27 @@ def _times(number: Fraction | float, factor: Fraction | float) -> float:
     return float(number) * float(factor)
 
 
+def _is_angular(unit: pint.Unit) -> bool:
+    """True when a unit counts an angle (rad, deg, turn): pint takes the radian as
+    dimensionless, so this is read from the unit's root units, not its dimension."""
+    return "radian" in ureg.get_root_units(unit)[1]._units
+
+
+def _cycle_factor(source: pint.Unit, target: pint.Unit) -> float:
+    """What pint's conversion between two rates must be multiplied by so that a cycle is a turn
+    (2π rad): 1 Hz is 1 rev/s = 2π rad/s, never 1 rad/s. 1 where both or neither count angles,
+    or where the units are not rates (1/[time])."""
+    rate = {"[time]": -1}
+    if dict(source.dimensionality) != rate or dict(target.dimensionality) != rate:
+        return 1.0
+    angular_source, angular_target = _is_angular(source), _is_angular(target)
+    if angular_source and not angular_target:
+        return 1.0 / (2.0 * math.pi)
+    if angular_target and not angular_source:
+        return 2.0 * math.pi
+    return 1.0
+
+
 def _exact_number(value: float) -> Fraction | float:
     """A finite number as the exact fraction of its value (ints and floats alike)."""
     if isinstance(value, int) or math.isfinite(value):
@@ -675,8 +692,11 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
         factor = _exact_factor(source, target)
     except pint.errors.DimensionalityError as exc:
         raise InputError(f"cannot convert '{from_unit}' to '{to_unit}'") from exc
+    cycles = _cycle_factor(source, target)
     if isinstance(value, bool) or not isinstance(value, int | float):
-        return float(Q_(value, source).to(target).magnitude)
+        return float(Q_(value, source).to(target).magnitude) * cycles
+    if cycles != 1.0:
+        return float(_times(_exact_number(value), factor)) * cycles
     return _times(_exact_number(value), factor)
 
 
@@ -725,13 +745,12 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
         raise InputError(f"value {value!r} is not finite")
     unit = unit_of(unit_name)
     target = _si_unit(kind)
-    key = _table_name(unit_name)
-    # pint takes the radian as dimensionless, so it would read 1 Hz as 1 rad/s. A cycle is
-    # 2π rad: convert between cycle rates and angular rates explicitly.
-    if kind == "frequency" and key in ANGULAR_RATE_UNITS:
-        return float(Q_(float(number), unit).to("radian / second").magnitude) / (2.0 * math.pi)
-    if kind == "angular_velocity" and key in CYCLE_RATE_UNITS:
-        return float(Q_(float(number), unit).to("hertz").magnitude) * 2.0 * math.pi
+    # pint takes the radian as dimensionless, so it would read 1 Hz as 1 rad/s and 1 rev/s as
+    # 2π Hz. A cycle is 2π rad: any rate that counts angles (rpm, rev/s, deg/s, rad/s) and any
+    # that counts cycles (Hz, cps, 1/s) convert into each other through 2π.
+    cycles = _cycle_factor(unit, target)
+    if cycles != 1.0:
+        return float(Q_(float(number), unit).to(target).magnitude) * cycles
     try:
         factor = _exact_factor(unit, target)
     except pint.errors.DimensionalityError:
@@ -743,8 +762,21 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
 
 
 def from_si(value, kind: str, unit_name: str):
-    """Convert an SI value (number or array) of ``kind`` to ``unit_name`` (for output)."""
-    factor = Q_(1.0, _si_unit(kind)).to(unit_of(unit_name)).magnitude
+    """Convert an SI value (number or array) of ``kind`` to ``unit_name`` (for output).
+
+    A cycle is a turn (2π rad) here too: ``from_si(1.0, "frequency", "rpm")`` is 60.
+
+    Parameters
+    ----------
+    value : float or ndarray
+        In the SI unit of ``kind`` (Hz for ``frequency``, rad/s for ``angular_velocity``).
+    kind : str
+        Its kind.
+    unit_name : str
+        The unit to show it in.
+    """
+    source, target = _si_unit(kind), unit_of(unit_name)
+    factor = Q_(1.0, source).to(target).magnitude * _cycle_factor(source, target)
     return value * factor
 
 

@@ -464,12 +464,16 @@ def test_friction_limit_per_stand_and_per_element():
 
 
 def test_best_distance_is_the_shortest_near_the_best():
-    # Exact small case: a flat optimum at 0.80 / 0.805 picks the shorter 100 m (within 1 %),
-    # and the 5 % band runs over every distance with a fraction >= 0.76475.
-    fraction = np.array([[0.5, 0.8, 0.7, 0.805, 0.77], [0.9, 0.1, 0.1, 0.1, 0.1]])
-    best, band = criterion.best_distances(fraction, [50.0, 100.0, 150.0, 200.0, 250.0])
-    np.testing.assert_array_equal(best, [100.0, 50.0])
-    np.testing.assert_array_equal(band, [[100.0, 250.0], [50.0, 50.0]])
+    # Exact small case: a flat optimum at 0.80 / 0.805 picks the shorter 100 m (within 1 %);
+    # the 5 % band is the run of neighbours with a fraction >= 0.76475 around it: 150 m
+    # (0.7) breaks it, so the band is 100-100 m, not 100-250 m.
+    distances = [50.0, 100.0, 150.0, 200.0, 250.0]
+    fraction = np.array(
+        [[0.5, 0.8, 0.7, 0.805, 0.77], [0.9, 0.1, 0.1, 0.1, 0.1], [0.79, 0.8, 0.78, 0.5, 0.8]]
+    )
+    best, band = criterion.best_distances(fraction, distances)
+    np.testing.assert_array_equal(best, [100.0, 50.0, 100.0])  # 0.79 is not within 1 % of 0.8
+    np.testing.assert_array_equal(band, [[100.0, 100.0], [50.0, 50.0], [50.0, 150.0]])
 
 
 def test_stand_criterion_converges_with_the_mesh(case):

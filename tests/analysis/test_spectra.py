@@ -458,8 +458,8 @@ def test_torsional_surface_is_zero_with_the_fixed_top_and_warned(vibounce_case):
     zero = [w for w in surface.warnings if "zero at every frequency" in w]
     assert zero == [
         "the torsional acceleration at the surface is zero at every frequency because the top "
-        "is fixed (it does not move), so the map is blank; use a free top (top='free', --top "
-        "free) or a sensor below the surface"
+        "is fixed (it does not move), so the map is blank; use a free top (top='free') or a "
+        "sensor below the surface"
     ]
     assert any(w.startswith("no damping at all") for w in surface.warnings)  # still undamped
     free = spectra(

@@ -62,5 +62,6 @@ def _close(a, b, rel=1e-9):
     if isinstance(a, float) and isinstance(b, float):
         return math.isclose(a, b, rel_tol=rel, abs_tol=1e-12)
     if isinstance(a, str) and isinstance(b, str) and a != b:
-        return True  # labels carry the level as typed (e.g. 47.8803 vs 47.880259)
+        # curve labels carry the level as typed ("C = 47.8803 N·s/m²" vs "C = 47.880259 ...")
+        return a.startswith("C = ") and b.startswith("C = ")
     return a == b

@@ -94,7 +94,12 @@ def test_torsional_surface_map_warns_and_a_free_top_draws_it(tmp_path, capsys):
     data = json.loads(out)
     assert not np.any(data["magnitude"]) and data["top"] == "fixed"
     zero = [w for w in warnings_of(err) if "zero at every frequency" in w]
-    assert len(zero) == 1 and "the top is fixed" in zero[0] and "--top free" in zero[0]
+    assert (
+        len(zero) == 1
+        and "the top is fixed" in zero[0]
+        and "top='free'" in zero[0]
+        and "--" not in zero[0]
+    )
     figure = tmp_path / "free.png"
     code, out, err = run(capsys, *argv, "--top", "free", "-o", str(figure))
     assert code == 0 and figure.is_file()

@@ -52,6 +52,11 @@ def test_limits_of_the_factor():
     factor = coulomb_cross_sliding_factor(k, 1.0)
     assert coulomb_cross_sliding_factor(0.0, 1.0) == 1.0
     assert np.all(np.diff(factor) < 0)
+    # tiny ratios, where m = 1/(1 + k^2) rounds to 1 and K(m) is infinite: still I -> 1
+    tiny = coulomb_cross_sliding_factor(np.array([1e-300, 1e-12, 1e-9, 1.05e-8]), 1.0)
+    np.testing.assert_allclose(tiny, 1.0, rtol=1e-12)
+    # the sign of the velocity amplitude does not matter
+    assert coulomb_cross_sliding_factor(3.0, -1.0) == coulomb_cross_sliding_factor(3.0, 1.0)
     np.testing.assert_allclose(factor[-50:], np.pi / (4 * k[-50:]), rtol=1e-6)
 
 
@@ -80,3 +85,32 @@ def test_from_operation_regime_of_a_rotating_case(horizontal_aot_case):
         dw.build_model(still).damping_breakdown(f).coulomb,
         dw.build_model(horizontal_aot_case).damping_breakdown(f).coulomb,
     )
+
+
+def test_bounce_turns_the_string_at_each_point_of_the_diagram(horizontal_aot_case):
+    # Every point of a bounce diagram is a different surface speed: with from_operation the
+    # cross-sliding factor follows that speed, so the operating rpm of the case plays no part,
+    # while the curve differs from the reversing regime's.
+    bit = horizontal_aot_case.string[-1].model_copy(update={"lobes": 3})
+
+    def diagram(rpm, regime):
+        case = horizontal_aot_case.replace(
+            operation={"mode": "rotating", "rpm": rpm},
+            damping={"coulomb_regime": regime},
+            string=[*horizontal_aot_case.string[:-1], bit],
+        )
+        return dw.bounce(case, n_rpm=30).phase_deg
+
+    slow, fast = diagram(50, "from_operation"), diagram(200, "from_operation")
+    np.testing.assert_array_equal(slow, fast)
+    assert np.max(np.abs(slow - diagram(50, "reversing"))) > 1.0  # degrees
+
+
+def test_one_steady_sliding_at_a_time():
+    from drillwave.errors import InputError
+
+    with pytest.raises(InputError) as err:
+        coulomb_equivalent_axial(
+            [1.0], [0.3], [10.0], 0.01, steady_speed_m_s=0.1, cross_speed_m_s=0.2
+        )
+    assert err.value.parameter == "cross_speed_m_s"

@@ -695,7 +695,9 @@ def bit_phase(
         model.line,
         frequency,
         top=model.top,
-        damping_per_length=model.damping_per_length(frequency, constant=c),
+        damping_per_length=model.damping_per_length(
+            frequency, constant=c, rotation_speed_rad_s=rpm_to_rad_s(rpm.ravel())
+        ),
         rock_stiffness_n_per_m=k_rock,
     )
     return z.reshape(rpm.shape), phase_deg(z).reshape(rpm.shape)
@@ -809,7 +811,10 @@ def bounce(
         boundary, params = model.top, model.line
         k_rock = rock_stiffness(variant, "axial") if rock_spring else None
         # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
-        parts = model.damping_breakdown(frequency, constant=0.0)
+        # each point of the diagram turns the string at its own surface speed
+        parts = model.damping_breakdown(
+            frequency, constant=0.0, rotation_speed_rad_s=rpm_to_rad_s(rpm)
+        )
         other = parts.total
         # z looks up the string from the bit: the rig is the only end that counts
         bare = undamped(model, frequency, damping_per_length=other, ends=(boundary,))

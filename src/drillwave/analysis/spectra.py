@@ -300,16 +300,16 @@ def bit_excitation(
     if force_n is not None:
         if motion == "torsional":
             raise InputError(
-                "a torsional response is driven by a torque at the bit: give a torque (--torque, "
-                "torque_nm [N·m]), not a force",
+                "a torsional response is driven by a torque at the bit: give a torque "
+                "(torque_nm [N·m]), not a force",
                 parameter="force_n",
             )
         value = _check_force(force_n, "force_n", "N")
     elif torque_nm is not None:
         if motion != "torsional":
             raise InputError(
-                "an axial response is driven by a force at the bit: give a force (--force, "
-                "force_n [N]), not a torque",
+                "an axial response is driven by a force at the bit: give a force "
+                "(force_n [N]), not a torque",
                 parameter="torque_nm",
             )
         value = _check_force(torque_nm, "torque_nm", "N·m")
@@ -352,9 +352,9 @@ def zero_at_sensor(
     if at == "surface":
         if moves and top == "fixed":
             other = (
-                "a free top (top='free', --top free)"
+                "a free top (top='free')"
                 if motion == "torsional"
-                else "a free top or the rig (top='free' or 'rig', --top)"
+                else "a free top or the rig (top='free' or 'rig')"
             )
             return (
                 "the top is fixed (it does not move)",
@@ -369,14 +369,13 @@ def zero_at_sensor(
         if moves and bit == "fixed":
             return (
                 "the bit is fixed (it does not move)",
-                "use a free bit or a rock spring (bit='free' or 'rock', --bit) or a sensor "
-                "above the bit",
+                "use a free bit or a rock spring (bit='free' or 'rock') or a sensor above the bit",
             )
         if not moves and bit == "free":
             return (
                 "the bit is free (no force at a free end)",
                 "use quantity acceleration or displacement, or a rock spring or fixed bit "
-                "(bit='rock' or 'fixed', --bit)",
+                "(bit='rock' or 'fixed')",
             )
     return None
 

@@ -305,15 +305,19 @@ def coulomb_cross_sliding_factor(cross_speed, velocity_amplitude) -> np.ndarray:
     ndarray
         ``I(k)`` in (0, 1], the broadcast shape of the inputs.
     """
-    from scipy.special import ellipe, ellipk
+    from scipy.special import ellipe, ellipkm1
 
-    k = np.abs(np.asarray(cross_speed, dtype=float)) / np.asarray(velocity_amplitude, dtype=float)
+    k = np.abs(np.asarray(cross_speed, dtype=float)) / np.abs(
+        np.asarray(velocity_amplitude, dtype=float)
+    )
     small = np.minimum(k, _SERIES_FROM)
     m = 1.0 / (1.0 + small**2)
-    with np.errstate(invalid="ignore"):
-        closed = np.sqrt(1.0 + small**2) * ellipe(m) - np.where(
-            small > 0, small**2 * ellipk(m) / np.sqrt(1.0 + small**2), 0.0
-        )
+    # K(m) through ellipkm1(1 − m): finite as k → 0, where m rounds to 1 and K(1) is infinite
+    # (k² K → 0 there, so I → E(1) = 1).
+    squared = small**2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        tail = np.where(squared > 0, squared * ellipkm1(squared / (1.0 + squared)), 0.0)
+    closed = np.sqrt(1.0 + squared) * ellipe(m) - tail / np.sqrt(1.0 + squared)
     big = np.maximum(k, _SERIES_FROM)
     series = np.pi / (4.0 * big) * (1.0 - 3.0 / (8.0 * big**2) + 15.0 / (64.0 * big**4))
     return np.where(k < _SERIES_FROM, closed, series)
@@ -368,9 +372,17 @@ def coulomb_equivalent_axial(
     force = _column(normal_force_per_length_n_per_m) * _column(friction)
     amplitude = _per_element(displacement_amplitude_m)
     damping = 4.0 * force / (np.pi * w * amplitude)
-    if np.any(np.asarray(steady_speed_m_s) != 0.0):
+    steady = np.any(np.asarray(steady_speed_m_s) != 0.0)
+    cross = np.any(np.asarray(cross_speed_m_s) != 0.0)
+    if steady and cross:
+        raise InputError(
+            "give a steady axial speed or a cross-sliding speed, not both: the friction of a "
+            "pipe sliding both ways at once is not this product of factors",
+            parameter="cross_speed_m_s",
+        )
+    if steady:
         damping = damping * coulomb_reversal_factor(_per_element(steady_speed_m_s), w * amplitude)
-    if np.any(np.asarray(cross_speed_m_s) != 0.0):
+    if cross:
         damping = damping * coulomb_cross_sliding_factor(
             _per_element(cross_speed_m_s), w * amplitude
         )
@@ -681,6 +693,7 @@ def damping_breakdown(
     normal_force_n=None,
     friction=None,
     displacement_amplitude_m=None,
+    rotation_speed_rad_s=None,
 ) -> DampingBreakdown:
     """Damping per unit length of every element at every frequency, by source.
 
@@ -703,6 +716,10 @@ def damping_breakdown(
         Axial displacement amplitude X for the Coulomb equivalent [m], > 0, instead of
         ``model.displacement_amplitude_m``: one value per element, or per element and
         frequency (the self-consistent amplitude of the computed response).
+    rotation_speed_rad_s : float or array_like, shape (nf,), optional
+        The string's steady rotation [rad/s] instead of ``model.rotation_speed_rad_s`` (for
+        the axial cross-sliding factor and the torsional reversal factor): one value, or one
+        per frequency (a bounce diagram, whose every point turns the string at its own speed).
 
     Returns
     -------
@@ -772,6 +789,23 @@ def damping_breakdown(
                 "grid element lengths must be > 0 for Coulomb damping", where="grid.length_m"
             )
         per_length = normal / length
+        torsional_steady: float | np.ndarray = model.steady_speed_torsional_rad_s
+        rotation: float | np.ndarray = model.rotation_speed_rad_s
+        if rotation_speed_rad_s is not None:
+            rotation = np.asarray(rotation_speed_rad_s, dtype=float)
+            if rotation.ndim not in (0, 1) or (rotation.ndim == 1 and rotation.size != f.size):
+                raise InputError(
+                    "rotation_speed_rad_s must be one value or one per frequency",
+                    parameter="rotation_speed_rad_s",
+                )
+            if not np.all(np.isfinite(rotation)):
+                raise InputError(
+                    "rotation_speed_rad_s must be finite", parameter="rotation_speed_rad_s"
+                )
+            rotation = rotation[None, :] if rotation.ndim == 1 else rotation
+            torsional_steady = rotation
+        elif np.ndim(rotation) == 0:
+            rotation = np.asarray(rotation, dtype=float)
         if motion == "axial":
             amplitude = model.displacement_amplitude_m
             if displacement_amplitude_m is not None:
@@ -790,8 +824,8 @@ def damping_breakdown(
                 amplitude,
                 model.steady_speed_axial_m_s,
                 cross_speed_m_s=0.5
-                * np.asarray(grid.contact_od_m, dtype=float)
-                * model.rotation_speed_rad_s,
+                * np.asarray(grid.contact_od_m, dtype=float)[:, None]
+                * rotation,
             )
         else:
             if model.angle_amplitude_rad is None:
@@ -805,7 +839,7 @@ def damping_breakdown(
                 0.5 * np.asarray(grid.contact_od_m, dtype=float),
                 omega,
                 model.angle_amplitude_rad,
-                model.steady_speed_torsional_rad_s,
+                torsional_steady,
             )
 
     return DampingBreakdown(

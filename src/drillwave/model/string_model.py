@@ -253,6 +253,7 @@ class StringModel:
         constant: float | None = None,
         coulomb: bool | None = None,
         displacement_amplitude_m=None,
+        rotation_speed_rad_s=None,
     ) -> DampingBreakdown:
         """Viscous damping per length by source, every element × frequency.
 
@@ -269,6 +270,10 @@ class StringModel:
             Coulomb equivalent on or off instead of the case's ``damping.coulomb``.
         displacement_amplitude_m : float or array_like, shape (n,) or (n, nf), optional
             Axial amplitude X of the Coulomb equivalent [m] instead of the case's.
+        rotation_speed_rad_s : float or array_like, shape (nf,), optional
+            The string's steady rotation [rad/s] instead of the operation's, one value or one
+            per frequency (a bounce diagram). Used by the ``from_operation`` regime only; the
+            ``reversing`` regime assumes the friction reverses whatever the rotation.
 
         Returns
         -------
@@ -289,6 +294,9 @@ class StringModel:
             normal_force_n=None if wall is None else wall.normal_force_n,
             friction=None if wall is None else wall.kinetic,
             displacement_amplitude_m=None if scalar else displacement_amplitude_m,
+            rotation_speed_rad_s=(
+                rotation_speed_rad_s if self.damping.coulomb_regime == "from_operation" else None
+            ),
         )
 
     def damping_per_length(
@@ -298,6 +306,7 @@ class StringModel:
         constant: float | None = None,
         coulomb: bool | None = None,
         displacement_amplitude_m=None,
+        rotation_speed_rad_s=None,
     ) -> np.ndarray:
         """Total viscous damping per length ``(n, nf)`` [N·s/m²] or [N·m·s/m].
 
@@ -311,12 +320,16 @@ class StringModel:
             Coulomb equivalent on or off instead of the case's.
         displacement_amplitude_m : float or array_like, shape (n,) or (n, nf), optional
             Axial amplitude of the Coulomb equivalent [m] instead of the case's.
+        rotation_speed_rad_s : float or array_like, shape (nf,), optional
+            The string's rotation for the ``from_operation`` regime [rad/s]
+            (:meth:`damping_breakdown`).
         """
         return self.damping_breakdown(
             frequency_hz,
             constant=constant,
             coulomb=coulomb,
             displacement_amplitude_m=displacement_amplitude_m,
+            rotation_speed_rad_s=rotation_speed_rad_s,
         ).total
 
     @property

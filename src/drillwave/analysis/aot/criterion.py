@@ -219,8 +219,9 @@ def best_distances(
 
     The best is the **shortest** distance whose fraction is within ``tolerance`` (relative) of
     the largest fraction of that depth, so that a flat optimum does not make the answer jump
-    between neighbouring depths; the band spans the distances whose fraction is within
-    ``band`` of the largest.
+    between neighbouring depths; the band is the run of neighbouring distances around the best
+    whose fractions all stay within ``band`` of the largest (a contiguous interval: the map
+    is jagged, and distances outside the run may be far worse).
 
     Parameters
     ----------
@@ -238,17 +239,21 @@ def best_distances(
     best_m : ndarray, shape (d,)
         [m].
     band_m : ndarray, shape (d, 2)
-        Shortest and longest distance of the band [m].
+        Shortest and longest distance of the contiguous band around the best [m].
     """
     frac = np.atleast_2d(np.asarray(fraction, dtype=float))
     dist = np.asarray(distance_m, dtype=float)
     top = frac.max(axis=1, keepdims=True)
     near = frac >= top * (1.0 - tolerance)
-    best = dist[np.argmax(near, axis=1)]
+    best_index = np.argmax(near, axis=1)
     inside = frac >= top * (1.0 - band)
-    lo = dist[np.argmax(inside, axis=1)]
-    hi = dist[dist.size - 1 - np.argmax(inside[:, ::-1], axis=1)]
-    return best, np.stack([lo, hi], axis=1)
+    positions = np.arange(dist.size)[None, :]
+    # the run of `inside` around the best: bounded by the nearest outside points on each side
+    outside_left = np.where(~inside & (positions < best_index[:, None]), positions, -1)
+    outside_right = np.where(~inside & (positions > best_index[:, None]), positions, dist.size)
+    lo = outside_left.max(axis=1) + 1
+    hi = outside_right.min(axis=1) - 1
+    return dist[best_index], np.stack([dist[lo], dist[hi]], axis=1)
 
 
 def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:

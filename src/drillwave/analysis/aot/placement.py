@@ -109,26 +109,50 @@ class AotPlacementResult(Result):
         )
 
     def summary(self, units: str | None = None) -> str:
-        """Size of the map and its best dynamic fraction (``drillwave aot``).
+        """Size of the map and its best dynamic fraction (``drillwave aot``), the criterion,
+        and per bit depth the best distance with its band.
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (the line has no lengths); None for the case's.
+            Unit system of depths and distances; None for the case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_unit
+        from drillwave.units import from_si
 
-        self.display_units(units)
+        lu = length_unit(self.display_units(units))
+
+        def show(x):
+            return f"{from_si(float(x), 'length', lu):.0f}"
+
         best = float(np.max(self.dynamic_fraction))
-        return heading(
-            self,
-            f"placement map {self.bit_depth_m.size} depths × {self.aot_distance_m.size} "
-            f"distances; best dynamic fraction {best:.2f}",
+        rule = (
+            f"static friction per {show(self.reference_length_m)} {lu} of string"
+            if self.criterion == "stand"
+            else "static friction per element (eq. 4.11 as printed)"
         )
+        lines = [
+            heading(
+                self,
+                f"placement map {self.bit_depth_m.size} depths × {self.aot_distance_m.size} "
+                f"distances; best dynamic fraction {best:.2f}",
+            ),
+            f"  criterion: {rule}",
+        ]
+        for i, depth in enumerate(self.bit_depth_m):
+            band = ""
+            if self.best_band_m is not None:
+                lo, hi = self.best_band_m[i]
+                band = f" (within 5 %: {show(lo)}-{show(hi)} {lu})"
+            lines.append(
+                f"  bit at {show(depth)} {lu}: best AOT distance {show(self.best_distance_m[i])}"
+                f" {lu}, fraction {float(np.max(self.dynamic_fraction[i])):.2f}{band}"
+            )
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """The map (distance × bit depth, colour = dynamic fraction) with the best distance
