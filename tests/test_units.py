@@ -278,3 +278,15 @@ def test_a_cycle_is_a_turn_for_every_rate_unit():
     assert from_si(1.0, "frequency", "rpm") == pytest.approx(60.0, rel=1e-15)
     assert from_si(two_pi, "angular_velocity", "Hz") == pytest.approx(1.0, rel=1e-15)
     assert from_si(two_pi, "angular_velocity", "rpm") == pytest.approx(60.0, rel=1e-15)
+
+
+def test_every_synonym_resolves():
+    # The table is the only way names reach pint: each of its names must be usable, and the
+    # torque and force prefixes it lists mean what they say (kft-lbf = 1000 ft·lbf,
+    # daN = 10 N; 1 ft·lbf = 0.3048 m × 4.4482216152605 N exactly).
+    from drillwave.units import SYNONYMS, to_si, unit_of
+
+    for name in SYNONYMS:
+        unit_of(name)
+    assert to_si("2 kft-lbf", "torque") == pytest.approx(2000 * 0.3048 * 4.4482216152605, rel=1e-15)
+    assert to_si("3 daN", "force") == pytest.approx(30.0, rel=1e-15)

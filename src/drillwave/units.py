@@ -47,6 +47,8 @@ ureg.define("kip = 1000 * force_pound")
 ureg.define("bbl_oil = 42 * gallon")
 ureg.define("gpm = gallon / minute")
 ureg.define("spm = 1 / minute")
+ureg.define("kft_lbf = 1000 * foot * force_pound")
+ureg.define("decanewton = 10 * newton")
 # Specific gravity: density relative to fresh water at 4 degC.
 ureg.define("SG = 1000 * kilogram / meter ** 3")
 ureg.define("deg_per_100ft = degree / (100 * foot)")
@@ -122,8 +124,8 @@ SYNONYMS: dict[str, str] = {
     "lbf-ft": "foot * force_pound",
     "lbf.ft": "foot * force_pound",
     "lbf·ft": "foot * force_pound",
-    "kft-lbf": "1000 * foot * force_pound",
-    "kft·lbf": "1000 * foot * force_pound",
+    "kft-lbf": "kft_lbf",
+    "kft·lbf": "kft_lbf",
     "N.m": "newton * meter",
     "N·m": "newton * meter",
     "Nm": "newton * meter",
@@ -176,7 +178,7 @@ SYNONYMS: dict[str, str] = {
     "N": "newton",
     "kN": "kilonewton",
     "MN": "meganewton",
-    "daN": "10 * newton",
+    "daN": "decanewton",
     "N.s/m": "newton * second / meter",
     "N·s/m": "newton * second / meter",
     "lbf.s/in": "force_pound * second / inch",
