@@ -65,3 +65,13 @@ def test_error_lines_of_one_and_of_several():
         "... and 2 more",
     ]
     assert str(several) == "c.yaml:x0: bad 0 (and 3 more)"
+
+
+def test_every_bad_option_is_an_error_line(capsys):
+    # Three options with bad values: three lines, each under its own flag, nothing run.
+    argv = ["bounce", "vibounce", "--levels", "-3, 2 ft", "--rpm-min", "abc", "--rpm-max", "5 ft"]
+    assert main(argv) == 2
+    out, err = capsys.readouterr()
+    lines = err.strip().splitlines()
+    assert out == "" and len(lines) == 3 and all(line.startswith("error: ") for line in lines)
+    assert {line.split(":")[2] for line in lines} == {"--levels", "--rpm-min", "--rpm-max"}

@@ -30,7 +30,7 @@ from pathlib import Path
 
 from drillwave.cli.parse import CLI, error_lines
 from drillwave.cli.table import VERBS, Verb
-from drillwave.errors import InputError
+from drillwave.errors import InputError, InputErrors
 from drillwave.io.json import jsonable
 from drillwave.results import WARNING_PREFIX, plain_summary
 
@@ -140,6 +140,7 @@ def call(verb: Verb, args):
             case = value = load_case(value)
         kwargs[verb.argument.parameter] = value
     by_parameter: dict[str, dict[str, object]] = {}
+    problems: list[InputError] = []  # every bad option is reported, not only the first
     for option in verb.options:
         if option.parameter is None or option.flag not in given:
             continue
@@ -150,8 +151,11 @@ def call(verb: Verb, args):
             except InputError as exc:
                 if exc.file is not None:
                     raise
-                raise exc.for_option(option.flag) from None
+                problems.append(exc.for_option(option.flag))
+                continue
         by_parameter.setdefault(option.parameter, {})[option.flag] = value
+    if problems:
+        raise problems[0] if len(problems) == 1 else InputErrors(problems)
     for parameter, values in by_parameter.items():
         if parameter in verb.combine:
             value = verb.combine[parameter](values)
