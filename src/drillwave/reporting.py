@@ -116,7 +116,9 @@ def _formations(case: Case):
 
 
 def _needs_aot(case: Case) -> None:
-    if not any(c.kind == "aot" for c in case.string):
+    from drillwave.model import aot_components
+
+    if not aot_components(case):
         raise NotApplicable("the case has no AOT")
 
 

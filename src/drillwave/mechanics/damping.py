@@ -804,8 +804,6 @@ def damping_breakdown(
                 )
             rotation = rotation[None, :] if rotation.ndim == 1 else rotation
             torsional_steady = rotation
-        elif np.ndim(rotation) == 0:
-            rotation = np.asarray(rotation, dtype=float)
         if motion == "axial":
             amplitude = model.displacement_amplitude_m
             if displacement_amplitude_m is not None:

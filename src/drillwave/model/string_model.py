@@ -227,11 +227,12 @@ class StringModel:
         """Wall friction: normal force in the operating mode, kinetic and static factors
         (computed once, by torque and drag, and shared with :meth:`with_motion`'s models)."""
         if "wall" not in self._shared:
-            factors = (
-                self.friction if self.friction is not None else FrictionFactors.from_case(self.case)
-            )
-            self._shared["wall"] = wall_friction(self.case, self.grid, factors)
+            self._shared["wall"] = wall_friction(self.case, self.grid, self._friction_factors())
         return self._shared["wall"]
+
+    def _friction_factors(self) -> FrictionFactors:
+        """The case's friction factors, or the InputError saying the case has none."""
+        return FrictionFactors.from_case(self.case) if self.friction is None else self.friction
 
     def torque_drag(self, modes=MODES) -> TorqueDragResult:
         """Soft-string torque and drag of this string for ``modes``.
@@ -241,10 +242,7 @@ class StringModel:
         modes : sequence of str
             Modes of :data:`drillwave.mechanics.torque_drag.MODES`; default all.
         """
-        factors = (
-            self.friction if self.friction is not None else FrictionFactors.from_case(self.case)
-        )
-        return torque_drag_of_case(self.case, self.grid, factors, modes)
+        return torque_drag_of_case(self.case, self.grid, self._friction_factors(), modes)
 
     def damping_breakdown(
         self,
