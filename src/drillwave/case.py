@@ -398,8 +398,12 @@ class DampingSpec(_Model):
         gt=0,
         description="Axial displacement amplitude for Coulomb eq. 4.5 [m] (0.5 in, Shor §4.9.1)",
     )
-    torsional_amplitude: Annotated[float, _quantity("angle")] = Field(
-        default=0.01, gt=0, description="[rad] for the torsional Coulomb equivalent"
+    torsional_amplitude: Annotated[float, _quantity("angle")] | None = Field(
+        default=None,
+        gt=0,
+        description="Assumed twist amplitude Θ of the torsional Coulomb equivalent [rad]; "
+        "default None: the twist that slides each element's wall contact (radius r) as far "
+        "as axial_amplitude, Θ = X / r (the same sliding amplitude in both motions)",
     )
     self_consistent: bool = False
     coulomb_regime: Literal["reversing", "from_operation"] = Field(
@@ -595,7 +599,7 @@ class ImpedanceMatchingControl(_Model):
     """``kind: impedance_matching`` (Shor 2016 §5.6.4, Fig. 5.14): the PI (kp, ki) on a speed
     set point lowered by fraction · z0 · HP(s) · LP(s) · T_pipe, z0 = 1/(J_p√(ρG)) the top
     pipe's mobility. ``high_pass`` and ``low_pass`` are the filters' time constants; the
-    dissertation does not print them: the defaults (5 s, 5 ms) are explained in
+    dissertation does not print them: the defaults (5 s, 30 ms) are explained in
     docs/models/control.md."""
 
     kind: Literal["impedance_matching"]
@@ -606,7 +610,7 @@ class ImpedanceMatchingControl(_Model):
         default=5.0, gt=0, description="Time constant of the torque high pass [s]"
     )
     low_pass: Duration = Field(
-        default=0.005, ge=0, description="Time constant of the torque low pass [s]"
+        default=0.03, ge=0, description="Time constant of the torque low pass [s]"
     )
 
 

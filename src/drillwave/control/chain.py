@@ -28,8 +28,11 @@ The controller kinds (``controllers:`` entries of a case):
 - ``soft_speed``: NORCE Simulator4nDOF's tuned PI, kp = kp_factor·Z, ki = (2π f)²·I_TD(1 − c),
   plus c·I_TD times the measured acceleration;
 - ``z_torque``: impedance matching on the torque estimated as LP(T_motor) − I·LP(dω/dt)
-  (Simulator4nDOF's ZTorque), the previous step's motor torque being the one the estimate
-  sees.
+  (Simulator4nDOF's ZTorque): the previous step's motor torque passes the same sensor path
+  as the speed (encoder low pass, sensor delay, speed low pass), so that it lines up with the
+  measured acceleration; without that alignment the estimate's motor-torque loop (gain
+  kp·fraction·z0 = 12.5 with the preset's gains) chatters at the torque limit behind Table
+  5.2's 6 ms of sensor lag.
 
 Params layout (``ChainArrays.params``, float64): see the ``P_*`` indices below; state layout:
 the ``S_*`` indices; buffer rows: ``R_*``.
@@ -87,7 +90,7 @@ P_MATCH = 29  # set-point gain on the filtered torque: fraction·z0 [rad/(N·m·
 P_ACCEL_TORQUE = 30  # soft_speed: c·I_TD; z_torque: correction·I_TD [kg·m²]
 P_LIMIT = 31  # torque limit at the quill [N·m] (inf: none)
 P_DELAY = 32  # per delay row: whole steps, fraction (2 values per row)
-N_ROWS = 4
+N_ROWS = 5
 N_PARAMS = P_DELAY + 2 * N_ROWS
 
 # --- buffer rows ----------------------------------------------------------------------------
@@ -95,6 +98,7 @@ R_SENSOR_SPEED = 0
 R_SENSOR_TORQUE = 1
 R_CONTROLLER = 2
 R_VFD = 3
+R_SENSOR_MOTOR = 4  # z_torque: the motor torque through the speed's sensor path
 
 # --- state indices --------------------------------------------------------------------------
 S_ENC_Y, S_ENC_U = 0, 1
@@ -112,7 +116,9 @@ S_W_PREV = 19  # previous measured speed [rad/s]
 S_T_OUT = 20  # previous output torque [N·m]
 S_POSITION = 21  # ring-buffer position
 S_STEPS = 22  # steps taken
-N_STATE = 23
+S_MENC_Y, S_MENC_U = 23, 24  # z_torque: motor torque through the encoder low pass
+S_MSPD_Y, S_MSPD_U = 25, 26  # ... and the additional speed low pass
+N_STATE = 27
 
 
 @dataclass(frozen=True)
@@ -128,7 +134,7 @@ class ChainArrays:
         Coefficients (layout: the ``P_*`` indices of this module).
     state : ndarray of float64
         Filter and integrator states (``S_*``); zeros: at rest.
-    buffers : ndarray of float64, shape (4, width)
+    buffers : ndarray of float64, shape (5, width)
         Ring buffers of the delays (rows ``R_*``); zeros: at rest.
     inertia_quill_kg_m2 : float
         Top-drive inertia at the quill (motor inertia × gear_ratio²) [kg·m²].
@@ -310,6 +316,7 @@ def pack_chain(
         R_SENSOR_TORQUE: top_drive.sensor_delay,
         R_CONTROLLER: top_drive.controller_delay,
         R_VFD: top_drive.vfd.delay,
+        R_SENSOR_MOTOR: top_drive.sensor_delay,
     }
     widest = 0
     for row, delay in delays.items():
@@ -405,7 +412,12 @@ def chain_step(params, state, buffers, setpoint_rad_s, quill_speed_rad_s, pipe_t
     elif kind == KIND_Z_TORQUE:
         w_z = _filter(params, state, P_ZENC, S_ZENC_Y, w_meas)
         acc = _filter(params, state, P_ACC, S_ACC_Y, acceleration)
-        motor = _filter(params, state, P_TQF, S_TQF_Y, state[S_T_OUT])
+        # the previous motor torque through the speed's own sensor path, so that it lines up
+        # with the acceleration of the measured speed (the inertia torque it contains)
+        motor = _filter(params, state, P_ENC, S_MENC_Y, state[S_T_OUT])
+        motor = _delay(params, buffers, R_SENSOR_MOTOR, position, motor)
+        motor = _filter(params, state, P_SPD, S_MSPD_Y, motor)
+        motor = _filter(params, state, P_TQF, S_TQF_Y, motor)
         estimate = motor - params[P_ACCEL_TORQUE] * acc
         low = _filter(params, state, P_HP, S_HP_Y, estimate)
         filtered = _filter(params, state, P_TLP, S_TLP_Y, estimate - low)
