@@ -398,12 +398,8 @@ class DampingSpec(_Model):
         gt=0,
         description="Axial displacement amplitude for Coulomb eq. 4.5 [m] (0.5 in, Shor §4.9.1)",
     )
-    torsional_amplitude: Annotated[float, _quantity("angle")] | None = Field(
-        default=None,
-        gt=0,
-        description="Assumed twist amplitude Θ of the torsional Coulomb equivalent [rad]; "
-        "default None: the twist that slides each element's wall contact (radius r) as far "
-        "as axial_amplitude, Θ = X / r (the same sliding amplitude in both motions)",
+    torsional_amplitude: Annotated[float, _quantity("angle")] = Field(
+        default=0.01, gt=0, description="[rad] for the torsional Coulomb equivalent"
     )
     self_consistent: bool = False
     coulomb_regime: Literal["reversing", "from_operation"] = Field(
