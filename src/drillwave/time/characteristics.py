@@ -1,0 +1,980 @@
+"""The time-domain line: cells of equal travel time on the shared string model, and its runs.
+
+:func:`time_line` turns a :class:`~drillwave.model.StringModel` (torsional or axial) into a
+:class:`TimeLine`: cells whose waves all take the same time ``dt`` to cross them, so that the
+Riemann invariants of the wave equation move exactly one cell per step (CFL = 1; Shor 2016
+eq. 5.11 solved along its characteristics instead of by the finite differences of eq. 3.97,
+after Aarsnes & Shor 2018). Impedance steps between sections sit on cell boundaries and are
+carried exactly. Damping, wall friction and concentrated inertias become lumps at the cell
+boundaries (the nodes). :func:`run_line` runs the compiled kernel
+(:mod:`drillwave.time.kernel`) on a line with chosen ends and returns a :class:`LineRun`.
+
+Sign conventions: node 0 is the surface, node N the bit. Speeds are positive in the drilling
+direction (torsion) or downhole (axial). The *load* is the torque (force) the pipe transmits
+downward: positive when the upper end leads (the torque the pipe exerts against the quill
+when the top drive turns it; axially, compression). The bit load is the resistance of the
+rock and the wall on the bit node, positive against positive motion.
+
+Derivation, rounding rules and what each test checks: ``docs/models/time-domain.md``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from drillwave.attachments import Attachment
+from drillwave.errors import InputError, number_argument
+from drillwave.frequency.modes import natural_frequencies
+from drillwave.mechanics.damping import hysteretic_equivalent_damping_per_length
+from drillwave.string.grid import GRAVITY
+from drillwave.time import kernel as _kernel
+from drillwave.time.bit import BitLaw
+
+DEFAULT_STICK_SPEED = {"torsional": 1.0, "axial": 0.01}
+"""Default re-stick threshold of the wall contacts: 1 rad/s in torsion (about 0.06 m/s at a
+5 in pipe's wall), 0.01 m/s axially [rad/s], [m/s] (``docs/models/time-domain.md``)."""
+
+MAX_CELLS = 100_000
+"""Most cells a line may have (memory and run time)."""
+
+MIN_CELL_LENGTH_M = 0.1
+"""Shortest cell [m]."""
+
+MAX_CELL_LENGTH_M = 100.0
+"""Longest cell [m] (the case grid's own limit on element length)."""
+
+MAX_CHAIN_STEP_S = 1e-3
+"""Longest chain step [s]: the control chain runs at 1 kHz or faster."""
+
+OUTPUT_RATE_RANGE_HZ = (100.0, 1e5)
+"""Allowed output rates [Hz]."""
+
+TOPS = ("fixed", "free", "speed", "top_drive")
+"""Top ends of :func:`run_line`."""
+
+BITS = ("free", "fixed")
+"""Bit ends of :func:`run_line` given by name (a :class:`~drillwave.time.bit.BitLaw` is the
+third kind)."""
+
+_LIMITS = {"torsional": (1e4, 1e8), "axial": (1e3, 1e10)}
+"""Speeds [rad/s | m/s] and loads [N·m | N] beyond which a run has blown up."""
+
+_TOP_CODE = {
+    "fixed": _kernel.TOP_FIXED,
+    "free": _kernel.TOP_FREE,
+    "speed": _kernel.TOP_SPEED,
+    "top_drive": _kernel.TOP_DRIVE,
+}
+
+
+@dataclass(frozen=True)
+class Section:
+    """A run of elements with one impedance and one wave speed, as the time line cuts it.
+
+    Attributes
+    ----------
+    md_top_m, md_bottom_m : float
+        Its ends [m].
+    impedance : float
+        Characteristic impedance [N·m·s/rad] or [N·s/m].
+    cells : int
+        Cells it got (0: shorter than half a step, its inertia lumped to a node).
+    travel_time_s : float
+        The section's own one-way travel time [s].
+    model_travel_time_s : float
+        ``cells · dt`` [s].
+    """
+
+    md_top_m: float
+    md_bottom_m: float
+    impedance: float
+    cells: int
+    travel_time_s: float
+    model_travel_time_s: float
+
+
+@dataclass(frozen=True, eq=False)
+class TimeLine:
+    """Cells of equal travel time with lumped damping, friction and inertia at the nodes.
+
+    Build it with :func:`time_line`; the fields are SI arrays, node 0 at the surface.
+
+    Attributes
+    ----------
+    motion : {'torsional', 'axial'}
+    time_step_s : float
+        Wave step ``dt`` [s]: every cell's travel time.
+    node_md_m : ndarray, shape (N+1,)
+        MD of the nodes (cell boundaries) [m].
+    cell_impedance : ndarray, shape (N,)
+        Characteristic impedance of each cell [N·m·s/rad] or [N·s/m] (Shor 2016 eq. 5.24).
+    node_inertia : ndarray, shape (N+1,)
+        Concentrated inertia at each node [kg·m²] or [kg].
+    node_damping : ndarray, shape (N+1,)
+        Viscous damper to ground at each node [N·m·s/rad] or [N·s/m].
+    node_static_friction, node_kinetic_friction : ndarray, shape (N+1,)
+        Wall friction limits at each node [N·m] or [N].
+    stick_speed : float
+        Speed below which a sliding wall contact sticks again [rad/s] or [m/s].
+    cell_length_m : float
+        The nominal cell length asked for [m] (cells of the fastest section have it).
+    damping_frequency_hz : float or None
+        The frequency at which frequency-dependent damping was evaluated [Hz].
+    sections : tuple of Section
+        How the string was cut.
+    static_tension_n : ndarray or None, shape (N+1,)
+        Axial lines: the static true tension about which the kernel runs [N].
+    static_displacement_m : ndarray or None, shape (N+1,)
+        Axial lines: the static stretch below the hook [m].
+    warnings : tuple of str
+        What the cutting changed (collapsed sections).
+    name : str
+        Where it came from.
+    """
+
+    motion: str
+    time_step_s: float
+    node_md_m: np.ndarray
+    cell_impedance: np.ndarray
+    node_inertia: np.ndarray
+    node_damping: np.ndarray
+    node_static_friction: np.ndarray
+    node_kinetic_friction: np.ndarray
+    stick_speed: float
+    cell_length_m: float = math.nan
+    damping_frequency_hz: float | None = None
+    sections: tuple = ()
+    static_tension_n: np.ndarray | None = None
+    static_displacement_m: np.ndarray | None = None
+    warnings: tuple = ()
+    name: str = ""
+
+    def __post_init__(self):
+        if self.motion not in ("torsional", "axial"):
+            raise InputError(
+                f"motion '{self.motion}' is not one of axial, torsional", parameter="motion"
+            )
+        number_argument(self.time_step_s, "time_step_s", above=0)
+        z = _float_array(self.cell_impedance, "cell_impedance")
+        if z.size < 1 or np.any(z <= 0):
+            raise InputError("cell_impedance must be > 0, one per cell", parameter="cell_impedance")
+        n = z.size
+        md = _float_array(self.node_md_m, "node_md_m", n + 1)
+        if np.any(np.diff(md) <= 0):
+            raise InputError("node_md_m must increase", parameter="node_md_m")
+        arrays = {"cell_impedance": z, "node_md_m": md}
+        for name in ("node_inertia", "node_damping", "node_static_friction"):
+            arr = _float_array(getattr(self, name), name, n + 1)
+            if np.any(arr < 0):
+                raise InputError(f"{name} must be >= 0", parameter=name)
+            arrays[name] = arr
+        kinetic = _float_array(self.node_kinetic_friction, "node_kinetic_friction", n + 1)
+        if np.any(kinetic < 0) or np.any(kinetic > arrays["node_static_friction"] * (1 + 1e-12)):
+            raise InputError(
+                "node_kinetic_friction must be >= 0 and not above node_static_friction",
+                parameter="node_kinetic_friction",
+            )
+        arrays["node_kinetic_friction"] = np.minimum(kinetic, arrays["node_static_friction"])
+        number_argument(self.stick_speed, "stick_speed", minimum=0)
+        for name, arr in arrays.items():
+            arr = arr.copy()
+            arr.setflags(write=False)
+            object.__setattr__(self, name, arr)
+
+    @property
+    def n_cells(self) -> int:
+        """Number of cells N."""
+        return int(self.cell_impedance.size)
+
+    @property
+    def length_m(self) -> float:
+        """Length of the line [m]."""
+        return float(self.node_md_m[-1] - self.node_md_m[0])
+
+    @property
+    def travel_time_s(self) -> float:
+        """One-way travel time of the line, ``N · dt`` [s]."""
+        return self.n_cells * self.time_step_s
+
+    @property
+    def top_impedance(self) -> float:
+        """Impedance of the top cell [N·m·s/rad] or [N·s/m] (the pipe the top drive sees)."""
+        return float(self.cell_impedance[0])
+
+    @property
+    def top_mobility(self) -> float:
+        """``1 / Z`` of the top cell [rad/(N·m·s)] or [m/(N·s)] (the chain's
+        ``pipe_mobility_rad_per_nm_s``)."""
+        return 1.0 / self.top_impedance
+
+    def substeps(self, chain_dt_s: float | None = None) -> int:
+        """Chain steps per wave step.
+
+        Parameters
+        ----------
+        chain_dt_s : float, optional
+            The chain step [s]: ``dt / chain_dt_s`` must be a whole number and the step at
+            most 1 ms. Default: the longest such step, ``dt / ceil(dt / 1 ms)``.
+        """
+        dt = self.time_step_s
+        if chain_dt_s is None:
+            return max(1, math.ceil(dt / MAX_CHAIN_STEP_S * (1 - 1e-12)))
+        h = number_argument(chain_dt_s, "chain_dt_s", above=0)
+        if h > MAX_CHAIN_STEP_S * (1 + 1e-9):
+            raise InputError(
+                f"chain_dt_s must be at most {MAX_CHAIN_STEP_S * 1e3:g} ms (got {h * 1e3:g} ms)",
+                parameter="chain_dt_s",
+            )
+        m = round(dt / h)
+        if m < 1 or abs(m * h - dt) > 1e-9 * dt:
+            raise InputError(
+                f"chain_dt_s ({h * 1e3:.6g} ms) must divide the wave step "
+                f"({dt * 1e3:.6g} ms) a whole number of times; "
+                f"e.g. {dt / max(1, math.ceil(dt / MAX_CHAIN_STEP_S)) * 1e3:.6g} ms",
+                parameter="chain_dt_s",
+            )
+        return int(m)
+
+    def chain_dt_s(self, chain_dt_s: float | None = None) -> float:
+        """The chain step [s]: ``dt / substeps(chain_dt_s)``.
+
+        Parameters
+        ----------
+        chain_dt_s : float, optional
+            A step to check (see :meth:`substeps`); default the longest allowed.
+        """
+        return self.time_step_s / self.substeps(chain_dt_s)
+
+    def wave_steps(self, duration_s: float) -> int:
+        """Wave steps that cover ``duration_s``: ``ceil(duration / dt)``.
+
+        Parameters
+        ----------
+        duration_s : float
+            Run length [s], > 0.
+        """
+        duration = number_argument(duration_s, "duration_s", above=0)
+        return max(1, math.ceil(duration / self.time_step_s - 1e-9))
+
+    def chain_times(self, duration_s: float, chain_dt_s: float | None = None) -> np.ndarray:
+        """The times at which :func:`run_line` reads ``setpoint_rad_s`` [s].
+
+        ``k · chain_dt`` for ``k = 0 … wave_steps · substeps``: one value per chain step and
+        the final time.
+
+        Parameters
+        ----------
+        duration_s : float
+            Run length [s].
+        chain_dt_s : float, optional
+            Chain step [s] (see :meth:`substeps`).
+        """
+        m = self.substeps(chain_dt_s)
+        return np.arange(self.wave_steps(duration_s) * m + 1) * (self.time_step_s / m)
+
+    def node_at(self, md_m: float) -> int:
+        """Index of the node nearest to a measured depth.
+
+        Parameters
+        ----------
+        md_m : float
+            Measured depth [m], within the line.
+        """
+        md = number_argument(md_m, "md_m")
+        if md < self.node_md_m[0] - 1e-9 or md > self.node_md_m[-1] + 1e-9:
+            raise InputError(
+                f"md_m {md:.3f} m is outside the string (0 to {self.node_md_m[-1]:.3f} m)",
+                parameter="md_m",
+            )
+        return int(np.argmin(np.abs(self.node_md_m - md)))
+
+
+def _float_array(value, name: str, size: int | None = None) -> np.ndarray:
+    arr = np.asarray(value, dtype=float)
+    if arr.ndim != 1 or (size is not None and arr.size != size):
+        want = f"{size} values" if size is not None else "a 1-D array"
+        raise InputError(f"{name} must be {want}", parameter=name)
+    if not np.all(np.isfinite(arr)):
+        raise InputError(f"{name} must be finite", parameter=name)
+    return arr
+
+
+# ------------------------------------------------------------------------------------------
+# From the model to cells
+# ------------------------------------------------------------------------------------------
+
+
+def _sections(length, impedance, speed):
+    """Index ranges ``[(i0, i1), ...]`` of runs of elements with equal impedance and speed."""
+    bounds = [0]
+    for i in range(1, length.size):
+        same = math.isclose(impedance[i], impedance[i - 1], rel_tol=1e-9) and math.isclose(
+            speed[i], speed[i - 1], rel_tol=1e-9
+        )
+        if not same:
+            bounds.append(i)
+    bounds.append(length.size)
+    return list(zip(bounds[:-1], bounds[1:], strict=True))
+
+
+def _lumped(edges_md, per_length, node_md) -> np.ndarray:
+    """Integral of a piecewise-constant per-length quantity over each node's half cells.
+
+    ``edges_md`` (n+1,) bounds the elements that carry ``per_length`` (n,); each node gets the
+    integral from the middle of the cell above to the middle of the cell below (the ends from
+    the node itself). The total is conserved exactly.
+    """
+    cumulative = np.concatenate([[0.0], np.cumsum(per_length * np.diff(edges_md))])
+    mids = np.concatenate([[node_md[0]], 0.5 * (node_md[1:] + node_md[:-1]), [node_md[-1]]])
+    at = np.interp(mids, edges_md, cumulative)
+    return np.diff(at)
+
+
+def _check_cell_length(cell_length_m, total_m: float) -> float:
+    shortest = max(MIN_CELL_LENGTH_M, total_m / MAX_CELLS)
+    longest = min(MAX_CELL_LENGTH_M, total_m / 2)
+    allowed = f"from {shortest:.4g} m to {longest:.4g} m for this {total_m:.1f} m string"
+    if isinstance(cell_length_m, bool):
+        raise InputError(f"cell_length_m must be a number {allowed}", parameter="cell_length_m")
+    try:
+        value = float(cell_length_m)
+    except (TypeError, ValueError):
+        raise InputError(
+            f"cell_length_m must be a number {allowed}", parameter="cell_length_m"
+        ) from None
+    if not math.isfinite(value) or value < shortest * (1 - 1e-12) or value > longest:
+        raise InputError(
+            f"cell_length_m must be {allowed} (at least 2 cells, at most {MAX_CELLS} cells); "
+            f"got {cell_length_m!r}",
+            parameter="cell_length_m",
+        )
+    return value
+
+
+def _damping_frequency(model, damping_frequency_hz) -> float:
+    """The frequency of frequency-dependent damping: given, or the first mode clamped at the
+    top and free at the bit."""
+    if damping_frequency_hz is not None:
+        return number_argument(damping_frequency_hz, "damping_frequency_hz", above=0)
+    modes = natural_frequencies(
+        model.line, motion=model.motion, top=Attachment.fixed(), bit=Attachment.free(), count=1
+    )
+    if modes.size == 0:  # pragma: no cover - a beam line always has a mode
+        raise InputError("the string has no natural frequency", parameter="damping_frequency_hz")
+    return float(modes[0])
+
+
+def _wall_limits(model, wall_friction):
+    """Static and kinetic wall friction per length of each element [N·m/m] or [N/m]."""
+    n = model.n_elements
+    if wall_friction is None:
+        wall_friction = model.friction is not None
+    if not wall_friction:
+        return np.zeros(n), np.zeros(n), False
+    wall = model.wall  # InputError when the case has no friction section
+    per_length = wall.normal_force_per_length_n_per_m
+    arm = (
+        0.5 * np.asarray(model.grid.contact_od_m, dtype=float)
+        if model.motion == "torsional"
+        else 1.0
+    )
+    return per_length * wall.static * arm, per_length * wall.kinetic * arm, True
+
+
+def _static_axial(model, node_md):
+    """Static true tension and stretch at the nodes (Shor 2016 eq. 3.90–3.92, tapered).
+
+    The effective tension of the operating mode (soft-string torque and drag without axial
+    friction for a rotating string, WOB at the bit on bottom) minus the mud pressure on the
+    steel cross-section, ``T = T_eff − p A`` (the ``−A p(L)`` term of eq. 3.91); the stretch is
+    ``s(z) = ∫₀^z T / (E A) dz`` from the hook.
+    """
+    mode = model.wall.mode if model.friction is not None else "rotating"
+    td = model.torque_drag((mode,)) if model.friction is not None else None
+    grid = model.grid
+    if td is None:
+        from drillwave.mechanics.torque_drag import torque_drag
+
+        td = torque_drag(
+            grid,
+            mud_density_kg_m3=model.case.fluid.density,
+            friction_cased=0.0,
+            friction_open_hole=0.0,
+            wob_n=model.case.operation.wob,
+            modes=(mode,),
+        )
+    effective = np.asarray(td.tension_n[mode], dtype=float)
+    pressure = model.case.fluid.density * GRAVITY * np.asarray(grid.tvd_m, dtype=float)
+    area = np.asarray(grid.area_m2, dtype=float)
+    edges = np.asarray(grid.node_md_m, dtype=float)
+    element = np.clip(np.searchsorted(edges, node_md, side="right") - 1, 0, area.size - 1)
+    eff_nodes = np.interp(node_md, edges, effective)
+    true_nodes = eff_nodes - np.interp(node_md, edges, pressure) * area[element]
+    # stretch: integrate T/(EA) per element (trapezoid of the element's end tensions)
+    true_edges = effective - pressure * np.concatenate([area, area[-1:]])
+    strain = 0.5 * (true_edges[1:] + true_edges[:-1]) / model.line.stiffness
+    stretch_edges = np.concatenate([[0.0], np.cumsum(strain * np.diff(edges))])
+    return true_nodes, np.interp(node_md, edges, stretch_edges)
+
+
+def time_line(
+    model,
+    cell_length_m: float | None = None,
+    *,
+    damping_frequency_hz: float | None = None,
+    stick_speed: float | None = None,
+    wall_friction: bool | None = None,
+    bit_inertia_kg_m2: float = 0.0,
+) -> TimeLine:
+    """Cells of equal travel time on a string model (Shor 2016 §3.3, eq. 5.11; Aarsnes & Shor
+    2018).
+
+    The wave step is ``dt = cell_length_m / c_max`` (``c_max`` the fastest section's wave
+    speed). Each section (a run of elements of one impedance and wave speed) gets a whole
+    number of cells: its lower end is put at the multiple of ``dt`` nearest to the cumulative
+    travel time from the surface, so every section boundary — and the bit — is reached within
+    ``dt/2`` of the true time, and the cells of a section share its length equally. The
+    impedance of every cell is its section's (impedance steps are exact); the wave speed of a
+    section changes by at most ``dt / (2 T_section)``. A section shorter than ``dt/2`` of
+    travel gets no cell: its inertia is lumped at the node where it sits (and a warning says
+    so).
+
+    Lumps at the nodes, each over the half cells on either side (totals conserved):
+
+    - viscous damping: ``model.damping_per_length(f, coulomb=False)`` (constant and mud
+      damping; wall friction is modelled as friction, not as its Coulomb equivalent) plus the
+      viscous equivalent of the loss factor, ``η ω ρA`` (Shor 2016 §3.4.1), both at
+      ``f = damping_frequency_hz``;
+    - wall friction: the normal force of the operating mode per length (``model.wall``,
+      soft-string torque and drag) times the static and the kinetic factors, times the
+      contact radius ``contact_od / 2`` for torsion;
+    - inertia: the line's concentrated masses (``node_mass``), at their nearest node, and
+      ``bit_inertia_kg_m2`` at the bit.
+
+    Parameters
+    ----------
+    model : drillwave.model.StringModel
+        The string (its ``motion`` picks the line). Spring elements (shock subs) are refused.
+    cell_length_m : float, optional
+        Length of the cells of the fastest section [m]; default the case's element length
+        (``grid.element_length``, 30 ft). Allowed: at least 0.1 m (and at most 100 000
+        cells), at most 100 m and half the string.
+    damping_frequency_hz : float, optional
+        Where frequency-dependent damping (loss factor, mud) is evaluated [Hz], > 0; default
+        the first natural frequency of the string clamped at the top and free at the bit
+        (the stick-slip mode).
+    stick_speed : float, optional
+        Re-stick threshold of the wall contacts [rad/s] or [m/s], ≥ 0; default the case's
+        ``friction.stick_speed`` (torsion) when it has one, else 1 rad/s (torsion) or
+        0.01 m/s (axial) (:data:`DEFAULT_STICK_SPEED`).
+    wall_friction : bool, optional
+        Distributed wall friction on or off; default on when the case has a ``friction``
+        section (True without one is an InputError).
+    bit_inertia_kg_m2 : float
+        Extra inertia at the bit node [kg·m²] or [kg], ≥ 0 (a BHA lumped at the bit).
+
+    Returns
+    -------
+    TimeLine
+
+    Raises
+    ------
+    InputError
+        A cell length out of range (``cell_length_m``), spring elements (``model``), bad
+        numbers in the other arguments.
+    """
+    if not hasattr(model, "line") or not hasattr(model, "grid"):
+        raise InputError(
+            "model must be a drillwave StringModel (dw.build_model)", parameter="model"
+        )
+    line = model.line
+    motion = model.motion
+    if np.any(line.is_spring):
+        names = sorted(
+            {
+                c.name
+                for c in model.grid.components
+                if c.first_element < c.last_element
+                and np.any(line.is_spring[c.first_element : c.last_element])
+            }
+        )
+        raise InputError(
+            "the time-domain line has no form for massless spring elements "
+            f"({', '.join(names) or 'shock sub'}); remove them or use the frequency domain",
+            parameter="model",
+        )
+    length = np.asarray(line.length_m, dtype=float)
+    edges = np.asarray(line.node_md_m, dtype=float)
+    total = float(edges[-1])
+    if cell_length_m is None:
+        grid_spec = getattr(getattr(model, "case", None), "grid", None)
+        cell_length_m = getattr(grid_spec, "element_length", float(np.max(length)))
+        cell_length_m = min(float(cell_length_m), total / 2)
+    cell = _check_cell_length(cell_length_m, total)
+    speed = np.asarray(line.wave_speed_m_s, dtype=float)
+    impedance = np.asarray(line.impedance, dtype=float)
+    dt = cell / float(np.max(speed))
+
+    runs = _sections(length, impedance, speed)
+    travel = np.concatenate([[0.0], np.cumsum(length / speed)])
+    node_md = [0.0]
+    cell_z: list[float] = []
+    sections = []
+    collapsed = []  # (md, inertia)
+    notes = []
+    for i0, i1 in runs:
+        t0, t1 = travel[i0], travel[i1]
+        cells = int(np.rint(t1 / dt) - np.rint(t0 / dt))
+        md0, md1 = float(edges[i0]), float(edges[i1])
+        sections.append(Section(md0, md1, float(impedance[i0]), cells, t1 - t0, cells * dt))
+        if cells == 0:
+            inertia = float(np.sum(line.inertia_per_length[i0:i1] * length[i0:i1]))
+            collapsed.append((0.5 * (md0 + md1), inertia))
+            notes.append(
+                f"section {md0:.1f}-{md1:.1f} m ({(t1 - t0) * 1e3:.3g} ms of travel) is shorter "
+                f"than half a step ({dt * 1e3:.3g} ms): its inertia is lumped at a node and its "
+                "compliance dropped"
+            )
+            continue
+        node_md.extend(np.linspace(md0, md1, cells + 1)[1:].tolist())
+        cell_z.extend([float(impedance[i0])] * cells)
+    if len(cell_z) < 2:
+        raise InputError(
+            f"cell_length_m {cell:.4g} m leaves fewer than 2 cells; use a shorter cell",
+            parameter="cell_length_m",
+        )
+    node_md_arr = np.asarray(node_md)
+    node_md_arr[-1] = total
+
+    freq = _damping_frequency(model, damping_frequency_hz)
+    c_per_length = np.asarray(model.damping_per_length([freq], coulomb=False), dtype=float)[:, 0]
+    c_per_length = (
+        c_per_length
+        + hysteretic_equivalent_damping_per_length(
+            line.inertia_per_length, line.loss_factor, [2.0 * math.pi * freq]
+        )[:, 0]
+    )
+    damping = _lumped(edges, c_per_length, node_md_arr)
+    static_pl, kinetic_pl, has_wall = _wall_limits(model, wall_friction)
+    static = _lumped(edges, static_pl, node_md_arr)
+    kinetic = _lumped(edges, kinetic_pl, node_md_arr)
+
+    inertia = np.zeros(node_md_arr.size)
+    node_mass = np.asarray(line.node_mass, dtype=float)
+    for md, mass in list(zip(edges, node_mass, strict=True)) + collapsed:
+        if mass > 0:
+            inertia[int(np.argmin(np.abs(node_md_arr - md)))] += mass
+    inertia[-1] += number_argument(bit_inertia_kg_m2, "bit_inertia_kg_m2", minimum=0)
+
+    if stick_speed is None:
+        friction = getattr(getattr(model, "case", None), "friction", None)
+        case_value = getattr(friction, "stick_speed", None) if motion == "torsional" else None
+        stick = DEFAULT_STICK_SPEED[motion] if case_value is None else float(case_value)
+    else:
+        stick = number_argument(stick_speed, "stick_speed", minimum=0)
+
+    tension = displacement = None
+    if motion == "axial":
+        tension, displacement = _static_axial(model, node_md_arr)
+    name = getattr(getattr(model, "case", None), "name", "")
+    return TimeLine(
+        motion=motion,
+        time_step_s=dt,
+        node_md_m=node_md_arr,
+        cell_impedance=np.asarray(cell_z),
+        node_inertia=inertia,
+        node_damping=damping,
+        node_static_friction=static,
+        node_kinetic_friction=np.minimum(kinetic, static),
+        stick_speed=stick,
+        cell_length_m=cell,
+        damping_frequency_hz=freq,
+        sections=tuple(sections),
+        static_tension_n=tension,
+        static_displacement_m=displacement,
+        warnings=tuple(notes),
+        name=str(name),
+    )
+
+
+# ------------------------------------------------------------------------------------------
+# Runs
+# ------------------------------------------------------------------------------------------
+
+
+def _unit_property(attr: str, motion: str, unit: str):
+    def getter(self):
+        if self.motion != motion:
+            raise InputError(
+                f"this is a {self.motion} run; {attr} in {unit} belongs to a {motion} run",
+                parameter=attr,
+            )
+        return getattr(self, attr)
+
+    getter.__doc__ = f"``{attr}`` of a {motion} run [{unit}] (InputError for the other motion)."
+    return property(getter)
+
+
+@dataclass(frozen=True, eq=False)
+class LineRun:
+    """The outputs of :func:`run_line`, sampled at ``output_rate_hz`` (SI).
+
+    Speeds are [rad/s] (torsional) or [m/s] (axial, positive downhole); loads are the torque
+    [N·m] or force [N] the pipe transmits downward (positive when the upper end leads:
+    against the quill for a turning top drive; axially, a compression change about the static
+    solution). The torsional and axial names (``top_speed_rad_s``, ``top_torque_nm``,
+    ``top_speed_m_s``, ``top_force_n`` ...) are properties over the same arrays.
+
+    Attributes
+    ----------
+    motion : {'torsional', 'axial'}
+    time_s : ndarray, shape (K,)
+        Sample times [s], ``k / output_rate_hz``.
+    top_speed, bit_speed : ndarray, shape (K,)
+        Speed of the top node (the quill) and of the bit node.
+    top_load : ndarray, shape (K,)
+        Load in the pipe at the top (the pipe torque against the quill).
+    motor_load : ndarray, shape (K,)
+        Torque of the motor on the quill after VFD and limiter (top drive); the torque that
+        holds the top at its speed (prescribed speed, fixed top); 0 for a free top.
+    bit_load : ndarray, shape (K,)
+        Resistance of the rock (bit law) and of the wall on the bit node, against its motion;
+        the clamp's reaction for a fixed bit; 0 for a free bit without wall friction.
+    stuck_nodes : ndarray of int, shape (K,)
+        Wall contacts stuck at each sample.
+    bit_stuck : ndarray of bool, shape (K,)
+        The bit held at zero speed (by the law's stick phase, wall friction or a clamp).
+    probe_md_m : ndarray, shape (P,)
+        MD of the nodes the probes read (the nearest to each asked position) [m].
+    probe_speed, probe_load : ndarray, shape (P, K)
+        Speed and load (in the cell below the node; above it at the bit) at each probe.
+    wave_energy_j : ndarray or None, shape (K,)
+        Energy in the waves and the lumped inertias [J] (``record_energy=True``).
+    stable : bool
+        False when the run blew up (non-finite or absurd values); the arrays then stop at the
+        last good sample and :attr:`warnings` says when.
+    warnings : tuple of str
+        What the caller should report.
+    time_step_s : float
+        Wave step [s].
+    chain_dt_s : float
+        Chain step [s].
+    output_rate_hz : float
+        Sampling rate of the arrays [Hz].
+    friction_nodes : int
+        Nodes with wall friction.
+    """
+
+    motion: str
+    time_s: np.ndarray
+    top_speed: np.ndarray
+    bit_speed: np.ndarray
+    top_load: np.ndarray
+    motor_load: np.ndarray
+    bit_load: np.ndarray
+    stuck_nodes: np.ndarray
+    bit_stuck: np.ndarray
+    probe_md_m: np.ndarray
+    probe_speed: np.ndarray
+    probe_load: np.ndarray
+    wave_energy_j: np.ndarray | None
+    stable: bool
+    warnings: tuple
+    time_step_s: float
+    chain_dt_s: float
+    output_rate_hz: float
+    friction_nodes: int = 0
+    _extra: dict = field(default_factory=dict, repr=False)
+
+    top_speed_rad_s = _unit_property("top_speed", "torsional", "rad/s")
+    bit_speed_rad_s = _unit_property("bit_speed", "torsional", "rad/s")
+    top_torque_nm = _unit_property("top_load", "torsional", "N·m")
+    motor_torque_nm = _unit_property("motor_load", "torsional", "N·m")
+    bit_torque_nm = _unit_property("bit_load", "torsional", "N·m")
+    probe_speed_rad_s = _unit_property("probe_speed", "torsional", "rad/s")
+    probe_torque_nm = _unit_property("probe_load", "torsional", "N·m")
+    top_speed_m_s = _unit_property("top_speed", "axial", "m/s")
+    bit_speed_m_s = _unit_property("bit_speed", "axial", "m/s")
+    top_force_n = _unit_property("top_load", "axial", "N")
+    bit_force_n = _unit_property("bit_load", "axial", "N")
+    probe_speed_m_s = _unit_property("probe_speed", "axial", "m/s")
+    probe_force_n = _unit_property("probe_load", "axial", "N")
+
+    @property
+    def n_samples(self) -> int:
+        """Number of samples K."""
+        return int(self.time_s.size)
+
+
+def _choice(value, allowed, parameter):
+    if not isinstance(value, str) or value not in allowed:
+        raise InputError(
+            f"{parameter} must be one of {', '.join(allowed)}"
+            + (" or a BitLaw" if parameter == "bit" else "")
+            + f"; got {value!r}",
+            parameter=parameter,
+        )
+    return value
+
+
+def _setpoint(setpoint_rad_s, count: int) -> np.ndarray:
+    arr = np.asarray(setpoint_rad_s, dtype=float) if setpoint_rad_s is not None else None
+    if arr is None:
+        raise InputError(
+            "this top needs setpoint_rad_s (one value per chain step, TimeLine.chain_times)",
+            parameter="setpoint_rad_s",
+        )
+    if arr.ndim == 0:
+        arr = np.full(count, float(arr))
+    if arr.ndim != 1 or arr.size != count:
+        raise InputError(
+            f"setpoint_rad_s must be a number or {count} values, one per chain step "
+            f"(TimeLine.chain_times(duration_s, chain_dt_s)); got shape {arr.shape}",
+            parameter="setpoint_rad_s",
+        )
+    if not np.all(np.isfinite(arr)):
+        raise InputError("setpoint_rad_s must be finite", parameter="setpoint_rad_s")
+    return np.ascontiguousarray(arr)
+
+
+def _chain_arrays(chain):
+    needed = (
+        "params",
+        "state",
+        "buffers",
+        "inertia_quill_kg_m2",
+        "friction_quill_nm",
+        "viscous_quill_nm_s",
+    )
+    missing = [name for name in needed if not hasattr(chain, name)]
+    if missing:
+        raise InputError(
+            f"chain must be a ChainArrays (drillwave.control.chain.pack_chain); it lacks "
+            f"{', '.join(missing)}",
+            parameter="chain",
+        )
+    params = np.ascontiguousarray(np.asarray(chain.params, dtype=float))
+    state = np.array(chain.state, dtype=float)  # copies: the kernel works in place
+    buffers = np.array(chain.buffers, dtype=float, ndmin=2)
+    if params.ndim != 1 or state.ndim != 1 or buffers.ndim != 2:
+        raise InputError("chain arrays have the wrong shapes", parameter="chain")
+    inertia = number_argument(chain.inertia_quill_kg_m2, "chain.inertia_quill_kg_m2", above=0)
+    friction = number_argument(chain.friction_quill_nm, "chain.friction_quill_nm", minimum=0)
+    viscous = number_argument(chain.viscous_quill_nm_s, "chain.viscous_quill_nm_s", minimum=0)
+    return params, state, buffers, inertia, friction, viscous
+
+
+def run_line(
+    line: TimeLine,
+    duration_s: float,
+    *,
+    top: str,
+    bit,
+    output_rate_hz: float = 200.0,
+    probe_positions_m=(),
+    chain=None,
+    setpoint_rad_s=None,
+    chain_dt_s: float | None = None,
+    initial_speed: float = 0.0,
+    record_energy: bool = False,
+) -> LineRun:
+    """Run the compiled wave kernel on a time line (Shor 2016 §5.3; Aarsnes & Shor 2018).
+
+    Parameters
+    ----------
+    line : TimeLine
+        The cells (:func:`time_line`).
+    duration_s : float
+        Run length [s], > 0 (rounded up to whole wave steps).
+    top : {'fixed', 'free', 'speed', 'top_drive'}
+        The surface end: clamped; free; the top node follows ``setpoint_rad_s`` exactly (the
+        controller kind ``speed``); a top-drive mass driven by the control chain (``chain``;
+        torsion only), ``J dω/dt = T_motor − T_pipe − T_friction − c ω`` by backward Euler at
+        the chain step against the pipe's impedance.
+    bit : {'free', 'fixed'} or BitLaw
+        The bit end; a :class:`~drillwave.time.bit.BitLaw` (torsion only) is the Stribeck law
+        of eq. 5.17 with a stick phase.
+    output_rate_hz : float
+        Sampling rate of the outputs [Hz], 100 Hz to 100 kHz (samples interpolated linearly
+        between wave steps).
+    probe_positions_m : sequence of float
+        Measured depths to record speed and load at [m] (the nearest node is read).
+    chain : ChainArrays, optional
+        The packed control chain (``drillwave.control.chain.pack_chain``) for
+        ``top='top_drive'``; its state is copied, not changed.
+    setpoint_rad_s : float or array_like, optional
+        Speed set point [rad/s] (or [m/s] for an axial ``speed`` top): one value per chain
+        step, at :meth:`TimeLine.chain_times`, or one number for all. Needed by ``speed`` and
+        ``top_drive``.
+    chain_dt_s : float, optional
+        Chain step [s], ≤ 1 ms, a whole fraction of the wave step; default the longest such.
+    initial_speed : float
+        Speed of the whole string at t = 0 [rad/s] or [m/s] (untwisted; 0: at rest, every
+        wall contact stuck).
+    record_energy : bool
+        Also record the wave energy (:attr:`LineRun.wave_energy_j`).
+
+    Returns
+    -------
+    LineRun
+
+    Raises
+    ------
+    InputError
+        Any argument out of range, named by its parameter.
+    """
+    if not isinstance(line, TimeLine):
+        raise InputError("line must be a TimeLine (time_line(model))", parameter="line")
+    n_steps = line.wave_steps(duration_s)
+    duration = float(duration_s)
+    top = _choice(top, TOPS, "top")
+    if isinstance(bit, BitLaw):
+        if line.motion != "torsional":
+            raise InputError(
+                "a BitLaw is a torsional bit law; an axial bit is free or fixed", parameter="bit"
+            )
+        bit_code, law = _kernel.BIT_LAW, bit.kernel_parameters()
+    else:
+        bit = _choice(bit, BITS, "bit")
+        bit_code = _kernel.BIT_FREE if bit == "free" else _kernel.BIT_FIXED
+        law = np.array([0.0, 0.0, 0.0, 1.0])
+    rate = number_argument(output_rate_hz, "output_rate_hz")
+    lo, hi = OUTPUT_RATE_RANGE_HZ
+    if not lo <= rate <= hi:
+        raise InputError(
+            f"output_rate_hz must be from {lo:g} Hz to {hi:g} Hz (got {rate:g})",
+            parameter="output_rate_hz",
+        )
+    if isinstance(record_energy, bool) is False:
+        raise InputError("record_energy must be True or False", parameter="record_energy")
+    speed0 = number_argument(initial_speed, "initial_speed")
+    try:
+        probes = np.asarray(probe_positions_m, dtype=float).reshape(-1)
+    except (TypeError, ValueError):
+        raise InputError(
+            "probe_positions_m must be measured depths [m]", parameter="probe_positions_m"
+        ) from None
+    if not np.all(np.isfinite(probes)):
+        raise InputError(
+            "probe_positions_m must be finite measured depths", parameter="probe_positions_m"
+        )
+    md = line.node_md_m
+    outside = probes[(probes < md[0] - 1e-9) | (probes > md[-1] + 1e-9)]
+    if outside.size:
+        raise InputError(
+            f"probe_positions_m {outside[0]:.3f} m is outside the string (0 to {md[-1]:.3f} m)",
+            parameter="probe_positions_m",
+        )
+    probe_nodes = np.array([int(np.argmin(np.abs(md - p))) for p in probes], dtype=np.int64)
+
+    substeps = line.substeps(chain_dt_s)
+    h = line.time_step_s / substeps
+    count = n_steps * substeps + 1
+    if top in ("speed", "top_drive"):
+        setpoint = _setpoint(setpoint_rad_s, count)
+    elif setpoint_rad_s is not None:
+        raise InputError(
+            f"setpoint_rad_s does not apply to top='{top}'", parameter="setpoint_rad_s"
+        )
+    else:
+        setpoint = np.zeros(1)
+    if top == "top_drive":
+        if line.motion != "torsional":
+            raise InputError("a top drive turns a torsional line", parameter="top")
+        if _kernel.CHAIN_IMPORT_ERROR:
+            raise InputError(
+                f"top='top_drive' needs drillwave.control.chain ({_kernel.CHAIN_IMPORT_ERROR})",
+                parameter="top",
+            )
+        if chain is None:
+            raise InputError("top='top_drive' needs chain (pack_chain)", parameter="chain")
+        params, state, buffers, q_inertia, q_friction, q_viscous = _chain_arrays(chain)
+        packed_dt = getattr(chain, "dt_s", None)
+        if packed_dt is not None and abs(float(packed_dt) - h) > 1e-9 * h:
+            raise InputError(
+                f"chain was packed for a {float(packed_dt) * 1e3:.6g} ms step but the run's chain "
+                f"step is {h * 1e3:.6g} ms; pack it with dt_s=line.chain_dt_s(chain_dt_s)",
+                parameter="chain_dt_s",
+            )
+    else:
+        if chain is not None:
+            raise InputError(f"chain does not apply to top='{top}'", parameter="chain")
+        params, state, buffers = np.zeros(1), np.zeros(1), np.zeros((1, 1))
+        q_inertia = q_friction = q_viscous = 0.0
+
+    n_out = int(math.floor(duration * rate + 1e-9)) + 1
+    n_probes = probe_nodes.size
+    out = np.zeros((n_out, _kernel.N_FIXED_CHANNELS + 2 * n_probes))
+    n = line.n_cells
+    a = np.full(n + 1, 0.5 * speed0)
+    b = np.full(n + 1, 0.5 * speed0)
+    w = np.full(n + 1, speed0)
+    interior = np.flatnonzero(line.node_static_friction[1:-1] > 0) + 1
+    speed_limit, load_limit = _LIMITS[line.motion]
+    written, status, a, b = _kernel.run_kernel(
+        np.ascontiguousarray(line.cell_impedance),
+        np.ascontiguousarray(line.node_inertia),
+        np.ascontiguousarray(line.node_damping),
+        np.ascontiguousarray(line.node_static_friction),
+        np.ascontiguousarray(line.node_kinetic_friction),
+        interior.astype(np.int64),
+        float(line.stick_speed),
+        _TOP_CODE[top],
+        bit_code,
+        np.ascontiguousarray(law, dtype=float),
+        float(line.time_step_s),
+        int(substeps),
+        int(n_steps),
+        setpoint,
+        params,
+        state,
+        buffers,
+        q_inertia,
+        q_friction,
+        q_viscous,
+        a,
+        b,
+        w,
+        probe_nodes,
+        1.0 / rate,
+        out,
+        bool(record_energy),
+        speed_limit,
+        load_limit,
+    )
+    notes = list(line.warnings)
+    stable = status == _kernel.STATUS_OK
+    if not stable:
+        t_bad = written / rate
+        notes.append(
+            f"the run blew up near t = {t_bad:.3f} s (a non-finite or absurd speed or load); "
+            f"the results stop at the last good sample — an unstable controller or set point?"
+        )
+    out = out[:written]
+    ch = _kernel
+    p0 = ch.N_FIXED_CHANNELS
+    return LineRun(
+        motion=line.motion,
+        time_s=np.arange(written) / rate,
+        top_speed=out[:, ch.CH_TOP_SPEED].copy(),
+        bit_speed=out[:, ch.CH_BIT_SPEED].copy(),
+        top_load=out[:, ch.CH_TOP_LOAD].copy(),
+        motor_load=out[:, ch.CH_MOTOR_LOAD].copy(),
+        bit_load=out[:, ch.CH_BIT_LOAD].copy(),
+        stuck_nodes=np.rint(out[:, ch.CH_STUCK]).astype(int),
+        bit_stuck=out[:, ch.CH_BIT_STUCK] > 0.5,
+        probe_md_m=md[probe_nodes].copy(),
+        probe_speed=out[:, p0 : p0 + n_probes].T.copy(),
+        probe_load=out[:, p0 + n_probes : p0 + 2 * n_probes].T.copy(),
+        wave_energy_j=out[:, ch.CH_ENERGY].copy() if record_energy else None,
+        stable=stable,
+        warnings=tuple(notes),
+        time_step_s=float(line.time_step_s),
+        chain_dt_s=h,
+        output_rate_hz=rate,
+        friction_nodes=int(np.count_nonzero(line.node_static_friction > 0)),
+        _extra={"final_waves": (a, b, w)},
+    )

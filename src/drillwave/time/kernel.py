@@ -1,0 +1,545 @@
+"""The compiled wave kernel: Riemann invariants on cells of equal travel time (CFL = 1).
+
+Everything here runs inside numba (``@njit(cache=True)``); :func:`run_kernel` advances the
+whole run — wave steps, friction junctions, the ends, the top-drive chain at its sub-step,
+decimated outputs — without returning to Python. The Python side
+(:mod:`drillwave.time.characteristics`) builds the arrays and validates every argument.
+Derivation: ``docs/models/time-domain.md``.
+
+State
+-----
+Per node ``j`` (``0`` at the surface, ``N`` at the bit) the waves that leave it: ``a[j]`` going
+down into cell ``j`` and ``b[j]`` going up into cell ``j − 1`` [rad/s] (speed units), and the node
+speed ``w[j]``. A cell of impedance ``Z`` carries speed ``ω = a + b`` and torque
+``τ = Z (a − b)`` (torque transmitted downward: positive when the upper end leads). Each wave
+crosses its cell in exactly one step, so the wave arriving at node ``j`` from above at step
+``n + 1`` is ``a[j − 1]`` of step ``n``, and from below ``b[j + 1]``.
+
+Junction
+--------
+With incoming ``a_in`` (from the cell above, impedance ``Z_u``) and ``b_in`` (from below,
+``Z_d``) and continuity of speed, the torque imbalance on the node is
+``τ_u − τ_d = D − (Z_u + Z_d) ω`` with the drive ``D = 2 Z_u a_in + 2 Z_d b_in``. A viscous
+damper ``c`` adds ``c`` to the junction impedance; a lumped inertia ``J`` integrated by backward
+Euler over the step ``h`` adds ``J/h`` and ``(J/h) ω_prev`` to the drive. Friction (static
+limit ``F_s``, kinetic ``F_k``) then decides: stuck (``ω = 0``) while ``|D| ≤ F_s``, and also when
+a sliding node's speed ``(|D| − F_k)/Z_eff`` falls to ``stick_speed`` or below with
+``|D| ≤ F_s``; else it slides at ``ω = sign(D)(|D| − F_k)/Z_eff``. Outgoing waves follow from
+continuity: ``a_out = ω − b_in``, ``b_out = ω − a_in``.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+try:  # the top-drive chain (control helper); absent: run_line refuses top='top_drive'
+    from drillwave.control import chain as _chain_module
+
+    chain_step = _chain_module.chain_step
+    CHAIN_IMPORT_ERROR = ""
+except ImportError as _exc:  # pragma: no cover - depends on the control package
+    _chain_module = None
+    CHAIN_IMPORT_ERROR = str(_exc)
+
+    @njit(cache=True)
+    def chain_step(params, state, buffers, setpoint_rad_s, quill_speed_rad_s, pipe_torque_nm, dt_s):
+        """Stand-in while :mod:`drillwave.control.chain` is missing (never called: the
+        wrapper refuses a top drive then).
+
+        Parameters
+        ----------
+        params, state, buffers : ndarray
+            The chain's arrays (unused).
+        setpoint_rad_s, quill_speed_rad_s, pipe_torque_nm, dt_s : float
+            Set point [rad/s], quill speed [rad/s], pipe torque [N·m], step [s] (unused).
+        """
+        return 0.0
+
+
+TOP_FIXED, TOP_FREE, TOP_SPEED, TOP_DRIVE = 0, 1, 2, 3
+"""Kernel codes of the top end: clamped, free, prescribed speed, top-drive mass + chain."""
+
+BIT_FIXED, BIT_FREE, BIT_LAW = 0, 1, 2
+"""Kernel codes of the bit end: clamped, free, Stribeck law (``BitLaw``)."""
+
+CH_TOP_SPEED, CH_BIT_SPEED, CH_TOP_LOAD, CH_MOTOR_LOAD, CH_BIT_LOAD = 0, 1, 2, 3, 4
+CH_STUCK, CH_BIT_STUCK, CH_ENERGY = 5, 6, 7
+N_FIXED_CHANNELS = 8
+"""Output columns: top speed, bit speed, pipe load at the top, motor load, bit load, stuck
+wall nodes, bit held, wave energy; then the probes' speeds and loads."""
+
+STATUS_OK, STATUS_BLOWN_UP = 0, 1
+"""Kernel return codes."""
+
+
+@njit(cache=True)
+def junction(drive, impedance, static_limit, kinetic_limit, stuck, stick_speed):
+    """Speed of a node with Coulomb friction and a true stick phase.
+
+    Parameters
+    ----------
+    drive : float
+        ``D``: the torque (force) imbalance on the node at zero speed [N·m] or [N].
+    impedance : float
+        Effective junction impedance (cells + damper + inertia/step) [N·m·s/rad] or [N·s/m].
+    static_limit, kinetic_limit : float
+        Static and kinetic friction limits [N·m] or [N], ``0 ≤ F_k ≤ F_s``.
+    stuck : bool
+        Whether the node was stuck at the previous step.
+    stick_speed : float
+        Speed at or below which a sliding node sticks again (when ``|D| ≤ F_s``) [rad/s] or
+        [m/s].
+
+    Returns
+    -------
+    speed : float
+        Node speed [rad/s] or [m/s].
+    stuck : bool
+        Whether the node is stuck now.
+    """
+    x = abs(drive)
+    if x <= static_limit and stuck:
+        return 0.0, True
+    w = (x - kinetic_limit) / impedance if x > kinetic_limit else 0.0
+    if x <= static_limit and w <= stick_speed:
+        return 0.0, True
+    return (w if drive > 0.0 else -w), False
+
+
+@njit(cache=True)
+def bit_law_speed(drive, impedance, a, b, c, cutoff, wall_static, wall_kinetic, mode):
+    """Speed of the bit node under the Stribeck law of Shor (2016) eq. 5.17 with a stick phase.
+
+    Resistance ``sign(ω)(a/|ω| + b|ω| + c)`` for ``|ω| ≥ cutoff``, saturated at the cutoff value
+    below it, plus the wall friction of the bit node. Stuck (``ω = 0``) while
+    ``|D| ≤ law(cutoff) + F_s``; a bit in the band ``|ω| < cutoff`` sticks again when
+    ``|D| ≤ law(cutoff) + F_s``. Above the band the speed is the larger root of
+    ``Z ω + a/ω + b ω + c + F_k = |D|``.
+
+    Parameters
+    ----------
+    drive : float
+        ``D`` [N·m] (see :func:`junction`).
+    impedance : float
+        Effective junction impedance [N·m·s/rad].
+    a, b, c : float
+        Law coefficients, WOB scale applied [N·m·rad/s], [N·m·s/rad], [N·m].
+    cutoff : float
+        Cutoff speed [rad/s], > 0.
+    wall_static, wall_kinetic : float
+        Wall friction limits of the bit node [N·m].
+    mode : int
+        Previous state: 0 stuck, 1 sliding in the band below the cutoff, 2 above it.
+
+    Returns
+    -------
+    speed : float
+        Bit speed [rad/s].
+    mode : int
+        New state (0, 1 or 2).
+    """
+    x = abs(drive)
+    law_cut = a / cutoff + b * cutoff + c
+    static = law_cut + wall_static
+    if mode == 0 and x <= static:
+        return 0.0, 0
+    kinetic_cut = law_cut + wall_kinetic
+    p = x - c - wall_kinetic
+    q = impedance + b
+    disc = p * p - 4.0 * a * q
+    root = -1.0
+    if p > 0.0 and disc >= 0.0:
+        root = (p + math.sqrt(disc)) / (2.0 * q)
+    upper_ok = root >= cutoff
+    if x > kinetic_cut + impedance * cutoff:
+        if upper_ok:
+            w, new = root, 2
+        else:  # round-off at the band's edge
+            w, new = cutoff, 2
+    elif x > kinetic_cut:
+        if mode == 2 and upper_ok:
+            w, new = root, 2
+        else:
+            w, new = (x - kinetic_cut) / impedance, 1
+    elif mode == 2 and upper_ok:
+        w, new = root, 2
+    else:
+        w, new = 0.0, 0
+    if new == 1 and x <= static:
+        w, new = 0.0, 0
+    return (w if drive > 0.0 else -w), new
+
+
+@njit(cache=True)
+def run_kernel(
+    cell_impedance,
+    node_inertia,
+    node_damping,
+    static_limit,
+    kinetic_limit,
+    friction_nodes,
+    stick_speed,
+    top_kind,
+    bit_kind,
+    law,
+    dt,
+    substeps,
+    n_steps,
+    setpoint,
+    chain_params,
+    chain_state,
+    chain_buffers,
+    quill_inertia,
+    quill_friction,
+    quill_viscous,
+    a,
+    b,
+    w,
+    probe_nodes,
+    output_dt,
+    out,
+    record_energy,
+    speed_limit,
+    load_limit,
+):
+    """Advance the line ``n_steps`` wave steps and write decimated outputs.
+
+    Parameters
+    ----------
+    cell_impedance : float64[:], shape (N,)
+        Impedance of each cell [N·m·s/rad] or [N·s/m].
+    node_inertia : float64[:], shape (N+1,)
+        Lumped inertia at each node [kg·m²] or [kg] (backward Euler; 0 for a massless node).
+    node_damping : float64[:], shape (N+1,)
+        Viscous damper to ground at each node [N·m·s/rad] or [N·s/m].
+    static_limit, kinetic_limit : float64[:], shape (N+1,)
+        Wall friction limits per node [N·m] or [N].
+    friction_nodes : int64[:]
+        Interior nodes (``0 < j < N``) with a static limit > 0.
+    stick_speed : float
+        Wall re-stick threshold [rad/s] or [m/s].
+    top_kind, bit_kind : int
+        :data:`TOP_FIXED` ... :data:`TOP_DRIVE`; :data:`BIT_FIXED`, :data:`BIT_FREE`,
+        :data:`BIT_LAW`.
+    law : float64[:], shape (4,)
+        ``a, b, c, cutoff`` of the bit law (WOB scale applied).
+    dt : float
+        Wave step [s].
+    substeps : int
+        Chain sub-steps per wave step (chain step ``dt / substeps``).
+    n_steps : int
+        Wave steps to run.
+    setpoint : float64[:], shape (n_steps·substeps + 1,)
+        Speed set point at the chain steps [rad/s] (prescribed speed or the chain's input).
+    chain_params, chain_state : float64[:]
+        The chain's parameters and state (:func:`chain_step`; state updated in place).
+    chain_buffers : float64[:, :]
+        The chain's delay lines (updated in place).
+    quill_inertia, quill_friction, quill_viscous : float
+        Top-drive inertia [kg·m²], Coulomb friction [N·m], viscous friction [N·m·s/rad], quill
+        side.
+    a, b, w : float64[:], shape (N+1,)
+        Initial outgoing waves and node speeds; the final state on return.
+    probe_nodes : int64[:]
+        Nodes whose speed and load are written.
+    output_dt : float
+        Output interval [s].
+    out : float64[:, :], shape (n_out, 8 + 2·n_probes)
+        Output samples at ``k · output_dt`` (linear interpolation between wave steps; the
+        stuck counts from the nearer step).
+    record_energy : bool
+        Write the wave + lumped kinetic energy [J] into column :data:`CH_ENERGY`.
+    speed_limit, load_limit : float
+        Speeds and loads beyond these mean a blown-up run [rad/s or m/s], [N·m or N].
+
+    Returns
+    -------
+    written : int
+        Output rows written.
+    status : int
+        :data:`STATUS_OK`, or :data:`STATUS_BLOWN_UP` (the run stopped at the first
+        non-finite or absurd value; rows after ``written`` are not valid).
+    a, b : float64[:], shape (N+1,)
+        The outgoing waves at the last step (``w`` holds the node speeds).
+    """
+    n = cell_impedance.size
+    n_nodes = n + 1
+    h = dt / substeps
+    n_probes = probe_nodes.size
+    n_out = out.shape[0]
+    n_ch = out.shape[1]
+
+    a2 = a.copy()
+    b2 = b.copy()
+    zu2 = np.zeros(n_nodes)  # 2 Z of the cell above
+    zd2 = np.zeros(n_nodes)  # 2 Z of the cell below
+    inv_z = np.zeros(n_nodes)
+    z_eff = np.zeros(n_nodes)
+    j_dt = np.zeros(n_nodes)
+    for j in range(n_nodes):
+        zu = cell_impedance[j - 1] if j > 0 else 0.0
+        zd = cell_impedance[j] if j < n else 0.0
+        zu2[j] = 2.0 * zu
+        zd2[j] = 2.0 * zd
+        j_dt[j] = node_inertia[j] / dt
+        z_eff[j] = zu + zd + node_damping[j] + j_dt[j]
+        inv_z[j] = 1.0 / z_eff[j] if z_eff[j] > 0.0 else 0.0
+    n_fric = friction_nodes.size
+    rest = True
+    for j in range(n_nodes):
+        if w[j] != 0.0:
+            rest = False
+    stuck = np.zeros(n_nodes, dtype=np.bool_)
+    for j in range(n_nodes):
+        stuck[j] = rest and static_limit[j] > 0.0
+    w_old = np.zeros(n_fric)
+
+    # ends
+    z_top = cell_impedance[0]
+    z_bot = cell_impedance[n - 1]
+    b_top_prev = w[0] - a[0]  # wave arriving at the top at t_0
+    a_bit_prev = w[n] - b[n]  # wave arriving at the bit at t_0
+    quill_h = quill_inertia / h
+    quill_stuck = rest
+    top_mass_h = node_inertia[0] / h
+    bit_mass_h = node_inertia[n] / h
+    top_stuck = rest and static_limit[0] > 0.0
+    bit_stuck = rest and (static_limit[n] > 0.0 or bit_kind == BIT_LAW)
+    cutoff = law[3]
+    if rest:
+        bit_mode = 0
+    elif abs(w[n]) >= cutoff:
+        bit_mode = 2
+    else:
+        bit_mode = 1
+    motor = 0.0
+    bit_load = 0.0
+    if top_kind == TOP_FIXED:
+        motor = z_top * (2.0 * a[0] - w[0])
+
+    prev = np.zeros(n_ch)
+    cur = np.zeros(n_ch)
+    status = STATUS_OK
+    written = 0
+
+    for step in range(n_steps + 1):
+        if step > 0:
+            # ---------------- top node (incoming b[1]) ----------------
+            b_in0 = b[1]
+            w0_old = w[0]
+            if top_kind == TOP_FIXED:
+                w0 = 0.0
+            elif top_kind == TOP_SPEED:
+                w0 = setpoint[step * substeps]
+            elif top_kind == TOP_FREE:
+                d = zd2[0] * b_in0 + j_dt[0] * w0_old
+                w0, top_stuck = junction(
+                    d, z_eff[0], static_limit[0], kinetic_limit[0], top_stuck, stick_speed
+                )
+            else:  # top drive: quill mass + node 0, chain at the sub-step
+                w0 = w0_old
+                zq = quill_h + top_mass_h + z_top + node_damping[0] + quill_viscous
+                fs_q = quill_friction + static_limit[0]
+                fk_q = quill_friction + kinetic_limit[0]
+                for k in range(1, substeps + 1):
+                    b_k0 = b_top_prev + (b_in0 - b_top_prev) * ((k - 1) / substeps)
+                    pipe = z_top * (w0 - 2.0 * b_k0)
+                    motor = chain_step(
+                        chain_params,
+                        chain_state,
+                        chain_buffers,
+                        setpoint[(step - 1) * substeps + k - 1],
+                        w0,
+                        pipe,
+                        h,
+                    )
+                    b_k = b_top_prev + (b_in0 - b_top_prev) * (k / substeps)
+                    d = (quill_h + top_mass_h) * w0 + motor + 2.0 * z_top * b_k
+                    w0, quill_stuck = junction(d, zq, fs_q, fk_q, quill_stuck, 0.0)
+                top_stuck = quill_stuck
+            b_top_prev = b_in0
+            a2[0] = w0 - b_in0
+            w[0] = w0
+
+            # ---------------- interior nodes ----------------
+            for k in range(n_fric):
+                w_old[k] = w[friction_nodes[k]]
+            for j in range(1, n):
+                ain = a[j - 1]
+                bin_ = b[j + 1]
+                wj = (zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w[j]) * inv_z[j]
+                w[j] = wj
+                a2[j] = wj - bin_
+                b2[j] = wj - ain
+            for k in range(n_fric):
+                j = friction_nodes[k]
+                ain = a[j - 1]
+                bin_ = b[j + 1]
+                d = zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w_old[k]
+                wj, st = junction(
+                    d, z_eff[j], static_limit[j], kinetic_limit[j], stuck[j], stick_speed
+                )
+                stuck[j] = st
+                w[j] = wj
+                a2[j] = wj - bin_
+                b2[j] = wj - ain
+
+            # ---------------- bit node (incoming a[N-1]) ----------------
+            a_inn = a[n - 1]
+            wn = w[n]
+            if bit_kind == BIT_FIXED:
+                wn = 0.0
+                bit_load = zu2[n] * a_inn
+                bit_stuck = True
+            else:
+                zb = z_bot + node_damping[n]
+                subs = substeps if bit_mass_h > 0.0 else 1
+                mass_h = bit_mass_h * substeps / subs
+                for k in range(1, subs + 1):
+                    a_k = a_bit_prev + (a_inn - a_bit_prev) * (k / subs)
+                    d = mass_h * wn + 2.0 * z_bot * a_k
+                    zk = zb + mass_h
+                    if bit_kind == BIT_LAW:
+                        wn, bit_mode = bit_law_speed(
+                            d,
+                            zk,
+                            law[0],
+                            law[1],
+                            law[2],
+                            cutoff,
+                            static_limit[n],
+                            kinetic_limit[n],
+                            bit_mode,
+                        )
+                        bit_stuck = bit_mode == 0
+                    else:
+                        wn, bit_stuck = junction(
+                            d, zk, static_limit[n], kinetic_limit[n], bit_stuck, stick_speed
+                        )
+                    bit_load = d - zk * wn
+            a_bit_prev = a_inn
+            b2[n] = wn - a_inn
+            w[n] = wn
+
+            # swap buffers
+            tmp = a
+            a = a2
+            a2 = tmp
+            tmp = b
+            b = b2
+            b2 = tmp
+
+            if top_kind == TOP_SPEED or top_kind == TOP_FIXED:
+                motor = z_top * (2.0 * a[0] - w[0]) + node_damping[0] * w[0]
+                motor += node_inertia[0] * (w[0] - w0_old) / dt
+                if w[0] > 0.0:
+                    motor += kinetic_limit[0]
+                elif w[0] < 0.0:
+                    motor -= kinetic_limit[0]
+
+        # ---------------- outputs at t = step·dt ----------------
+        pipe_top = z_top * (2.0 * a[0] - w[0])
+        cur[CH_TOP_SPEED] = w[0]
+        cur[CH_BIT_SPEED] = w[n]
+        cur[CH_TOP_LOAD] = pipe_top
+        cur[CH_MOTOR_LOAD] = motor
+        cur[CH_BIT_LOAD] = bit_load
+        count = 0
+        for k in range(n_fric):
+            if stuck[friction_nodes[k]]:
+                count += 1
+        if static_limit[0] > 0.0 and top_kind == TOP_FREE and top_stuck:
+            count += 1
+        if static_limit[n] > 0.0 and bit_kind != BIT_FIXED and bit_stuck:
+            count += 1
+        cur[CH_STUCK] = count
+        cur[CH_BIT_STUCK] = 1.0 if (bit_stuck and w[n] == 0.0) else 0.0
+        for p in range(n_probes):
+            j = probe_nodes[p]
+            cur[N_FIXED_CHANNELS + p] = w[j]
+            if j < n:
+                cur[N_FIXED_CHANNELS + n_probes + p] = cell_impedance[j] * (2.0 * a[j] - w[j])
+            else:
+                cur[N_FIXED_CHANNELS + n_probes + p] = z_bot * (w[j] - 2.0 * b[j])
+
+        # blown up?
+        bad = False
+        for c in range(CH_STUCK):
+            v = cur[c]
+            if not (v == v) or abs(v) > (speed_limit if c < CH_TOP_LOAD else load_limit):
+                bad = True
+        if bad:
+            status = STATUS_BLOWN_UP
+            break
+
+        t_new = step * dt
+        if step == 0 or written < n_out:
+            energy = 0.0
+            due = written < n_out and written * output_dt <= t_new + 1e-9 * dt
+            if record_energy and due:
+                for j in range(n):
+                    energy += cell_impedance[j] * (a[j] * a[j] + b[j + 1] * b[j + 1])
+                energy *= dt
+                for j in range(n_nodes):
+                    energy += 0.5 * node_inertia[j] * w[j] * w[j]
+                if top_kind == TOP_DRIVE:
+                    energy += 0.5 * quill_inertia * w[0] * w[0]
+            cur[CH_ENERGY] = energy
+            while written < n_out and written * output_dt <= t_new + 1e-9 * dt:
+                if step == 0:
+                    frac = 1.0
+                else:
+                    frac = (written * output_dt - (t_new - dt)) / dt
+                    if frac < 0.0:
+                        frac = 0.0
+                    elif frac > 1.0:
+                        frac = 1.0
+                for c in range(n_ch):
+                    if c == CH_STUCK or c == CH_BIT_STUCK:
+                        out[written, c] = cur[c] if frac >= 0.5 else prev[c]
+                    elif c == CH_ENERGY:
+                        out[written, c] = cur[c]
+                    else:
+                        out[written, c] = prev[c] + frac * (cur[c] - prev[c])
+                written += 1
+        for c in range(n_ch):
+            prev[c] = cur[c]
+
+    return written, status, a, b
+
+
+def _control_fingerprint() -> str:
+    """Hash of the control package's sources (or 'missing'): the compiled kernel calls
+    :func:`chain_step`, and numba's cache does not notice when a called function changes."""
+    if _chain_module is None:
+        return "missing"
+    digest = hashlib.sha256()
+    for path in sorted(Path(_chain_module.__file__).parent.glob("*.py")):
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes())
+    return digest.hexdigest()
+
+
+def _refresh_cache() -> None:
+    """Drop the cached compiled kernel when the control sources changed since it was built."""
+    cache = getattr(run_kernel, "_cache", None)
+    path = getattr(cache, "_cache_path", None)
+    if cache is None or path is None:  # pragma: no cover - numba internals moved
+        return
+    stamp = Path(path) / "kernel.run_kernel.control-fingerprint"
+    fingerprint = _control_fingerprint()
+    try:
+        old = stamp.read_text() if stamp.exists() else ""
+        if old != fingerprint:
+            cache.flush()
+            stamp.write_text(fingerprint)
+    except OSError:  # pragma: no cover - read-only cache location
+        pass
+
+
+_refresh_cache()
