@@ -22,10 +22,10 @@ With incoming ``a_in`` (from the cell above, impedance ``Z_u``) and ``b_in`` (fr
 ``τ_u − τ_d = D − (Z_u + Z_d) ω`` with the drive ``D = 2 Z_u a_in + 2 Z_d b_in``. A viscous
 damper ``c`` adds ``c`` to the junction impedance; a lumped inertia ``J`` integrated by backward
 Euler over the step ``h`` adds ``J/h`` and ``(J/h) ω_prev`` to the drive. Friction (static
-limit ``F_s``, kinetic ``F_k``) then decides: stuck (``ω = 0``) while ``|D| ≤ F_s``, and also when
-a sliding node's speed ``(|D| − F_k)/Z_eff`` falls to ``stick_speed`` or below with
-``|D| ≤ F_s``; else it slides at ``ω = sign(D)(|D| − F_k)/Z_eff``. Outgoing waves follow from
-continuity: ``a_out = ω − b_in``, ``b_out = ω − a_in``.
+limit ``F_s``, kinetic ``F_k``) then decides (:func:`junction`, Karnopp's stick band): stuck
+(``ω = 0``) while ``|D| ≤ F_s``; slipping against the static limit below ``stick_speed``;
+sliding against the kinetic limit above it. Outgoing waves follow from continuity:
+``a_out = ω − b_in``, ``b_out = ω − a_in``.
 """
 
 from __future__ import annotations
@@ -78,8 +78,14 @@ STATUS_OK, STATUS_BLOWN_UP = 0, 1
 
 
 @njit(cache=True)
-def junction(drive, impedance, static_limit, kinetic_limit, stuck, stick_speed):
-    """Speed of a node with Coulomb friction and a true stick phase.
+def junction(drive, impedance, static_limit, kinetic_limit, mode, stick_speed):
+    """Speed of a node with static and kinetic Coulomb friction and a true stick phase.
+
+    Karnopp's stick band: a stuck node (``ω = 0``) holds while ``|D| ≤ F_s``; beyond it the
+    node slips against the static limit, ``ω = sign(D)(|D| − F_s)/Z``, as long as that speed
+    stays below ``stick_speed``; from there on it slides against the kinetic limit,
+    ``ω = sign(D)(|D| − F_k)/Z``, until that speed falls to ``stick_speed`` or below, when it
+    slips against the static limit again or sticks (``|D| ≤ F_s``).
 
     Parameters
     ----------
@@ -89,37 +95,41 @@ def junction(drive, impedance, static_limit, kinetic_limit, stuck, stick_speed):
         Effective junction impedance (cells + damper + inertia/step) [N·m·s/rad] or [N·s/m].
     static_limit, kinetic_limit : float
         Static and kinetic friction limits [N·m] or [N], ``0 ≤ F_k ≤ F_s``.
-    stuck : bool
-        Whether the node was stuck at the previous step.
+    mode : int
+        The node's state at the previous step: 0 stuck, 1 slipping in the stick band,
+        2 sliding.
     stick_speed : float
-        Speed at or below which a sliding node sticks again (when ``|D| ≤ F_s``) [rad/s] or
-        [m/s].
+        Width of the stick band [rad/s] or [m/s], ≥ 0.
 
     Returns
     -------
     speed : float
         Node speed [rad/s] or [m/s].
-    stuck : bool
-        Whether the node is stuck now.
+    mode : int
+        The state now (0, 1 or 2).
     """
     x = abs(drive)
-    if x <= static_limit and stuck:
-        return 0.0, True
-    w = (x - kinetic_limit) / impedance if x > kinetic_limit else 0.0
-    if x <= static_limit and w <= stick_speed:
-        return 0.0, True
-    return (w if drive > 0.0 else -w), False
+    if mode == 0 and x <= static_limit:
+        return 0.0, 0
+    kinetic = (x - kinetic_limit) / impedance if x > kinetic_limit else 0.0
+    band = (x - static_limit) / impedance
+    if kinetic > stick_speed and (mode == 2 or band >= stick_speed):
+        return (kinetic if drive > 0.0 else -kinetic), 2
+    if x > static_limit:
+        return (band if drive > 0.0 else -band), 1
+    return 0.0, 0
 
 
 @njit(cache=True)
 def bit_law_speed(drive, impedance, a, b, c, cutoff, wall_static, wall_kinetic, mode):
     """Speed of the bit node under the Stribeck law of Shor (2016) eq. 5.17 with a stick phase.
 
-    Resistance ``sign(ω)(a/|ω| + b|ω| + c)`` for ``|ω| ≥ cutoff``, saturated at the cutoff value
-    below it, plus the wall friction of the bit node. Stuck (``ω = 0``) while
-    ``|D| ≤ law(cutoff) + F_s``; a bit in the band ``|ω| < cutoff`` sticks again when
-    ``|D| ≤ law(cutoff) + F_s``. Above the band the speed is the larger root of
-    ``Z ω + a/ω + b ω + c + F_k = |D|``.
+    The same stick band as :func:`junction`, with the law's value at the cutoff as the static
+    limit: stuck (``ω = 0``) while ``|D| ≤ law(cutoff) + F_s``; beyond it the bit slips against
+    that static value, ``|ω| = (|D| − law(cutoff) − F_s)/Z``, while that stays below the
+    cutoff; above the cutoff it turns against ``sign(ω)(a/|ω| + b|ω| + c) + F_k``: the larger
+    root of ``Z ω + a/ω + b ω + c + F_k = |D|``, for as long as a root at or above the cutoff
+    exists (then it drops back into the band or sticks).
 
     Parameters
     ----------
@@ -134,7 +144,7 @@ def bit_law_speed(drive, impedance, a, b, c, cutoff, wall_static, wall_kinetic, 
     wall_static, wall_kinetic : float
         Wall friction limits of the bit node [N·m].
     mode : int
-        Previous state: 0 stuck, 1 sliding in the band below the cutoff, 2 above it.
+        Previous state: 0 stuck, 1 slipping in the band below the cutoff, 2 turning above it.
 
     Returns
     -------
@@ -144,33 +154,23 @@ def bit_law_speed(drive, impedance, a, b, c, cutoff, wall_static, wall_kinetic, 
         New state (0, 1 or 2).
     """
     x = abs(drive)
-    law_cut = a / cutoff + b * cutoff + c
-    static = law_cut + wall_static
+    static = a / cutoff + b * cutoff + c + wall_static
     if mode == 0 and x <= static:
         return 0.0, 0
-    kinetic_cut = law_cut + wall_kinetic
+    band = (x - static) / impedance
     p = x - c - wall_kinetic
     q = impedance + b
     disc = p * p - 4.0 * a * q
     root = -1.0
     if p > 0.0 and disc >= 0.0:
         root = (p + math.sqrt(disc)) / (2.0 * q)
-    upper_ok = root >= cutoff
-    if x > kinetic_cut + impedance * cutoff:
-        if upper_ok:
-            w, new = root, 2
-        else:  # round-off at the band's edge
-            w, new = cutoff, 2
-    elif x > kinetic_cut:
-        if mode == 2 and upper_ok:
-            w, new = root, 2
-        else:
-            w, new = (x - kinetic_cut) / impedance, 1
-    elif mode == 2 and upper_ok:
+    if root >= cutoff and (mode == 2 or band >= cutoff):
         w, new = root, 2
+    elif band >= cutoff:  # round-off at the band's edge
+        w, new = band, 2
+    elif x > static:
+        w, new = band, 1
     else:
-        w, new = 0.0, 0
-    if new == 1 and x <= static:
         w, new = 0.0, 0
     return (w if drive > 0.0 else -w), new
 
@@ -294,9 +294,13 @@ def run_kernel(
     for j in range(n_nodes):
         if w[j] != 0.0:
             rest = False
-    stuck = np.zeros(n_nodes, dtype=np.bool_)
+    start_mode = 0 if rest else 1
+    mode = np.zeros(n_nodes, dtype=np.int64)
     for j in range(n_nodes):
-        stuck[j] = rest and static_limit[j] > 0.0
+        if not rest and abs(w[j]) > stick_speed:
+            mode[j] = 2
+        else:
+            mode[j] = start_mode
     w_old = np.zeros(n_fric)
 
     # ends
@@ -305,18 +309,17 @@ def run_kernel(
     b_top_prev = w[0] - a[0]  # wave arriving at the top at t_0
     a_bit_prev = w[n] - b[n]  # wave arriving at the bit at t_0
     quill_h = quill_inertia / h
-    quill_stuck = rest
+    quill_mode = start_mode if w[0] == 0.0 or rest else 2
     top_mass_h = node_inertia[0] / h
     bit_mass_h = node_inertia[n] / h
-    top_stuck = rest and static_limit[0] > 0.0
-    bit_stuck = rest and (static_limit[n] > 0.0 or bit_kind == BIT_LAW)
+    top_mode = mode[0]
     cutoff = law[3]
     if rest:
         bit_mode = 0
-    elif abs(w[n]) >= cutoff:
-        bit_mode = 2
+    elif bit_kind == BIT_LAW:
+        bit_mode = 2 if abs(w[n]) >= cutoff else 1
     else:
-        bit_mode = 1
+        bit_mode = mode[n]
     motor = 0.0
     bit_load = 0.0
     if top_kind == TOP_FIXED:
@@ -338,8 +341,8 @@ def run_kernel(
                 w0 = setpoint[step * substeps]
             elif top_kind == TOP_FREE:
                 d = zd2[0] * b_in0 + j_dt[0] * w0_old
-                w0, top_stuck = junction(
-                    d, z_eff[0], static_limit[0], kinetic_limit[0], top_stuck, stick_speed
+                w0, top_mode = junction(
+                    d, z_eff[0], static_limit[0], kinetic_limit[0], top_mode, stick_speed
                 )
             else:  # top drive: quill mass + node 0, chain at the sub-step
                 w0 = w0_old
@@ -360,8 +363,8 @@ def run_kernel(
                     )
                     b_k = b_top_prev + (b_in0 - b_top_prev) * (k / substeps)
                     d = (quill_h + top_mass_h) * w0 + motor + 2.0 * z_top * b_k
-                    w0, quill_stuck = junction(d, zq, fs_q, fk_q, quill_stuck, 0.0)
-                top_stuck = quill_stuck
+                    w0, quill_mode = junction(d, zq, fs_q, fk_q, quill_mode, 0.0)
+                top_mode = quill_mode
             b_top_prev = b_in0
             a2[0] = w0 - b_in0
             w[0] = w0
@@ -381,10 +384,10 @@ def run_kernel(
                 ain = a[j - 1]
                 bin_ = b[j + 1]
                 d = zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w_old[k]
-                wj, st = junction(
-                    d, z_eff[j], static_limit[j], kinetic_limit[j], stuck[j], stick_speed
+                wj, mj = junction(
+                    d, z_eff[j], static_limit[j], kinetic_limit[j], mode[j], stick_speed
                 )
-                stuck[j] = st
+                mode[j] = mj
                 w[j] = wj
                 a2[j] = wj - bin_
                 b2[j] = wj - ain
@@ -395,7 +398,7 @@ def run_kernel(
             if bit_kind == BIT_FIXED:
                 wn = 0.0
                 bit_load = zu2[n] * a_inn
-                bit_stuck = True
+                bit_mode = 0
             else:
                 zb = z_bot + node_damping[n]
                 subs = substeps if bit_mass_h > 0.0 else 1
@@ -416,10 +419,9 @@ def run_kernel(
                             kinetic_limit[n],
                             bit_mode,
                         )
-                        bit_stuck = bit_mode == 0
                     else:
-                        wn, bit_stuck = junction(
-                            d, zk, static_limit[n], kinetic_limit[n], bit_stuck, stick_speed
+                        wn, bit_mode = junction(
+                            d, zk, static_limit[n], kinetic_limit[n], bit_mode, stick_speed
                         )
                     bit_load = d - zk * wn
             a_bit_prev = a_inn
@@ -451,14 +453,14 @@ def run_kernel(
         cur[CH_BIT_LOAD] = bit_load
         count = 0
         for k in range(n_fric):
-            if stuck[friction_nodes[k]]:
+            if mode[friction_nodes[k]] == 0:
                 count += 1
-        if static_limit[0] > 0.0 and top_kind == TOP_FREE and top_stuck:
+        if static_limit[0] > 0.0 and top_kind == TOP_FREE and top_mode == 0:
             count += 1
-        if static_limit[n] > 0.0 and bit_kind != BIT_FIXED and bit_stuck:
+        if static_limit[n] > 0.0 and bit_kind != BIT_FIXED and bit_mode == 0:
             count += 1
         cur[CH_STUCK] = count
-        cur[CH_BIT_STUCK] = 1.0 if (bit_stuck and w[n] == 0.0) else 0.0
+        cur[CH_BIT_STUCK] = 1.0 if bit_mode == 0 else 0.0
         for p in range(n_probes):
             j = probe_nodes[p]
             cur[N_FIXED_CHANNELS + p] = w[j]
