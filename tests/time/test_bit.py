@@ -111,8 +111,8 @@ def test_stuck_bit_does_not_creep(short_model):
 def test_turning_bit_carries_the_law_torque(short_model, inertia):
     """Top at 6 rad/s (above √(a/b), where the law stiffens with speed): the bit settles at
     the top's speed and the torque on it is eq. 5.17 at 6 rad/s (1e-5: what remains of the
-    transient), the top's that plus the dampers' drag, with and without a BHA inertia at the bit (backward Euler at
-    the chain step)."""
+    transient), the top's that plus the dampers' drag, with and without a BHA inertia at
+    the bit (backward Euler at the chain step)."""
     law = BitLaw.table_5_3(cutoff_speed_rad_s=CUTOFF)
     line = time_line(short_model, cell_length_m=5.0, bit_inertia_kg_m2=inertia)
     duration = 15.0
