@@ -126,10 +126,15 @@ def delay_step(buffers, row, position, steps, fraction, u):
     float
         The input τ ago.
     """
-    width = buffers.shape[1]
     buffers[row, position] = u
-    i0 = (position - steps + width) % width
-    i1 = (position - steps - 1 + width) % width
+    if steps == 0 and fraction == 0.0:
+        return u
+    i0 = position - steps
+    if i0 < 0:
+        i0 += buffers.shape[1]
+    i1 = i0 - 1
+    if i1 < 0:
+        i1 += buffers.shape[1]
     return (1.0 - fraction) * buffers[row, i0] + fraction * buffers[row, i1]
 
 

@@ -469,7 +469,8 @@ def chain_step(params, state, buffers, setpoint_rad_s, quill_speed_rad_s, pipe_t
     elif torque_out < -limit:
         torque_out = -limit
     state[S_T_OUT] = torque_out
-    state[S_POSITION] = (position + 1) % buffers.shape[1]
+    position += 1
+    state[S_POSITION] = 0.0 if position == buffers.shape[1] else position
     state[S_STEPS] += 1.0
     return torque_out
 
