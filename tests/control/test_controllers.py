@@ -173,3 +173,11 @@ def test_controller_lookup_errors(stickslip):
         controller_spec(no_top, "stiff")
     assert err.value.where == "top_drive"
     assert controller_spec(no_top, "ideal")[1].kind == "speed"
+
+
+def test_to_tf_without_python_control_names_the_extra(stickslip, monkeypatch):
+    """python-control is optional: without it to_tf raises ImportError naming
+    `pip install drillwave[control]` (a None entry in sys.modules blocks the import)."""
+    monkeypatch.setitem(__import__("sys").modules, "control", None)
+    with pytest.raises(ImportError, match=r"pip install drillwave\[control\]"):
+        Controller.from_case(stickslip, "stiff").to_tf()
