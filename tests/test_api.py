@@ -233,9 +233,10 @@ def test_summaries_give_the_sensor_and_collar_lengths_in_the_case_units():
     above = dw.spectra(
         "vibounce", bit_depths_m=[2000.0], frequency_hz=FREQUENCIES, sensor_from_bit_m=30.48
     )
-    assert above.summary().endswith("acceleration at 100 ft above the bit")
-    assert above.summary("si").endswith("acceleration at 30.48 m above the bit")
-    assert above.summary().startswith("vibounce: 1 bit depth 6561.7 ft × 4 frequencies 1 to 10 Hz")
+    first = above.summary().splitlines()[0]
+    assert first.endswith("acceleration at 100 ft above the bit")
+    assert above.summary("si").splitlines()[0].endswith("acceleration at 30.48 m above the bit")
+    assert first.startswith("vibounce: 1 bit depth 6561.7 ft × 4 frequencies 1 to 10 Hz")
     assert above.to_json()["sensor"] == "30.48 m above the bit"
     # the same from the numbers the result may carry (sensor_mode, sensor_position_m)
     kept = dataclasses.replace(above, sensor_mode="from_bit", sensor_position_m=30.48)
@@ -244,15 +245,17 @@ def test_summaries_give_the_sensor_and_collar_lengths_in_the_case_units():
     at_md = dw.spectra(
         "vibounce", bit_depths_m=[2500.0], frequency_hz=FREQUENCIES, sensor=7000 * 0.3048
     )
-    assert at_md.summary().endswith("acceleration at MD 7000 ft")
-    assert at_md.summary("si").endswith("acceleration at MD 2133.6 m")
+    assert at_md.summary().splitlines()[0].endswith("acceleration at MD 7000 ft")
+    assert at_md.summary("si").splitlines()[0].endswith("acceleration at MD 2133.6 m")
     assert at_md.to_json()["sensor"] == "MD 2133.6 m"
 
     formations = dw.formation_spectra("vibounce", frequency_hz=FREQUENCIES, sensor_from_bit_m=30.48)
-    assert formations.summary() == (
-        "vibounce: acceleration at 100 ft above the bit, bit at 8487.2 ft, for formations "
-        "soft, medium, hard"
+    # the first line says what the curves are per (a unit force at the bit, in case units)
+    assert formations.summary().splitlines()[0] == (
+        "vibounce: acceleration at 100 ft above the bit, bit at 8487.2 ft, per unit force at "
+        "the bit [ft/s^2 per lbf], for formations soft, medium, hard"
     )
+    assert "per unit force at the bit [m/s^2 per N]" in formations.summary("si")
 
     collars = dw.bounce("vibounce", n_rpm=5, shock_sub_collar_lengths_m=[9.144, 27.432])
     assert "curves 30 ft collar below shock sub, 90 ft collar below shock sub;" in (

@@ -398,8 +398,12 @@ class DampingSpec(_Model):
         gt=0,
         description="Axial displacement amplitude for Coulomb eq. 4.5 [m] (0.5 in, Shor §4.9.1)",
     )
-    torsional_amplitude: Annotated[float, _quantity("angle")] = Field(
-        default=0.01, gt=0, description="[rad] for the torsional Coulomb equivalent"
+    torsional_amplitude: Annotated[float, _quantity("angle")] | None = Field(
+        default=None,
+        gt=0,
+        description="Assumed twist amplitude Θ of the torsional Coulomb equivalent [rad]; "
+        "default None: the twist that slides each element's wall contact (radius r) as far "
+        "as axial_amplitude, Θ = X / r (the same sliding amplitude in both motions)",
     )
     self_consistent: bool = False
     coulomb_regime: Literal["reversing", "from_operation"] = Field(
@@ -429,12 +433,28 @@ class AotSpec(_Model):
     eq. 4.11 applied per element (``μ_s F_n`` of the whole element), which changes with the
     element length. ``reference_length`` defaults to one stand: three joints of the top drill
     pipe (its ``joint_length``), else 90 ft.
+
+    ``amplitude: self_consistent`` (default) forms the Coulomb damping of Shor (2016) eq. 4.5
+    per element with the amplitude the model itself computes there (iterated, with
+    ``amplitude_floor`` where the string sticks); ``fixed`` uses ``damping.axial_amplitude``
+    everywhere (the dissertation's tuned 0.5 in). ``force_model: pair`` (the default when a
+    shock sub sits directly below the AOT) puts the pump-open force on both ends of the shock
+    sub, equal and opposite; ``external`` is eq. 4.6's point force at the AOT's lower end (the
+    default without a shock sub below it).
     """
 
     criterion: Literal["stand", "element"] = "stand"
     reference_length: Length | None = Field(
         default=None, gt=0, le=1000.0, description="Reference length of the criterion [m]"
     )
+    amplitude: Literal["self_consistent", "fixed"] = "self_consistent"
+    amplitude_floor: Length = Field(
+        default=1e-6,
+        gt=0,
+        le=1e-3,
+        description="Smallest self-consistent amplitude [m] (1 µm): below it the string sticks",
+    )
+    force_model: Literal["pair", "external"] | None = None
 
 
 # ---------------------------------------------------------------------------------------------

@@ -283,9 +283,20 @@ def test_recorder_reports_peak_and_rms_and_its_sign(horizontal_aot_case):
     assert {"acceleration_rms_m_s2", "acceleration_rms_g"} <= set(frame.columns)
     peak = float(np.max(above.acceleration_g))
     rms = float(np.max(above.acceleration_rms_g))
-    assert above.summary() == (
+    lines = above.summary().splitlines()
+    assert lines[0] == (
         f"horizontal-aot: AOT acceleration at the recorder, max {peak:.3f} g over 2 bit depths "
         f"(peak; RMS {rms:.3f} g = peak/√2, harmonic)"
+    )
+    # the findings: where the recorder is, the damping assumed, where it is largest
+    assert lines[1].startswith("  recorder 328.084 ft above the AOT (")  # 100 m, case units
+    assert below.summary().splitlines()[1].startswith("  recorder 32.8084 ft below the AOT")
+    assert "Coulomb (reversing, X = 0.5 in)" in lines[2]
+    largest = int(np.argmax(above.acceleration_g))
+    assert any(
+        line.startswith("  largest with the bit at")
+        and f"{above.acceleration_g[largest]:.3f} g peak" in line
+        for line in lines
     )
 
 
@@ -309,7 +320,9 @@ def test_bit_source_accelerations_are_per_unit_force(horizontal_aot_case):
     data = bit.to_json()
     assert data["acceleration_unit"] == "m/s^2 per N" and data["per_unit_force"] is True
     assert data["force_amplitude_n"] == 1.0
-    assert bit.summary().endswith("sensor accelerations for a unit force at the bit [m/s^2 per N]")
+    first = bit.summary().splitlines()[0]
+    assert first.endswith("sensor accelerations for a unit force at the bit [ft/s^2 per lbf]")
+    assert bit.summary("si").splitlines()[0].endswith("a unit force at the bit [m/s^2 per N]")
     aot = attenuation(case, **kwargs, friction_scales=(1.0,), source="aot")
     data = aot.to_json()
     assert data["acceleration_unit"] == "m/s^2" and data["per_unit_force"] is False

@@ -378,8 +378,13 @@ def test_default_map_is_per_unit_force_and_a_given_force_scales_it(vibounce_case
     assert data["magnitude_unit"] == "m/s^2 per N" and data["per_unit_force"] is True
     assert data["force_amplitude"] == 1.0 and data["force_amplitude_n"] == 1.0
     assert data["force_unit"] == "N" and "torque_amplitude_nm" not in data
-    assert "per unit force at the bit [m/s^2 per N]" in unit.summary()
+    # human lines in the case's units: per lbf, ft/s^2 for an oilfield case (JSON stays SI)
+    assert "per unit force at the bit [ft/s^2 per lbf]" in unit.summary()
+    assert "per unit force at the bit [m/s^2 per N]" in unit.summary("si")
     assert unit.to_dataframe().attrs["magnitude_unit"] == "m/s^2 per N"
+    # (ft/s^2)/lbf = (m/s^2)/N × (N per lbf)/(m per ft), both factors exact definitions
+    assert unit.magnitude_scale("oilfield") == pytest.approx(LBF / 0.3048, rel=1e-14)
+    assert unit.magnitude_scale("si") == 1.0
 
     force = 5000 * LBF
     given = spectra(vibounce_case, bit_depths_m=[2000.0, 2500.0], frequency_hz=f, force_n=force)
@@ -388,7 +393,8 @@ def test_default_map_is_per_unit_force_and_a_given_force_scales_it(vibounce_case
     assert data["magnitude_unit"] == "m/s^2" and data["per_unit_force"] is False
     assert data["force_amplitude_n"] == pytest.approx(force, rel=1e-15)
     # the level is for that force, shown in the case's units (oilfield: klbf)
-    assert "for a 5 klbf force at the bit [m/s^2]" in given.summary()
+    assert "for a 5 klbf force at the bit [ft/s^2]" in given.summary()
+    assert given.magnitude_scale("oilfield") == pytest.approx(1 / 0.3048, rel=1e-14)
     assert given.magnitude_label("si") == "|acceleration| for a 22.24 kN force at the bit [m/s^2]"
     # the generic force argument is the same amplitude
     same = spectra(vibounce_case, bit_depths_m=[2000.0, 2500.0], frequency_hz=f, force=force)

@@ -46,7 +46,7 @@ def test_force_is_read_in_the_case_force_unit(capsys):
     np.testing.assert_allclose(data["magnitude"], 5000 * LBF * unit.magnitude, rtol=1e-12)
     # a quantity with a unit is read as such; the human line gives the force in klbf
     code, out, err = run(capsys, "spectra", "vibounce", *SMALL, "--force", "22.2411 kN")
-    assert code == 0 and "for a 5 klbf force at the bit [m/s^2]" in out
+    assert code == 0 and "for a 5 klbf force at the bit [ft/s^2]" in out  # the case's units
 
 
 def test_default_is_per_unit_force(capsys):
@@ -55,6 +55,8 @@ def test_default_is_per_unit_force(capsys):
     assert data["magnitude_unit"] == "m/s^2 per N" and data["force_amplitude_n"] == 1.0
     assert data["unit"] == "m/s^2" and data["force_amplitude"] == 1.0  # the keys of old
     code, out, err = run(capsys, "spectra", "vibounce", *SMALL)
+    assert "per unit force at the bit [ft/s^2 per lbf]" in out  # human lines: case units
+    code, out, err = run(capsys, "spectra", "vibounce", *SMALL, "--units", "si")
     assert "per unit force at the bit [m/s^2 per N]" in out
 
 

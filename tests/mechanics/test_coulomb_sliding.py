@@ -77,8 +77,13 @@ def test_from_operation_regime_of_a_rotating_case(horizontal_aot_case):
     expected = reversing * coulomb_cross_sliding_factor(cross, omega[None, :] * x)
     np.testing.assert_allclose(sliding, expected, rtol=1e-12, atol=0)
     assert np.all(sliding <= reversing) and np.any(sliding < reversing)
-    torsion = model.with_motion("torsional").damping_breakdown(f).coulomb
-    assert not np.any(torsion)  # 6.3 rad/s of rotation vs omega Theta = 0.5-1 rad/s
+    # torsion at the default twist Theta = X / r (about 0.15-0.2 rad): the friction reverses
+    # only where omega Theta exceeds the 6.3 rad/s of rotation, above 5-7 Hz
+    torsion = model.with_motion("torsional").damping_breakdown(np.array([2.0, 16.0])).coulomb
+    theta = x / (0.5 * model.grid.contact_od_m)
+    onset = (60 * 2 * np.pi / 60) / (2 * np.pi * theta)
+    assert np.all(onset > 2.0) and np.all(onset < 16.0)
+    assert not np.any(torsion[:, 0]) and np.all(torsion[model.wall.normal_force_n > 0, 1] > 0)
     # sliding (not rotating): from_operation is the reversing regime
     still = horizontal_aot_case.replace(damping={"coulomb_regime": "from_operation"})
     np.testing.assert_array_equal(

@@ -141,7 +141,15 @@ def test_modes_figure(modes_result, units):
         assert label == expected
     title = ax.get_title()
     assert title.startswith(f"vibounce: Axial modes, top {r.top}, bit {r.bit}, bit at ")
-    assert "damped peaks at the bit (dots); damping: constant" in title
+    # the damping with its value in the case file's unit (N·s/m² in either system)
+    assert "damping: constant 50 N·s/m²" in title
+    shown = np.isfinite(damped)
+    assert ("damped peaks at the bit (dots)" in title) == bool(np.any(shown))
+    assert ("no damped peak of these modes at the bit" in title) == (not np.any(shown))
+    critical = 60.0 * r.frequencies_hz / 3  # vibounce: a tricone (3 lobes), no motor
+    assert "critical surface speeds (3 lobes): " + ", ".join(f"{v:.0f}" for v in critical) in (
+        title.replace("\n", " ")
+    )
 
 
 def test_modes_on_given_axes_and_case_units(modes_result):
@@ -223,7 +231,11 @@ def test_spectra_map(spectra_result, units):
     ax = fig.axes[0]
     depth = r.bit_depth_m / LENGTH[units]
     (mesh,) = ax.collections
-    np.testing.assert_allclose(np.ma.filled(mesh.get_array(), np.nan), r.magnitude, rtol=RTOL)
+    # shown in the units of the colour bar: SI, or (ft/s^2)/lbf = (m/s^2)/N × 4.448.../0.3048
+    scale = {"si": 1.0, "oilfield": LBF / 0.3048}[units]
+    np.testing.assert_allclose(
+        np.ma.filled(mesh.get_array(), np.nan), r.magnitude * scale, rtol=RTOL
+    )
     y_edges = mesh.get_coordinates()[:, 0, 1]
     _close(0.5 * (y_edges[:-1] + y_edges[1:]), depth)  # cells centred on the bit depths
     assert len(ax.lines) == 2  # natural-frequency dots, one line per depth
@@ -234,9 +246,10 @@ def test_spectra_map(spectra_result, units):
     assert ax.get_xlabel() == "frequency [Hz]"
     assert ax.yaxis_inverted()
     # a unit force at the bit: the colour bar says the map is per unit force
-    assert fig.axes[1].get_ylabel() == "|acceleration| per unit force at the bit [m/s^2 per N]"
+    unit = {"si": "m/s^2 per N", "oilfield": "ft/s^2 per lbf"}[units]
+    assert fig.axes[1].get_ylabel() == f"|acceleration| per unit force at the bit [{unit}]"
     assert ax.get_title() == (
-        "vibounce: axial acceleration at the bit\ntop rig, bit rock; damping: constant"
+        "vibounce: axial acceleration at the bit\ntop rig, bit rock; damping: constant 50 N·s/m²"
     )
 
 
@@ -246,14 +259,14 @@ def test_spectra_single_depth_is_a_curve(vibounce):
     assert plot_spectra(r, ax=ax, units="oilfield") is fig
     (line,) = ax.lines
     _close(line.get_xdata(), r.frequency_hz)
-    _close(line.get_ydata(), r.magnitude[0])
+    _close(line.get_ydata(), r.magnitude[0] * LBF / 0.3048)  # in (ft/s^2)/lbf
     # the curve is the magnitude (not "bit depth"); the bit depth (2586 m = 8484.25 ft) goes
     # to the title
     assert ax.get_yscale() == "log"
-    assert ax.get_ylabel() == "|acceleration| per unit force at the bit [m/s^2 per N]"
+    assert ax.get_ylabel() == "|acceleration| per unit force at the bit [ft/s^2 per lbf]"
     assert ax.get_title() == (
         "vibounce: axial acceleration at the bit, bit at 8484.25 ft\n"
-        "top rig, bit rock; damping: constant"
+        "top rig, bit rock; damping: constant 50 N·s/m²"
     )
 
 
@@ -284,7 +297,7 @@ def test_spectra_titles_show_the_sensor_in_the_display_units(vibounce, where):
     title = formations.plot().axes[0].get_title()
     assert title == (
         f"vibounce: axial acceleration at {in_ft}, bit at 8487.2 ft\n"
-        "top rig, bit rock; damping: constant"
+        "top rig, bit rock; damping: constant 50 N·s/m²"
     )
     assert formations.to_json()["sensor"] == in_m.removeprefix("the ")
 
@@ -298,7 +311,8 @@ def test_formation_spectra_figure(vibounce, units):
     texts = [t.get_text() for t in ax.get_legend().get_texts()]
     for line, text, (label, mag) in zip(ax.lines, texts, r.magnitude.items(), strict=True):
         _close(line.get_xdata(), r.frequency_hz)
-        _close(line.get_ydata(), mag)
+        # in the label's unit: (ft/s^2)/lbf = (m/s^2)/N × 4.448.../0.3048 in an oilfield one
+        _close(line.get_ydata(), mag * {"si": 1.0, "oilfield": LBF / 0.3048}[units])
         k = r.stiffness_n_per_m[label]
         if units == "oilfield":  # N/m → lbf/in: × 0.0254 / 4.4482216152605
             assert text == f"{label} ({k * 0.0254 / LBF:.3g} lbf/in)"
@@ -438,9 +452,11 @@ def test_recorder_figure(horizontal, units):
     assert ax.get_ylabel().endswith("[g]")
     distance = {"si": "100 m", "oilfield": f"{100 / 0.3048:g} ft"}[units]  # 328.084 ft
     force = {"si": f"{r.force_n / 1000:.3g} kN", "oilfield": f"{r.force_n / 1000 / LBF:.3g} klbf"}
-    assert ax.get_title() == (
+    amplitude = {"si": "12.7 mm", "oilfield": "0.5 in"}[units]  # damping.axial_amplitude
+    assert ax.get_title().replace("\n", " ") == (
         f"horizontal-aot: AOT {force[units]} at {r.frequency_hz:g} Hz, recorder {distance} "
-        "above it\ntop rig, bit rock; damping: loss factor + mud + Coulomb"
+        "above it top rig, bit rock; damping: loss factor 0.04 + mud + Coulomb (reversing, "
+        f"X = {amplitude})"
     )
     below = recorder(horizontal, recorder_from_aot_m=-10.0, bit_depths_m=[2500.0])
     assert "recorder 10 m below it" in below.plot(units="si").axes[0].get_title()

@@ -41,6 +41,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis.assumptions import DampingAssumptions, damping_assumptions
+from drillwave.analysis.progress import Progress
 from drillwave.analysis.spectra import check_frequencies, default_bit_depths_m
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError
@@ -119,11 +121,18 @@ def _label(scale: float) -> str:
 
 
 class _Assumptions:
-    """``assumptions_text()`` of a result with ``top``, ``bit`` and ``damping_sources``."""
+    """``assumptions_text()`` of a result with ``top``, ``bit``, ``damping_sources`` and
+    ``damping_assumptions``."""
 
-    def assumptions_text(self) -> str:
-        """Boundaries and damping for a title: ``top rig, bit rock; damping: mud + Coulomb``
-        (what the result recorded; empty when it recorded neither).
+    def assumptions_text(self, units: str | None = None) -> str:
+        """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping: mud
+        + Coulomb (reversing, X = 0.5 in)`` (what the result recorded; empty when it recorded
+        neither).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the damping values; None for the case's.
 
         Returns
         -------
@@ -131,10 +140,13 @@ class _Assumptions:
         """
         from drillwave.analysis.modes import damping_sources_text
 
+        shown = self.display_units(units)
         parts = []
         if self.top is not None and self.bit is not None:
             parts.append(f"top {self.top}, bit {self.bit}")
-        if self.damping_sources is not None:
+        if self.damping_assumptions is not None:
+            parts.append(self.damping_assumptions.text(shown))
+        elif self.damping_sources is not None:
             parts.append(damping_sources_text(self.damping_sources))
         return "; ".join(parts)
 
@@ -170,6 +182,9 @@ class AttenuationResult(_Assumptions, Result):
     damping_sources : tuple of str or None
         The case's damping in every curve besides the scaled Coulomb equivalent
         (:func:`drillwave.analysis.modes.damping_sources`); None when not recorded.
+    damping_assumptions : DampingAssumptions or None
+        Their values and the Coulomb equivalent's regime and amplitude (each curve scales
+        it); None when not recorded.
     """
 
     bit_depth_m: np.ndarray
@@ -187,6 +202,7 @@ class AttenuationResult(_Assumptions, Result):
     top: str | None = None
     bit: str | None = None
     damping_sources: tuple | None = None
+    damping_assumptions: DampingAssumptions | None = None
 
     @property
     def per_unit_force(self) -> bool:
@@ -197,6 +213,23 @@ class AttenuationResult(_Assumptions, Result):
     def acceleration_unit(self) -> str:
         """``m/s^2 per N`` for the bit source, ``m/s^2`` for the AOT source."""
         return "m/s^2 per N" if self.per_unit_force else "m/s^2"
+
+    def shown_acceleration_unit(self, units: str | None = None) -> str:
+        """:attr:`acceleration_unit` in a unit system: ``ft/s^2 per lbf`` (bit source) or
+        ``ft/s^2`` for an oilfield case.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        if self.display_units(units) == "si":
+            return self.acceleration_unit
+        return "ft/s^2 per lbf" if self.per_unit_force else "ft/s^2"
 
     def excitation_text(self, units: str | None = None) -> str:
         """``a unit force at the bit`` or ``the AOT force 5.2 klbf``, for human lines.
@@ -241,6 +274,9 @@ class AttenuationResult(_Assumptions, Result):
             "top": self.top,
             "bit": self.bit,
             "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
+            "damping_assumptions": (
+                None if self.damping_assumptions is None else self.damping_assumptions.to_json()
+            ),
         }
 
     def to_dataframe(self):
@@ -272,26 +308,46 @@ class AttenuationResult(_Assumptions, Result):
         return pd.concat(frames, ignore_index=True)
 
     def summary(self, units: str | None = None) -> str:
-        """Bit depths and curves of the attenuation (``drillwave attenuation``).
+        """The findings of ``drillwave attenuation``: the bit depths and curves (first line),
+        the boundaries and the damping with its assumptions, then per curve the range of
+        ``Z_U/L`` over the bit depths and its value at the deepest.
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Unit system of the AOT force; None for the case's.
+            Unit system of the AOT force, the lengths and the accelerations' unit; None for
+            the case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_text
 
         shown = self.display_units(units)
-        return heading(
-            self,
-            f"attenuation Z_U/L at {self.bit_depth_m.size} bit depths, curves "
-            f"{', '.join(self.attenuation)}; sensor accelerations for "
-            f"{self.excitation_text(shown)} [{self.acceleration_unit}]",
-        )
+        lines = [
+            heading(
+                self,
+                f"attenuation Z_U/L at {self.bit_depth_m.size} bit depths, curves "
+                f"{', '.join(self.attenuation)}; sensor accelerations for "
+                f"{self.excitation_text(shown)} [{self.shown_acceleration_unit(shown)}]",
+            ),
+            f"  sensors {length_text(self.upper_sensor_from_bit_m, shown)} and "
+            f"{length_text(self.lower_sensor_from_bit_m, shown)} above the bit, "
+            f"{self.frequency_hz:g} Hz",
+        ]
+        assumed = self.assumptions_text(shown)
+        if assumed:
+            lines.append(f"  {assumed} (the Coulomb part × each curve's scale)")
+        deepest = int(np.argmax(self.bit_depth_m))
+        at = length_text(float(self.bit_depth_m[deepest]), shown)
+        for label, z in self.attenuation.items():
+            z = np.asarray(z, dtype=float)
+            lines.append(
+                f"  {label}: Z_U/L {z.min():.3g} to {z.max():.3g} (mean {z.mean():.3g}); "
+                f"{z[deepest]:.3g} with the bit at {at}"
+            )
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """``Z_U/L`` against bit depth, one curve per friction level (low red → high violet)
@@ -338,6 +394,8 @@ class RecorderResult(_Assumptions, Result):
     damping_sources : tuple of str or None
         What dissipated energy at any bit depth
         (:func:`drillwave.analysis.modes.damping_sources`); None when not recorded.
+    damping_assumptions : DampingAssumptions or None
+        Their values and assumptions (Coulomb regime and amplitude); None when not recorded.
     """
 
     bit_depth_m: np.ndarray
@@ -350,6 +408,7 @@ class RecorderResult(_Assumptions, Result):
     top: str | None = None
     bit: str | None = None
     damping_sources: tuple | None = None
+    damping_assumptions: DampingAssumptions | None = None
 
     def force_text(self, units: str | None = None) -> str:
         """The AOT force for human lines: ``"4.48 klbf"``, ``"19.9 kN"``.
@@ -402,6 +461,9 @@ class RecorderResult(_Assumptions, Result):
             "top": self.top,
             "bit": self.bit,
             "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
+            "damping_assumptions": (
+                None if self.damping_assumptions is None else self.damping_assumptions.to_json()
+            ),
         }
 
     def to_dataframe(self):
@@ -428,27 +490,51 @@ class RecorderResult(_Assumptions, Result):
         )
 
     def summary(self, units: str | None = None) -> str:
-        """The largest acceleration at the recorder over the bit depths, peak and RMS
-        (``drillwave recorder``).
+        """The findings of ``drillwave recorder``: the largest acceleration at the recorder
+        over the bit depths, peak and RMS (first line), where the recorder is, the damping
+        with its assumptions, and the bit depths of the largest and the smallest acceleration
+        and the value at the deepest.
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (the acceleration is in g); None for the case's.
+            Unit system of the lengths and the force (the acceleration is in g); None for the
+            case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_text
 
-        self.display_units(units)
-        return heading(
-            self,
-            f"AOT acceleration at the recorder, max {float(np.max(self.acceleration_g)):.3f} g "
-            f"over {self.bit_depth_m.size} bit depths (peak; RMS "
-            f"{float(np.max(self.acceleration_rms_g)):.3f} g = peak/√2, harmonic)",
+        shown = self.display_units(units)
+        g = np.asarray(self.acceleration_g, dtype=float)
+        rms = np.asarray(self.acceleration_rms_g, dtype=float)
+        side = "above" if self.recorder_from_aot_m >= 0 else "below"
+        lines = [
+            heading(
+                self,
+                f"AOT acceleration at the recorder, max {float(np.max(g)):.3f} g "
+                f"over {self.bit_depth_m.size} bit depths (peak; RMS "
+                f"{float(np.max(rms)):.3f} g = peak/√2, harmonic)",
+            ),
+            f"  recorder {length_text(abs(self.recorder_from_aot_m), shown)} {side} the AOT "
+            f"({self.force_text(shown)} at {self.frequency_hz:g} Hz)",
+        ]
+        assumed = self.assumptions_text(shown)
+        if assumed:
+            lines.append(f"  {assumed}")
+        for what, i in (("largest", int(np.argmax(g))), ("smallest", int(np.argmin(g)))):
+            lines.append(
+                f"  {what} with the bit at {length_text(float(self.bit_depth_m[i]), shown)}: "
+                f"{g[i]:.3f} g peak, {rms[i]:.3f} g RMS"
+            )
+        deepest = int(np.argmax(self.bit_depth_m))
+        lines.append(
+            f"  with the bit at {length_text(float(self.bit_depth_m[deepest]), shown)}: "
+            f"{g[deepest]:.3f} g peak, {rms[deepest]:.3f} g RMS"
         )
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """Acceleration at the recorder [g] against bit depth, peak and RMS
@@ -633,6 +719,8 @@ def attenuation(
     omega = 2.0 * np.pi * frequency
     f_columns = np.full(scales.size, frequency)  # the engine's frequency axis carries the levels
     found: list[tuple[str, ...]] = []
+    assumed = []
+    progress = Progress("attenuation", depths.size, "bit depths")
     force = 1.0
     z = np.empty((depths.size, scales.size))
     au = np.empty_like(z)
@@ -647,6 +735,8 @@ def attenuation(
         base = (parts.constant + parts.mud)[:, 0]
         damping = friction_damping_levels(base, parts.coulomb[:, 0], scales)
         found.append(damping_sources(model, [frequency], breakdown=parts))
+        assumed.append(damping_assumptions(model, found[-1], coulomb=True))
+        progress.advance()
         sources = model.aot_sources() if source == "aot" else (model.bit_source(1.0),)
         if source == "aot":
             force = float(abs(sum(s.amplitude for s in sources)))
@@ -673,6 +763,7 @@ def attenuation(
         z[i] = attenuation_ratio(du, dl)
         au[i] = omega**2 * np.abs(du)
         al[i] = omega**2 * np.abs(dl)
+    progress.done()
     labels = [_label(s) for s in scales]
     return AttenuationResult(
         bit_depth_m=depths,
@@ -690,6 +781,7 @@ def attenuation(
         top=model.top_kind,
         bit=model.bit_kind,
         damping_sources=merge_damping_sources(*found),
+        damping_assumptions=assumed[0].merged(*assumed[1:]),
         case_units=case.units,
         case_label=case.name,
     )
@@ -754,6 +846,8 @@ def recorder(
     from drillwave.analysis.modes import damping_sources, merge_damping_sources
 
     found: list[tuple[str, ...]] = []
+    assumed = []
+    progress = Progress("recorder", depths.size, "bit depths")
     f = np.array([frequency])
     omega = 2.0 * np.pi * frequency
     first = aots[0][0]
@@ -777,6 +871,8 @@ def recorder(
         force = float(abs(sum(s.amplitude for s in sources)))
         parts = model.damping_breakdown(f)
         found.append(damping_sources(model, f, breakdown=parts))
+        assumed.append(damping_assumptions(model, found[-1]))
+        progress.advance()
         response = solve(
             grid,
             f,
@@ -790,6 +886,7 @@ def recorder(
         acc[i] = omega**2 * abs(response.displacement[rnode, 0])
         aot_md[i] = grid.node_md_m[node]
         rec_md[i] = grid.node_md_m[rnode]
+    progress.done()
     return RecorderResult(
         bit_depth_m=depths,
         aot_md_m=aot_md,
@@ -801,6 +898,7 @@ def recorder(
         top=model.top_kind,
         bit=model.bit_kind,
         damping_sources=merge_damping_sources(*found),
+        damping_assumptions=assumed[0].merged(*assumed[1:]),
         case_units=case.units,
         case_label=case.name,
     )

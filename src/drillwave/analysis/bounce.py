@@ -49,6 +49,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis.assumptions import DampingAssumptions, damping_assumptions
 from drillwave.attachments import rock_stiffness
 from drillwave.case import Case
 from drillwave.errors import InputError, number_argument, whole_number_argument
@@ -181,6 +182,44 @@ def unsafe_intervals(rpm, phase, threshold_deg: float) -> list[list[float]]:
     return [[float(a), float(b)] for a, b in zip(lo, hi, strict=True)]
 
 
+def complement_of_intervals(
+    intervals: Sequence[Sequence[float]], lo: float, hi: float
+) -> list[list[float]]:
+    """The parts of ``[lo, hi]`` outside the given intervals, sorted and disjoint.
+
+    Parameters
+    ----------
+    intervals : sequence of [a, b]
+        Closed intervals (any order, may overlap).
+    lo, hi : float
+        The range.
+
+    Returns
+    -------
+    list of [a, b]
+        Windows of positive width only.
+    """
+    out: list[list[float]] = []
+    start = float(lo)
+    for a, b in union_of_intervals(intervals):
+        if a > start:
+            out.append([start, min(a, hi)])
+        start = max(start, b)
+    if start < hi:
+        out.append([start, float(hi)])
+    return [w for w in out if w[1] > w[0]]
+
+
+def _windows_text(windows) -> str:
+    """``"20-77, 81-89"`` (whole rpm; a window narrower than that to one decimal,
+    ``"169.7-170.5"``), ``"none"`` for no window."""
+    shown = []
+    for lo, hi in windows:
+        digits = 0 if round(lo) != round(hi) else 1
+        shown.append(f"{lo:.{digits}f}-{hi:.{digits}f}")
+    return ", ".join(shown) or "none"
+
+
 def union_of_intervals(intervals: Sequence[Sequence[float]]) -> list[list[float]]:
     """The union of closed intervals ``[[lo, hi], ...]`` as sorted, disjoint intervals."""
     merged: list[list[float]] = []
@@ -280,6 +319,15 @@ class BounceResult(Result):
         ``Coulomb``, ``loss factor``, ``rig``); empty when the level is all the damping, None
         when not recorded. The curve's total damping is its level plus these
         (:meth:`total_damping_labels`).
+    damping_assumptions : DampingAssumptions or None
+        The values and assumptions of what the case adds (loss factor, Coulomb regime and
+        amplitude; :mod:`drillwave.analysis.assumptions`); None when not recorded.
+    critical_rpm_by_curve : tuple of tuple of float or None
+        Per curve, the critical surface speeds in the diagram's range [rpm]: where the bit's
+        excitation, lobes × bit speed, meets an undamped natural frequency of the string hung
+        from the top boundary with a free bit (the bit dynamic stiffness is zero there and the
+        phase rises through 90°, so each bounce-prone window starts near one); None when not
+        recorded.
 
     :attr:`labels` are SI (``"9.144 m collar below shock sub"``) and stay so in
     :meth:`to_json`, where they are keys; :meth:`summary` and :meth:`plot` show the curves
@@ -301,6 +349,26 @@ class BounceResult(Result):
     case_name: str = ""
     bit_depth_m: float | None = None
     added_damping: tuple | None = None
+    damping_assumptions: DampingAssumptions | None = None
+    critical_rpm_by_curve: tuple | None = None
+
+    def safe_rpm(self, curve: int | None = None) -> list[list[float]]:
+        """The surface speeds of the diagram's range that are not bounce-prone [rpm].
+
+        Parameters
+        ----------
+        curve : int, optional
+            One curve (row of :attr:`phase_deg`); None: safe for every curve (the complement
+            of :attr:`unsafe_rpm`, the conservative reading).
+
+        Returns
+        -------
+        list of [lo, hi]
+            Sorted, disjoint; a window of zero width (two unsafe windows touching) is left
+            out.
+        """
+        windows = self.unsafe_rpm if curve is None else self.unsafe_rpm_by_curve[curve]
+        return complement_of_intervals(windows, float(self.rpm[0]), float(self.rpm[-1]))
 
     def added_damping_suffix(self) -> str:
         """``" + mud + Coulomb"``: what the case adds to every level, for a label
@@ -358,6 +426,18 @@ class BounceResult(Result):
             "lobes": int(self.lobes),
             "rock_stiffness_n_per_m": self.rock_stiffness_n_per_m,
             "added_damping": None if self.added_damping is None else list(self.added_damping),
+            "safe_rpm": self.safe_rpm(),
+            "damping_assumptions": (
+                None if self.damping_assumptions is None else self.damping_assumptions.to_json()
+            ),
+            "critical_rpm": (
+                None
+                if self.critical_rpm_by_curve is None
+                else {
+                    lab: [float(v) for v in speeds]
+                    for lab, speeds in zip(self.labels, self.critical_rpm_by_curve, strict=True)
+                }
+            ),
         }
         if self.collar_below_shock_sub_m is not None:
             out["collar_below_shock_sub_m"] = {
@@ -422,7 +502,11 @@ class BounceResult(Result):
         return out
 
     def summary(self, units: str | None = None) -> str:
-        """RPM points, curves and the bounce-prone surface RPM windows (``drillwave bounce``).
+        """The findings of ``drillwave bounce``: a first line with the RPM points, the curves
+        and the bounce-prone surface RPM windows (their union over the curves), then the
+        threshold, lobes and rock spring, the damping every curve has on top of its level
+        and what it assumed, each curve's bounce-prone and safe windows, the speeds safe for
+        every curve and the critical speeds (:attr:`critical_rpm_by_curve`).
 
         Parameters
         ----------
@@ -435,10 +519,10 @@ class BounceResult(Result):
         str
         """
         from drillwave.results import heading, length_unit
-        from drillwave.units import from_si
+        from drillwave.units import display_units, from_si
 
         shown = self.display_units(units)
-        windows = ", ".join(f"{lo:.0f}-{hi:.0f}" for lo, hi in self.unsafe_rpm) or "none"
+        windows = _windows_text(self.unsafe_rpm)
         where = ""
         if self.bit_depth_m is not None:
             lu = length_unit(shown)
@@ -453,11 +537,47 @@ class BounceResult(Result):
                 if one and self.collar_below_shock_sub_m is not None
                 else f" (each level{added})"
             )
-        return heading(
-            self,
-            f"{where}{self.rpm.size} RPM points, curves {curves}{also}; "
-            f"bounce-prone surface RPM: {windows}",
+        lines = [
+            heading(
+                self,
+                f"{where}{self.rpm.size} RPM points, curves {curves}{also}; "
+                f"bounce-prone surface RPM: {windows}",
+            )
+        ]
+        spring = ""
+        if self.rock_stiffness_n_per_m is not None:
+            unit = display_units(shown)["stiffness"]
+            k = float(from_si(self.rock_stiffness_n_per_m, "stiffness", unit))
+            spring = f", bit-rock spring {k:.3g} {unit} in series"
+        lines.append(
+            f"  bounce-prone: phase of the bit dynamic stiffness above {self.threshold_deg:g} "
+            f"deg; excitation {self.lobes} lobes × bit speed{spring}"
         )
+        if self.damping_assumptions is not None:
+            text = self.damping_assumptions.text(shown, constant=False)
+            if text.startswith("no damping"):  # nothing but the curve's constant level
+                text = "the constant level only" + text.removeprefix("no damping")
+            else:
+                text = "its level + " + text.removeprefix("damping: ")
+            lines.append(f"  damping of every curve: {text}")
+        labels = self.curve_labels(shown)
+        for i, label in enumerate(labels):
+            unsafe = _windows_text(self.unsafe_rpm_by_curve[i])
+            lines.append(
+                f"  {label}: bounce-prone {unsafe}; safe {_windows_text(self.safe_rpm(i))} rpm"
+            )
+        if len(labels) > 1:
+            lines.append(f"  safe for every curve: {_windows_text(self.safe_rpm())} rpm")
+        if self.critical_rpm_by_curve is not None:
+            distinct = dict.fromkeys(tuple(c) for c in self.critical_rpm_by_curve)
+            for i, speeds in enumerate(distinct):
+                whose = "" if len(distinct) == 1 else f" ({labels[i]})"
+                listed = ", ".join(f"{v:.0f}" for v in speeds) or "none in the range"
+                lines.append(
+                    f"  critical speeds{whose}: {listed} rpm ({self.lobes} lobes × bit speed = "
+                    "an axial natural frequency, free bit)"
+                )
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """Phase against surface RPM, threshold line and shaded unsafe windows
@@ -806,9 +926,12 @@ def bounce(
     curve_levels: list[float] = []
     curve_lengths: list[float] = []
     without_damping: list[int] = []  # curves with no damping at all
+    critical: list[tuple[float, ...]] = []
+    assumed = []
     for length, variant in variants:
         model = build_model(variant, bit_depth_m=bit_depth_m, motion="axial", top=top)
         boundary, params = model.top, model.line
+        speeds = _critical_rpm(variant, model, rpm, n_lobes)
         k_rock = rock_stiffness(variant, "axial") if rock_spring else None
         # The case's mud and Coulomb parts once; the constant level adds (DampingSpec).
         # each point of the diagram turns the string at its own surface speed
@@ -818,8 +941,18 @@ def bounce(
         other = parts.total
         # z looks up the string from the bit: the rig is the only end that counts
         bare = undamped(model, frequency, damping_per_length=other, ends=(boundary,))
-        added.append(damping_sources(model, frequency, breakdown=parts, ends={"top": boundary}))
+        found = damping_sources(model, frequency, breakdown=parts, ends={"top": boundary})
+        added.append(found)
+        assumed.append(
+            damping_assumptions(
+                model,
+                tuple(n for n in found if n != "constant"),
+                each_point_rotation=True,
+                constant=False,
+            )
+        )
         for level in level_values:
+            critical.append(speeds)
             if bare and float(level) == 0.0:
                 without_damping.append(len(zs))
             damping = other + float(level)
@@ -864,8 +997,31 @@ def bounce(
         case_name=case.name,
         case_units=case.units,
         added_damping=tuple(n for n in merge_damping_sources(*added) if n != "constant"),
+        damping_assumptions=assumed[0].merged(*assumed[1:]),
+        critical_rpm_by_curve=tuple(critical),
     )
     return result.with_warnings(*_undamped_warnings(result, without_damping))
+
+
+def _critical_rpm(case: Case, model, rpm: np.ndarray, lobes: int) -> tuple[float, ...]:
+    """Surface speeds of the RPM range at which lobes × bit speed is an undamped axial natural
+    frequency of the string with the model's top and a free bit [rpm], ascending.
+
+    The bit speed is linear in the surface speed (a motor adds a constant), so each natural
+    frequency ``f`` of the range ``lobes × bit speed`` maps back to one surface speed.
+    """
+    from drillwave.attachments import attachment_for
+    from drillwave.frequency.modes import natural_frequencies
+
+    frequency = _frequencies(case, np.array([rpm[0], rpm[-1]]), lobes)
+    _, free = attachment_for(case, "bit", "axial", "free")
+    f = natural_frequencies(
+        model.line, motion="axial", top=model.top, bit=free, count=None, fmax_hz=frequency[1]
+    )
+    f = f[f >= frequency[0]]
+    # frequency = a + b·rpm (eq. 4.15 with the motor's constant speed): invert
+    slope = (frequency[1] - frequency[0]) / (rpm[-1] - rpm[0])
+    return tuple(float(v) for v in rpm[0] + (f - frequency[0]) / slope)
 
 
 def _undamped_warnings(result: BounceResult, curves: list[int]) -> tuple[str, ...]:

@@ -35,6 +35,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis.assumptions import (  # noqa: F401 - DAMPING_SOURCE_NAMES re-exported
+    DAMPING_SOURCE_NAMES,
+    DampingAssumptions,
+    damping_assumptions,
+)
 from drillwave.errors import InputError, whole_number_argument
 from drillwave.model import StringModel, as_model
 from drillwave.results import Result
@@ -94,21 +99,6 @@ def undamped(model, frequency_hz, *, damping_per_length=None, ends=None) -> bool
         if end.kind == "impedance" and np.any(np.imag(end.dynamic_stiffness(omega)) > 0.0):
             return False
     return True
-
-
-DAMPING_SOURCE_NAMES = (
-    "loss factor",
-    "constant",
-    "mud",
-    "Coulomb",
-    "rig",
-    "top damper",
-    "bit damper",
-)
-"""Names of what can dissipate energy in a motion, in the order :func:`damping_sources` lists
-them: the line's hysteretic loss factor, the viscous parts per length (constant, mud, Coulomb
-equivalent of the wall friction) and a damping part of an end attachment (the rig's ``c``, or
-another damped top or bit)."""
 
 
 def damping_sources(model, frequency_hz, *, breakdown=None, ends=None) -> tuple[str, ...]:
@@ -312,6 +302,14 @@ class ModesResult(Result):
         What damps the driving-point mobility whose peaks are :attr:`damped_peak_frequencies_hz`
         (:func:`damping_sources`; empty: undamped, the peaks are then the natural
         frequencies); None when not recorded.
+    damping_assumptions : DampingAssumptions or None
+        The damping's values and assumptions (loss factor, constant level, Coulomb regime
+        and amplitude; :mod:`drillwave.analysis.assumptions`); None when not recorded.
+    lobes : int or None
+        Lobes of the bit (a roller-cone bit excites the string at lobes × bit speed, Shor
+        2016 eq. 4.15); None when the bit has none (no critical speeds then).
+    motor_speed_rad_s : float
+        Speed a mud motor adds to the surface speed at the bit [rad/s] (0 without a motor).
     """
 
     frequencies_hz: np.ndarray
@@ -325,21 +323,55 @@ class ModesResult(Result):
     bit_depth_m: float
     case_name: str = ""
     damping_sources: tuple | None = None
+    damping_assumptions: DampingAssumptions | None = None
+    lobes: int | None = None
+    motor_speed_rad_s: float = 0.0
 
     @property
     def periods_s(self) -> np.ndarray:
         """Periods of the natural frequencies [s]."""
         return 1.0 / self.frequencies_hz
 
-    def damping_text(self) -> str:
-        """``"damping: constant + mud"`` or ``"no damping"`` (:func:`damping_sources_text`);
-        ``""`` when the result did not record its damping.
+    def damping_text(self, units: str | None = None) -> str:
+        """``"damping: constant 50 N·s/m² + Coulomb (reversing, X = 0.5 in)"``
+        (:meth:`DampingAssumptions.text`), ``"damping: constant + mud"`` when only the sources
+        were recorded (:func:`damping_sources_text`), ``"no damping"``; ``""`` when the
+        result did not record its damping.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the values; None for the case's.
 
         Returns
         -------
         str
         """
+        if self.damping_assumptions is not None:
+            return self.damping_assumptions.text(self.display_units(units))
         return "" if self.damping_sources is None else damping_sources_text(self.damping_sources)
+
+    def critical_speeds_rpm(self) -> np.ndarray:
+        """Surface rotary speeds at which the bit's lobes excite each mode [rpm].
+
+        A bit with ``lobes`` excites the string at ``lobes × bit speed`` (Shor 2016 eq. 4.15),
+        the bit speed being the surface speed plus a motor's; the critical surface speed of a
+        mode of frequency ``f`` is ``60 f / lobes`` [rpm] less the motor's speed. NaN where
+        that is not above 0 (a motor alone already turns the bit faster) and for every mode
+        when the bit has no lobes.
+
+        Returns
+        -------
+        ndarray, shape (count,)
+        """
+        from drillwave.units import from_si
+
+        f = np.asarray(self.frequencies_hz, dtype=float)
+        if not self.lobes:
+            return np.full(f.size, np.nan)
+        motor = float(from_si(float(self.motor_speed_rad_s), "angular_velocity", "rpm"))
+        rpm = 60.0 * f / self.lobes - motor
+        return np.where(rpm > 0.0, rpm, np.nan)
 
     @property
     def driving_point(self) -> str:
@@ -394,6 +426,13 @@ class ModesResult(Result):
                 None if np.isnan(v) else float(v) for v in self.damped_peak_of_modes()
             ],
             "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
+            "damping_assumptions": (
+                None if self.damping_assumptions is None else self.damping_assumptions.to_json()
+            ),
+            "lobes": self.lobes,
+            "critical_speed_rpm": [
+                None if np.isnan(v) else float(v) for v in self.critical_speeds_rpm()
+            ],
         }
 
     def to_dataframe(self):
@@ -413,24 +452,62 @@ class ModesResult(Result):
         return frame[["mode", "frequency_hz", "md_m", "mode_shape"]]
 
     def summary(self, units: str | None = None) -> str:
-        """The natural frequencies, one line each (``drillwave modes``).
+        """The findings of ``drillwave modes``: the boundaries and the bit depth, the damping
+        and what it assumed, then one line per mode with its natural frequency, its damped
+        peak at the driving point and, for a bit with lobes, its critical surface speed
+        (:meth:`critical_speeds_rpm`).
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Accepted for the protocol (frequencies are in Hz either way); None for the case's.
+            Unit system of the bit depth and the damping values (frequencies are in Hz, speeds
+            in rpm either way); None for the case's.
 
         Returns
         -------
         str
         """
-        from drillwave.results import heading
+        from drillwave.results import heading, length_text
 
-        self.display_units(units)
-        return "\n".join(
-            [heading(self, f"{self.motion} natural frequencies [Hz]")]
-            + [f"  {i + 1:3d}  {f:10.4f}" for i, f in enumerate(self.frequencies_hz.tolist())]
+        shown = self.display_units(units)
+        head = (
+            f"{self.motion} natural frequencies [Hz], top {self.top}, bit {self.bit}, "
+            f"bit at {length_text(self.bit_depth_m, shown)}"
         )
+        where = self.driving_point
+        if where.startswith("MD "):
+            where = f"MD {length_text(float(self.md_m[self.driving_node]), shown)}"
+        lines = [heading(self, head)]
+        damping = self.damping_text(shown)
+        lines.append(
+            f"  damped peaks of the mobility at {where}" + (f"; {damping}" if damping else "")
+        )
+        critical = self.critical_speeds_rpm()
+        columns = "  mode  natural [Hz]  damped peak [Hz]"
+        if self.lobes:
+            columns += f"  critical speed [rpm] ({self.lobes} lobes × bit speed)"
+        lines.append(columns)
+        for i, (f, peak, rpm) in enumerate(
+            zip(self.frequencies_hz, self.damped_peak_of_modes(), critical, strict=True)
+        ):
+            row = f"  {i + 1:4d}  {f:12.4f}  " + (
+                f"{peak:16.4f}" if np.isfinite(peak) else f"{'-':>16}"
+            )
+            if self.lobes:
+                row += f"  {rpm:10.1f}" if np.isfinite(rpm) else f"  {'-':>10}"
+            lines.append(row)
+        if self.frequencies_hz.size and not np.any(np.isfinite(self.damped_peak_of_modes())):
+            lines.append(
+                f"  no damped peak of these modes at {where}: the damping removes them there, or "
+                "it hardly moves in them (whether they show depends on the damping above)"
+            )
+        if self.lobes and np.any(np.isfinite(critical)):
+            reached = ", ".join(f"{v:.0f}" for v in critical[np.isfinite(critical)])
+            lines.append(
+                f"  critical surface speeds: {reached} rpm (the bit's {self.lobes} lobes "
+                "excite these modes; avoid operating there)"
+            )
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """Mode shapes against MD (MD downwards), one line per mode
@@ -542,6 +619,7 @@ def modes(
 
     coarse_peaks = peak_frequencies(np.abs(response(coarse)), coarse)
     damped = refine_peaks(response, coarse, coarse_peaks)
+    sources = damping_sources(model, coarse[-1:])
     return ModesResult(
         frequencies_hz=np.asarray(freqs, dtype=float),
         mode_shapes=shapes,
@@ -554,5 +632,22 @@ def modes(
         bit_depth_m=float(grid.bit_depth_m),
         case_name=case.name,
         case_units=case.units,
-        damping_sources=damping_sources(model, coarse[-1:]),
+        damping_sources=sources,
+        damping_assumptions=damping_assumptions(model, sources),
+        lobes=None if case.bit is None or case.bit.lobes is None else int(case.bit.lobes),
+        motor_speed_rad_s=_motor_speed_rad_s(case),
     )
+
+
+def _motor_speed_rad_s(case) -> float:
+    """What a motor adds to the surface speed at the bit [rad/s]; 0 without one, and where
+    the motor's speed cannot be formed (no rev_per_gal: the critical speeds are then those of
+    the surface speed, which :func:`drillwave.model.bit_speed_rad_s` would refuse)."""
+    from drillwave.model import bit_speed_rad_s
+
+    if not any(c.kind == "motor" for c in case.string):
+        return 0.0
+    try:
+        return float(bit_speed_rad_s(case, 0.0))
+    except InputError:
+        return 0.0

@@ -55,6 +55,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis.assumptions import DampingAssumptions, damping_assumptions
+from drillwave.analysis.progress import Progress
 from drillwave.attachments import rock_stiffness
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError, whole_number_argument
@@ -91,6 +93,16 @@ _UNITS = {
     ("torsional", "displacement"): "rad",
     ("torsional", "force"): "N.m",
 }
+
+_OILFIELD_UNITS = {
+    "m/s^2": "ft/s^2",
+    "m": "in",
+    "N": "lbf",
+    "rad/s^2": "rad/s^2",
+    "rad": "rad",
+    "N.m": "ft-lbf",
+}
+"""The unit an oilfield summary or figure shows each SI unit of :data:`_UNITS` in."""
 
 
 # ------------------------------------------------------------------------------------------
@@ -581,6 +593,47 @@ class BitExcitation:
         :attr:`unit` (the level for :attr:`force_amplitude`)."""
         return f"{self.unit} per {self.force_unit}" if self.per_unit_force else self.unit
 
+    def shown_magnitude_unit(self, units: str | None = None) -> str:
+        """:attr:`magnitude_unit` in a unit system: ``ft/s^2 per lbf`` for an oilfield case
+        (per unit force), ``ft/s^2`` for a given force; SI as it is.
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        str
+        """
+        if self.display_units(units) == "si":
+            return self.magnitude_unit
+        shown = _OILFIELD_UNITS.get(self.unit, self.unit)
+        if not self.per_unit_force:
+            return shown
+        return f"{shown} per {_OILFIELD_UNITS.get(self.force_unit, self.force_unit)}"
+
+    def magnitude_scale(self, units: str | None = None) -> float:
+        """Factor from the SI magnitudes to :meth:`shown_magnitude_unit` [-].
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        float
+        """
+        from drillwave.units import convert
+
+        if self.display_units(units) == "si":
+            return 1.0
+        scale = convert(1.0, self.unit, _OILFIELD_UNITS.get(self.unit, self.unit))
+        if self.per_unit_force:  # per lbf: a lbf is 4.448 N, so 4.448 times the response
+            scale /= convert(1.0, self.force_unit, _OILFIELD_UNITS.get(self.force_unit))
+        return float(scale)
+
     def excitation_text(self, units: str | None = None) -> str:
         """``per unit force at the bit`` (``per unit torque`` in torsion), or ``for a 5 klbf
         force at the bit`` with the amplitude in a unit system.
@@ -611,14 +664,16 @@ class BitExcitation:
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Unit system of the force in the label; None for the case's. The magnitudes are
-            SI either way.
+            Unit system of the force and of the magnitudes in the label (ft/s^2 per lbf in an
+            oilfield one, :meth:`shown_magnitude_unit`); None for the case's.
 
         Returns
         -------
         str
         """
-        return f"|{self.quantity}| {self.excitation_text(units)} [{self.magnitude_unit}]"
+        return (
+            f"|{self.quantity}| {self.excitation_text(units)} [{self.shown_magnitude_unit(units)}]"
+        )
 
     def _excitation_json(self) -> dict:
         amplitude = "torque_amplitude_nm" if self.motion == "torsional" else "force_amplitude_n"
@@ -646,15 +701,31 @@ class BitExcitation:
         why = zero_at_sensor(self.quantity, at, self.top, self.bit, self.motion)
         return None if why is None else why[0]
 
-    def assumptions_text(self) -> str:
-        """Boundaries and damping for a title: ``top rig, bit rock; damping: constant``
-        (what the result recorded; empty when it recorded neither)."""
+    def assumptions_text(self, units: str | None = None) -> str:
+        """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping:
+        constant 50 N·s/m²`` (with the Coulomb regime and amplitude where there is Coulomb
+        damping, :class:`~drillwave.analysis.assumptions.DampingAssumptions`; what the result
+        recorded, empty when it recorded neither).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the damping values; None for the case's.
+
+        Returns
+        -------
+        str
+        """
         from drillwave.analysis.modes import damping_sources_text
 
+        shown = self.display_units(units)
         parts = []
         if self.top is not None and self.bit is not None:
             parts.append(f"top {self.top}, bit {self.bit}")
-        if self.damping_sources is not None:
+        assumed = getattr(self, "damping_assumptions", None)
+        if assumed is not None:
+            parts.append(assumed.text(shown))
+        elif self.damping_sources is not None:
             parts.append(damping_sources_text(self.damping_sources))
         return "; ".join(parts)
 
@@ -698,6 +769,12 @@ class SpectraResult(BitExcitation, Result):
         What dissipated energy at any bit depth
         (:func:`drillwave.analysis.modes.damping_sources`; empty: undamped); None when not
         recorded.
+    damping_assumptions : DampingAssumptions or None
+        The damping's values and assumptions over the bit depths (loss factor, constant
+        level, Coulomb regime and amplitude); None when not recorded.
+    lobes : int or None
+        Lobes of the case's bit, for the critical speeds of the peaks (``60 f / lobes``);
+        None when the bit has none.
 
     :attr:`sensor` is SI and stays so in :meth:`to_json`; :meth:`summary` and :meth:`plot`
     show the place in the display unit system (:meth:`sensor_label`). With the default unit
@@ -720,6 +797,25 @@ class SpectraResult(BitExcitation, Result):
     top: str | None = None
     bit: str | None = None
     damping_sources: tuple | None = None
+    damping_assumptions: DampingAssumptions | None = None
+    lobes: int | None = None
+
+    def strongest_peaks(self, depth_index: int, count: int = 3) -> list[tuple[float, float]]:
+        """The largest local maxima of the map at one bit depth: ``(frequency [Hz],
+        magnitude)`` pairs, largest first (the magnitude in :attr:`magnitude_unit`).
+
+        Parameters
+        ----------
+        depth_index : int
+            Row of :attr:`bit_depth_m`.
+        count : int
+            Most peaks; default 3.
+
+        Returns
+        -------
+        list of tuple
+        """
+        return _strongest(self.frequency_hz, self.magnitude[depth_index], count)
 
     def to_json(self) -> dict:
         """``{"frequency_hz", "bit_depth_m", "magnitude": [[per frequency] per depth], ...}``.
@@ -744,6 +840,10 @@ class SpectraResult(BitExcitation, Result):
             "top": self.top,
             "bit": self.bit,
             "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
+            "damping_assumptions": (
+                None if self.damping_assumptions is None else self.damping_assumptions.to_json()
+            ),
+            "lobes": self.lobes,
         }
 
     def to_dataframe(self):
@@ -786,12 +886,16 @@ class SpectraResult(BitExcitation, Result):
         )
 
     def summary(self, units: str | None = None) -> str:
-        """Size of the map and what it shows where (``drillwave spectra``).
+        """The findings of ``drillwave spectra``: the size of the map, what it shows where and
+        per what (first line), the boundaries and the damping with its assumptions, and the
+        strongest peaks at the deepest bit depth with their critical speeds (a bit with
+        lobes excites ``f`` at ``60 f / lobes`` rpm of bit speed).
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Unit system of the bit depths and the sensor's place; None for the case's.
+            Unit system of the bit depths, the sensor's place and the magnitudes; None for the
+            case's.
 
         Returns
         -------
@@ -811,12 +915,26 @@ class SpectraResult(BitExcitation, Result):
         )
         f = self.frequency_hz
         band = f"{f.min():g} Hz" if nf == 1 else f"{f.min():g} to {f.max():g} Hz"
-        return heading(
+        first = heading(
             self,
             f"{depths} × {nf} frequenc{'y' if nf == 1 else 'ies'} {band}, "
-            f"{self.excitation_text(shown)} [{self.magnitude_unit}], "
+            f"{self.excitation_text(shown)} [{self.shown_magnitude_unit(shown)}], "
             f"{self.quantity} at {self.sensor_label(shown)}",
         )
+        lines = [first]
+        assumed = self.assumptions_text(shown)
+        if assumed:
+            lines.append(f"  {assumed}")
+        deepest = int(np.argmax(self.bit_depth_m))
+        lines.extend(
+            _peak_lines(
+                self,
+                self.strongest_peaks(deepest),
+                f"bit at {depth[deepest]:.1f} {lu}",
+                shown,
+            )
+        )
+        return "\n".join(lines)
 
     def peak_frequencies_hz(self, depth_index: int) -> np.ndarray:
         """Local maxima of the map at one bit depth [Hz] (interior points only).
@@ -876,6 +994,10 @@ class FormationSpectraResult(BitExcitation, Result):
         Top boundary kind used; None when not recorded (the bit is each formation's spring).
     damping_sources : tuple of str or None
         As :class:`SpectraResult`.
+    damping_assumptions : DampingAssumptions or None
+        As :class:`SpectraResult`.
+    lobes : int or None
+        As :class:`SpectraResult`.
     """
 
     frequency_hz: np.ndarray
@@ -892,6 +1014,8 @@ class FormationSpectraResult(BitExcitation, Result):
     sensor_position_m: float | None = None
     top: str | None = None
     damping_sources: tuple | None = None
+    damping_assumptions: DampingAssumptions | None = None
+    lobes: int | None = None
 
     @property
     def bit(self) -> str | None:
@@ -932,6 +1056,10 @@ class FormationSpectraResult(BitExcitation, Result):
             **self._excitation_json(),
             "top": self.top,
             "damping_sources": None if self.damping_sources is None else list(self.damping_sources),
+            "damping_assumptions": (
+                None if self.damping_assumptions is None else self.damping_assumptions.to_json()
+            ),
+            "lobes": self.lobes,
         }
 
     def to_dataframe(self):
@@ -981,28 +1109,44 @@ class FormationSpectraResult(BitExcitation, Result):
         )
 
     def summary(self, units: str | None = None) -> str:
-        """What is shown where, for which formations (``drillwave spectra --formations``).
+        """The findings of ``drillwave spectra --formations``: what is shown where and per
+        what, for which formations (first line), the boundaries and the damping with its
+        assumptions, then per formation its bit–rock spring and strongest peaks with their
+        critical speeds.
 
         Parameters
         ----------
         units : {'si', 'oilfield'}, optional
-            Unit system of the bit depth and the sensor's place; None for the case's.
+            Unit system of the bit depth, the sensor's place, the springs and the magnitudes;
+            None for the case's.
 
         Returns
         -------
         str
         """
         from drillwave.results import heading, length_unit
-        from drillwave.units import from_si
+        from drillwave.units import display_units, from_si
 
         shown = self.display_units(units)
         lu = length_unit(shown)
         depth = from_si(float(self.bit_depth_m), "length", lu)
-        return heading(
-            self,
-            f"{self.quantity} at {self.sensor_label(shown)}, bit at {depth:.1f} {lu}, for "
-            f"formations {', '.join(str(k) for k in self.stiffness_n_per_m)}",
-        )
+        lines = [
+            heading(
+                self,
+                f"{self.quantity} at {self.sensor_label(shown)}, bit at {depth:.1f} {lu}, "
+                f"{self.excitation_text(shown)} [{self.shown_magnitude_unit(shown)}], for "
+                f"formations {', '.join(str(k) for k in self.stiffness_n_per_m)}",
+            )
+        ]
+        assumed = self.assumptions_text(shown)
+        if assumed:
+            lines.append(f"  {assumed}")
+        ku = display_units(shown)["stiffness"]
+        for name, values in self.magnitude.items():
+            k = float(from_si(float(self.stiffness_n_per_m[name]), "stiffness", ku))
+            peaks = _strongest(self.frequency_hz, np.asarray(values), 3)
+            lines.extend(_peak_lines(self, peaks, f"{name} ({k:.3g} {ku})", shown))
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """One curve per formation, magnitude (log) against frequency
@@ -1024,6 +1168,43 @@ class FormationSpectraResult(BitExcitation, Result):
 
         units = self.display_units(units)
         return plot_formation_spectra(self, ax=ax, units=units)
+
+
+PEAK_PROMINENCE_DECADES = 0.3
+"""How far a peak must stand above the valleys around it to count as a resonance in a
+summary [decades of magnitude]: a factor of 2 (a shoulder or ripple on a larger peak is not
+one)."""
+
+
+def _strongest(frequency_hz, row, count: int) -> list[tuple[float, float]]:
+    """The ``count`` largest resonance peaks of ``row`` (interior maxima standing
+    :data:`PEAK_PROMINENCE_DECADES` above their surroundings): ``(frequency, value)``, largest
+    first."""
+    from scipy.signal import find_peaks
+
+    row = np.asarray(row, dtype=float)
+    if row.size < 3 or not np.any(row > 0.0):
+        return []
+    logs = np.log10(np.where(row > 0.0, row, np.min(row[row > 0.0])))
+    inner, _ = find_peaks(logs, prominence=PEAK_PROMINENCE_DECADES)
+    best = inner[np.argsort(row[inner])[::-1][:count]]
+    return [(float(frequency_hz[i]), float(row[i])) for i in best]
+
+
+def _peak_lines(result, peaks, where: str, units: str) -> list[str]:
+    """``"  peaks, bit at 8487.2 ft: 37.3 Hz (0.0101 ft/s^2 per lbf; 746 rpm for 3 lobes)"``;
+    a line saying there is none when the curve has no interior maximum."""
+    if not peaks:
+        return [f"  {where}: no resonance peak inside the frequency range"]
+    scale = result.magnitude_scale(units)
+    unit = result.shown_magnitude_unit(units)
+    shown = []
+    for f, value in peaks:
+        text = f"{f:.4g} Hz ({value * scale:.3g} {unit}"
+        if result.lobes:
+            text += f", {60.0 * f / result.lobes:.0f} rpm × {result.lobes} lobes"
+        shown.append(text + ")")
+    return [f"  strongest peaks, {where}: {', '.join(shown)}"]
 
 
 # ------------------------------------------------------------------------------------------
@@ -1141,7 +1322,9 @@ def spectra(
     modes: list[np.ndarray] = []
     ends: list[str | None] = []
     sources: list[tuple[str, ...]] = []
+    assumed = []
     without_damping = 0
+    progress = Progress("spectra", depths.size, "bit depths")
     for i, model in enumerate(models):
         grid = model.grid
         top_b, bit_b = model.top, model.bit
@@ -1150,7 +1333,9 @@ def spectra(
         parts = model.damping_breakdown(f)
         damping = parts.total
         sources.append(damping_sources(model, f, breakdown=parts))
+        assumed.append(damping_assumptions(model, sources[-1]))
         without_damping += undamped(model, f, damping_per_length=damping)
+        progress.advance()
         response = solve(
             grid,
             f,
@@ -1179,6 +1364,7 @@ def spectra(
             )
         else:
             modes.append(np.empty(0))
+    progress.done()
     top_kind, bit_kind = model.top_kind, model.bit_kind  # the same at every depth
     return SpectraResult(
         frequency_hz=f,
@@ -1196,6 +1382,8 @@ def spectra(
         top=top_kind,
         bit=bit_kind,
         damping_sources=merge_damping_sources(*sources),
+        damping_assumptions=assumed[0].merged(*assumed[1:]),
+        lobes=_lobes_of(case),
         case_units=case.units,
         case_label=case.name,
         warnings=(
@@ -1203,6 +1391,12 @@ def spectra(
             *_zero_warnings(motion, quantity, rows, ends, top_kind, bit_kind, "map"),
         ),
     )
+
+
+def _lobes_of(case: Case) -> int | None:
+    """Lobes of the case's bit (None when it has none or no bit)."""
+    bit = case.bit
+    return None if bit is None or bit.lobes is None else int(bit.lobes)
 
 
 def _undamped_warnings(motion: str, count: int, total: int, whose: str) -> tuple[str, ...]:
@@ -1337,6 +1531,8 @@ def formation_spectra(
         sensor_position_m=value,
         top=model.top_kind,
         damping_sources=sources,
+        damping_assumptions=damping_assumptions(model, sources),
+        lobes=_lobes_of(case),
         case_units=case.units,
         case_label=case.name,
         warnings=(

@@ -245,16 +245,24 @@ def run(args) -> None:
 
     The result goes to stdout (its summary without the warning lines, or its JSON with
     ``--json``); then each of its warnings as one ``warning: <text>`` line on stderr
-    (:func:`print_warnings`). Warnings do not change the exit status (0).
+    (:func:`print_warnings`). Warnings do not change the exit status (0). Without ``--json``
+    a run that lasts more than a few seconds prints its progress on stderr
+    (:func:`drillwave.analysis.progress.reporting`).
 
     Parameters
     ----------
     args : argparse.Namespace
         From :func:`build_parser`.
     """
+    from drillwave.analysis.progress import reporting
+
     verb: Verb = args.verb
     _check_figure_path(verb, args)
-    result = call(verb, args)
+    if args.json:  # nothing but the JSON, and no progress (stderr stays for errors)
+        result = call(verb, args)
+    else:
+        with reporting():  # long runs say how far they are on stderr
+            result = call(verb, args)
     if verb.figure and args.output:
         _save_figure(result, args, verb.name)
     units = getattr(args, "units", None)

@@ -44,6 +44,11 @@ SHOR_AXIAL_AMPLITUDE_M = 0.0127
 """Axial displacement amplitude for Coulomb damping [m]: 0.5 in, the value Shor (2016) §4.9.1
 found to match the attenuation measured between two downhole recorders."""
 
+AMPLITUDE_FROM_SLIDING = "from_sliding"
+"""The torsional Coulomb amplitude tied to the axial one: the twist ``Θ = X / r`` that slides
+each element's wall contact (radius ``r``) as far as the axial amplitude ``X``
+(:func:`twist_amplitude_from_sliding`)."""
+
 _UNIT_SUFFIX = {"axial": "n_s_per_m2", "torsional": "nm_s_per_m"}
 _UNIT_LABEL = {"axial": "N·s/m²", "torsional": "N·m·s/m"}
 
@@ -323,6 +328,36 @@ def coulomb_cross_sliding_factor(cross_speed, velocity_amplitude) -> np.ndarray:
     return np.where(k < _SERIES_FROM, closed, series)
 
 
+def twist_amplitude_from_sliding(displacement_amplitude_m, contact_radius_m) -> np.ndarray:
+    """Twist amplitude that slides a wall contact as far as an axial amplitude [rad].
+
+    ``Θ = X / r``: the contact point at radius ``r`` moves ``r Θ = X`` along the wall. Shor
+    (2016) gives a sliding amplitude only for axial motion (X = 0.5 in, tuned against measured
+    attenuation in §4.9.1) and none for torsion; with this Θ the torsional Coulomb equivalent
+    is the axial one seen at the contact, ``c_t = r² C`` (:func:`coulomb_equivalent_torsional`
+    with ``Θ = X/r`` against :func:`coulomb_equivalent_axial` with ``X``): the wall takes the
+    same energy per cycle from a contact sliding ``X`` either way, and the ``from_operation``
+    regime compares the same two speeds in both motions (the oscillation's ``ωX`` with the
+    rotation's ``rΩ``). It is the default of ``damping.torsional_amplitude``.
+
+    Parameters
+    ----------
+    displacement_amplitude_m : float or array_like, shape (n,) or (n, nf)
+        Axial (wall sliding) amplitude X [m], > 0.
+    contact_radius_m : array_like, shape (n,)
+        Radius of each element's wall contact [m] (half the contact OD), > 0.
+
+    Returns
+    -------
+    ndarray, shape (n, 1) or (n, nf)
+        Θ [rad].
+    """
+    radius = _column(contact_radius_m)
+    if np.any(~np.isfinite(radius)) or np.any(radius <= 0.0):
+        raise InputError("contact radii must be finite and > 0 [m]", parameter="contact_radius_m")
+    return _per_element(displacement_amplitude_m) / radius
+
+
 def coulomb_equivalent_axial(
     normal_force_per_length_n_per_m,
     friction,
@@ -490,8 +525,13 @@ class DampingModel:
         Assumed axial displacement amplitude X [m] for axial Coulomb damping, > 0; default
         0.5 in (Shor 2016 §4.9.1).
     angle_amplitude_rad : float or None
-        Assumed twist amplitude Θ [rad] for torsional Coulomb damping, > 0; required for
-        torsional Coulomb damping (the dissertation gives no value).
+        Assumed twist amplitude Θ [rad] for torsional Coulomb damping, > 0 (the dissertation
+        gives no value); None with ``angle_amplitude_from_sliding`` for ``Θ = X / r``.
+    angle_amplitude_from_sliding : bool
+        Torsional Coulomb damping at the twist that slides each element's contact as far as
+        the axial amplitude X (:func:`twist_amplitude_from_sliding`) instead of
+        ``angle_amplitude_rad``; default False. One of the two is required for torsional
+        Coulomb damping.
     steady_speed_axial_m_s : float
         Steady axial sliding speed [m/s] for the Coulomb reversal factor; 0: none.
     steady_speed_torsional_rad_s : float
@@ -511,6 +551,7 @@ class DampingModel:
     coulomb: bool = False
     displacement_amplitude_m: float = SHOR_AXIAL_AMPLITUDE_M
     angle_amplitude_rad: float | None = None
+    angle_amplitude_from_sliding: bool = False
     steady_speed_axial_m_s: float = 0.0
     steady_speed_torsional_rad_s: float = 0.0
     rotation_speed_rad_s: float = 0.0
@@ -535,6 +576,16 @@ class DampingModel:
         _check_number(
             self.angle_amplitude_rad, "damping.angle_amplitude_rad", positive=True, allow_none=True
         )
+        if not isinstance(self.angle_amplitude_from_sliding, bool | np.bool_):
+            raise InputError(
+                f"{self.angle_amplitude_from_sliding!r} must be true or false",
+                where="damping.angle_amplitude_from_sliding",
+            )
+        if self.angle_amplitude_from_sliding and self.angle_amplitude_rad is not None:
+            raise InputError(
+                "give a twist amplitude or take it from the sliding amplitude, not both",
+                where="damping.angle_amplitude_rad",
+            )
         for name in (
             "steady_speed_axial_m_s",
             "steady_speed_torsional_rad_s",
@@ -558,6 +609,7 @@ class DampingModel:
             "coulomb": bool(self.coulomb),
             "displacement_amplitude_m": float(self.displacement_amplitude_m),
             "angle_amplitude_rad": self.angle_amplitude_rad,
+            "angle_amplitude_from_sliding": bool(self.angle_amplitude_from_sliding),
             "steady_speed_axial_m_s": float(self.steady_speed_axial_m_s),
             "steady_speed_torsional_rad_s": float(self.steady_speed_torsional_rad_s),
             "rotation_speed_rad_s": float(self.rotation_speed_rad_s),
@@ -715,7 +767,8 @@ def damping_breakdown(
     displacement_amplitude_m : float or array_like, shape (n,) or (n, nf), optional
         Axial displacement amplitude X for the Coulomb equivalent [m], > 0, instead of
         ``model.displacement_amplitude_m``: one value per element, or per element and
-        frequency (the self-consistent amplitude of the computed response).
+        frequency (the self-consistent amplitude of the computed response). In torsion it is
+        the sliding amplitude of ``model.angle_amplitude_from_sliding``.
     rotation_speed_rad_s : float or array_like, shape (nf,), optional
         The string's steady rotation [rad/s] instead of ``model.rotation_speed_rad_s`` (for
         the axial cross-sliding factor and the torsional reversal factor): one value, or one
@@ -804,17 +857,17 @@ def damping_breakdown(
                 )
             rotation = rotation[None, :] if rotation.ndim == 1 else rotation
             torsional_steady = rotation
+        amplitude = model.displacement_amplitude_m
+        if displacement_amplitude_m is not None:
+            amplitude = np.asarray(displacement_amplitude_m, dtype=float)
+            if amplitude.ndim not in (0, 1, 2) or not np.all(
+                np.isfinite(amplitude) & (amplitude > 0)
+            ):
+                raise InputError(
+                    "displacement amplitudes must be finite and > 0 [m]",
+                    parameter="displacement_amplitude_m",
+                )
         if motion == "axial":
-            amplitude = model.displacement_amplitude_m
-            if displacement_amplitude_m is not None:
-                amplitude = np.asarray(displacement_amplitude_m, dtype=float)
-                if amplitude.ndim not in (0, 1, 2) or not np.all(
-                    np.isfinite(amplitude) & (amplitude > 0)
-                ):
-                    raise InputError(
-                        "displacement amplitudes must be finite and > 0 [m]",
-                        parameter="displacement_amplitude_m",
-                    )
             coulomb = coulomb_equivalent_axial(
                 per_length,
                 mu,
@@ -826,18 +879,19 @@ def damping_breakdown(
                 * rotation,
             )
         else:
-            if model.angle_amplitude_rad is None:
+            radius = 0.5 * np.asarray(grid.contact_od_m, dtype=float)
+            if model.angle_amplitude_from_sliding:
+                angle = twist_amplitude_from_sliding(amplitude, radius)
+            elif model.angle_amplitude_rad is None:
                 raise InputError(
-                    "torsional Coulomb damping needs an assumed twist amplitude (> 0 rad)",
+                    "torsional Coulomb damping needs an assumed twist amplitude (> 0 rad) or "
+                    "angle_amplitude_from_sliding",
                     where="damping.angle_amplitude_rad",
                 )
+            else:
+                angle = model.angle_amplitude_rad
             coulomb = coulomb_equivalent_torsional(
-                per_length,
-                mu,
-                0.5 * np.asarray(grid.contact_od_m, dtype=float),
-                omega,
-                model.angle_amplitude_rad,
-                torsional_steady,
+                per_length, mu, radius, omega, angle, torsional_steady
             )
 
     return DampingBreakdown(

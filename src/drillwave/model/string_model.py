@@ -62,8 +62,11 @@ class DampingSources:
         Wall friction as an energy-equivalent viscous damping (Shor 2016 eq. 4.5).
     displacement_amplitude_m : float
         Assumed axial amplitude X of the Coulomb equivalent [m].
-    angle_amplitude_rad : float
-        Assumed twist amplitude Θ of the torsional Coulomb equivalent [rad].
+    angle_amplitude_rad : float or None
+        Assumed twist amplitude Θ of the torsional Coulomb equivalent [rad]; None (the
+        default of ``damping.torsional_amplitude``): the twist ``Θ = X / r`` that slides each
+        element's wall contact as far as the axial amplitude
+        (:func:`~drillwave.mechanics.damping.twist_amplitude_from_sliding`).
     self_consistent : bool
         Analyses that support it iterate X to the computed amplitude.
     source : str
@@ -87,7 +90,7 @@ class DampingSources:
     mud_density_kg_m3: float
     coulomb: bool
     displacement_amplitude_m: float
-    angle_amplitude_rad: float
+    angle_amplitude_rad: float | None
     self_consistent: bool
     source: str = "<case>"
     coulomb_regime: str = "reversing"
@@ -154,6 +157,7 @@ class DampingSources:
                 else displacement_amplitude_m
             ),
             angle_amplitude_rad=self.angle_amplitude_rad,
+            angle_amplitude_from_sliding=self.angle_amplitude_rad is None,
             rotation_speed_rad_s=self._rotation(),
             steady_speed_torsional_rad_s=self._rotation(),
         )

@@ -11,16 +11,18 @@ from drillwave.plot.axes import (
     light_grid,
     small_legend,
     to_display,
+    wrapped_title,
 )
 from drillwave.results import length_text
 
 
-def _titled(result, head: str) -> str:
-    """``"<case>: <head>"``, then the result's boundaries and damping on a second line."""
+def _titled(result, head: str, units: str = "si") -> str:
+    """``"<case>: <head>"``, then the result's boundaries and damping (with the Coulomb
+    regime and amplitude) on the next lines."""
     if result.case_title:
         head = f"{result.case_title}: {head}"
-    extra = result.assumptions_text()
-    return f"{head}\n{extra}" if extra else head
+    extra = result.assumptions_text(units)
+    return wrapped_title(f"{head}\n{extra}" if extra else head, 95)
 
 
 def attenuation_title(result, units: str = "si") -> str:
@@ -42,7 +44,7 @@ def attenuation_title(result, units: str = "si") -> str:
         f"{length_text(result.upper_sensor_from_bit_m, units)} and "
         f"{length_text(result.lower_sensor_from_bit_m, units)} above the bit"
     )
-    title = _titled(result, head)
+    title = _titled(result, head, units)
     return title.replace("Coulomb", "Coulomb × curve scale", 1)
 
 
@@ -66,7 +68,7 @@ def recorder_title(result, units: str = "si") -> str:
         f"AOT {result.force_text(units)} at {result.frequency_hz:g} Hz, recorder "
         f"{length_text(abs(distance), units)} {side} it"
     )
-    return _titled(result, head)
+    return _titled(result, head, units)
 
 
 def plot_attenuation(result, ax=None, units: str = "si"):

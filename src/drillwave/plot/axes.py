@@ -205,3 +205,27 @@ def small_legend(ax, loc: str = "best") -> None:
         Legend location; default ``best``.
     """
     ax.legend(loc=loc, fontsize="small")
+
+
+def wrapped_title(text: str, width: int = 90) -> str:
+    """A title with each of its lines wrapped at ``width`` characters (between words), so
+    that the assumptions a title states (damping, Coulomb regime and amplitudes) stay inside
+    the figure.
+
+    Parameters
+    ----------
+    text : str
+        The title, lines separated by ``\\n``.
+    width : int
+        Longest line [characters]; default 90.
+
+    Returns
+    -------
+    str
+    """
+    import textwrap
+
+    return "\n".join(
+        "\n".join(textwrap.wrap(line, width=width, break_on_hyphens=False)) or line
+        for line in text.split("\n")
+    )

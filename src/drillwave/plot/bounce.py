@@ -11,6 +11,7 @@ from drillwave.plot.axes import (
     small_legend,
     to_display,
     unit_names,
+    wrapped_title,
 )
 from drillwave.results import length_text
 
@@ -104,7 +105,9 @@ def plot_bounce(result, ax=None, units: str = "si"):
 
     The legend gives each curve's total damping (:func:`curve_labels`, :func:`legend_title`);
     the title names the case, the bit depth, the bit's lobes and the bit–rock spring in series
-    (where there is one).
+    (where there is one) and, where the case adds Coulomb damping to every level, its regime and
+    amplitude. Ticks at the top of the axes mark the critical speeds (where the lobes' excitation
+    meets a natural frequency of the string with a free bit).
 
     Parameters
     ----------
@@ -154,5 +157,19 @@ def plot_bounce(result, ax=None, units: str = "si"):
         ku = unit_names(units)["stiffness"]
         k = to_display(result.rock_stiffness_n_per_m, "stiffness", ku)
         spring = f", bit–rock spring {k:.3g} {ku} in series"
-    ax.set_title(title + f"\n{result.lobes} lobes{spring}; shaded: phase > threshold", fontsize=10)
+    second = f"{result.lobes} lobes{spring}; shaded: phase > threshold"
+    assumed = getattr(result, "damping_assumptions", None)
+    if assumed is not None and assumed.coulomb_regime is not None:
+        second += f"\nadded to every level: {assumed.text(units, constant=False)}"
+    critical = getattr(result, "critical_rpm_by_curve", None)
+    if critical:
+        speeds = sorted({round(v, 6) for curve in critical for v in curve})
+        inside = [v for v in speeds if result.rpm[0] <= v <= result.rpm[-1]]
+        if inside:  # one collection of ticks at the top of the axes (0-180 deg)
+            ax.vlines(inside, 174.0, 180.0, colors="k", lw=1.2)
+        if speeds:
+            second += (
+                "\nticks at the top: critical speeds (lobes × bit speed = a natural frequency)"
+            )
+    ax.set_title(wrapped_title(f"{title}\n{second}", 100), fontsize=9)
     return fig

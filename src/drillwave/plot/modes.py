@@ -12,6 +12,7 @@ from drillwave.plot.axes import (
     light_grid,
     small_legend,
     to_display,
+    wrapped_title,
 )
 from drillwave.results import length_text
 
@@ -22,8 +23,9 @@ def plot_modes(result, ax=None, units: str = "si"):
     The legend gives each mode's undamped natural frequency and, where the result has one,
     the damped peak of the driving-point mobility that belongs to it
     (:meth:`~drillwave.analysis.modes.ModesResult.damped_peak_of_modes`); the driving point is
-    marked on the shapes. The title names the case, the bit depth, the boundaries and the
-    damping of the peaks.
+    marked on the shapes. The title names the case, the bit depth, the boundaries, the
+    damping of the peaks with its assumptions (the Coulomb regime and amplitude) and, for a bit
+    with lobes, the critical surface speeds.
 
     Parameters
     ----------
@@ -70,8 +72,17 @@ def plot_modes(result, ax=None, units: str = "si"):
     where = result.driving_point
     if where.startswith("MD "):
         where = f"MD {length_text(float(result.md_m[result.driving_node]), units)}"
-    second = f"damped peaks at {where} (dots)"
-    if result.damping_text():
-        second += f"; {result.damping_text()}"
-    ax.set_title(f"{title}\n{second}", fontsize=10)
+    second = (
+        f"damped peaks at {where} (dots)"
+        if np.any(np.isfinite(damped))
+        else f"no damped peak of these modes at {where} (damped out, or it hardly moves)"
+    )
+    damping = result.damping_text(units)
+    if damping:
+        second += f"; {damping}"
+    critical = result.critical_speeds_rpm()
+    if np.any(np.isfinite(critical)):
+        speeds = ", ".join(f"{v:.0f}" for v in critical[np.isfinite(critical)])
+        second += f"\ncritical surface speeds ({result.lobes} lobes): {speeds} rpm"
+    ax.set_title(wrapped_title(f"{title}\n{second}", 75), fontsize=9)
     return fig

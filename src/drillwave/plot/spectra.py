@@ -12,6 +12,7 @@ from drillwave.plot.axes import (
     length_unit,
     to_display,
     unit_names,
+    wrapped_title,
 )
 from drillwave.results import length_text
 
@@ -60,8 +61,8 @@ def spectra_title(result, units: str = "si", bit_depth_m: float | None = None) -
         head += f", bit at {length_text(bit_depth_m, units)}"
     if result.case_title:
         head = f"{result.case_title}: {head}"
-    assumptions = result.assumptions_text()
-    return f"{head}\n{assumptions}" if assumptions else head
+    assumptions = result.assumptions_text(units)
+    return wrapped_title(f"{head}\n{assumptions}" if assumptions else head, 85)
 
 
 def zero_text(result) -> str:
@@ -112,8 +113,10 @@ def plot_spectra(result, ax=None, units: str = "si"):
     ax : matplotlib.axes.Axes, optional
         Axes to draw on; a new figure when omitted.
     units : {'si', 'oilfield'}
-        Display unit of the bit depth and of the sensor's place in the title (m or ft); the
-        data stay SI.
+        Display unit of the bit depth and of the sensor's place in the title (m or ft) and
+        of the magnitudes (ft/s^2 per lbf in an oilfield figure,
+        :meth:`~drillwave.analysis.spectra.BitExcitation.shown_magnitude_unit`); the data
+        stay SI.
 
     Returns
     -------
@@ -124,7 +127,8 @@ def plot_spectra(result, ax=None, units: str = "si"):
     lu = length_unit(units)
     fig, ax = figure_and_axes(ax, figsize=(8, 6), constrained_layout=True)
     depth = to_display(result.bit_depth_m, "length", lu)
-    mag = np.where(result.magnitude > 0, result.magnitude, np.nan)
+    scale = result.magnitude_scale(units)  # SI to the unit of the label
+    mag = np.where(result.magnitude > 0, result.magnitude * scale, np.nan)
     finite = mag[np.isfinite(mag)]
     norm = LogNorm(vmin=finite.min(), vmax=finite.max()) if finite.size else None
     label = result.magnitude_label(units)
@@ -169,9 +173,10 @@ def plot_formation_spectra(result, ax=None, units: str = "si"):
     ku = unit_names(units)["stiffness"]
     fig, ax = figure_and_axes(ax, figsize=(8, 5), constrained_layout=True)
     blank = True
+    scale = result.magnitude_scale(units)  # SI to the unit of the label
     for label, mag in result.magnitude.items():
         k = to_display(result.stiffness_n_per_m[label], "stiffness", ku)
-        shown = np.where(np.asarray(mag) > 0, mag, np.nan)
+        shown = np.where(np.asarray(mag) > 0, np.asarray(mag) * scale, np.nan)
         blank = blank and not np.any(np.isfinite(shown))
         ax.semilogy(result.frequency_hz, shown, label=f"{label} ({k:.3g} {ku})")
     ax.set_xlabel("frequency [Hz]")
