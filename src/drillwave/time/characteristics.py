@@ -912,7 +912,6 @@ def run_line(
     a = np.full(n + 1, 0.5 * speed0)
     b = np.full(n + 1, 0.5 * speed0)
     w = np.full(n + 1, speed0)
-    interior = np.flatnonzero(line.node_static_friction[1:-1] > 0) + 1
     speed_limit, load_limit = _LIMITS[line.motion]
     written, status, a, b = _kernel.run_kernel(
         np.ascontiguousarray(line.cell_impedance),
@@ -920,7 +919,6 @@ def run_line(
         np.ascontiguousarray(line.node_damping),
         np.ascontiguousarray(line.node_static_friction),
         np.ascontiguousarray(line.node_kinetic_friction),
-        interior.astype(np.int64),
         float(line.stick_speed),
         _TOP_CODE[top],
         bit_code,
@@ -976,5 +974,5 @@ def run_line(
         chain_dt_s=h,
         output_rate_hz=rate,
         friction_nodes=int(np.count_nonzero(line.node_static_friction > 0)),
-        _extra={"final_waves": (a, b, w)},
+        _extra={"final_waves": (a, b)},
     )

@@ -182,7 +182,6 @@ def run_kernel(
     node_damping,
     static_limit,
     kinetic_limit,
-    friction_nodes,
     stick_speed,
     top_kind,
     bit_kind,
@@ -219,8 +218,6 @@ def run_kernel(
         Viscous damper to ground at each node [N·m·s/rad] or [N·s/m].
     static_limit, kinetic_limit : float64[:], shape (N+1,)
         Wall friction limits per node [N·m] or [N].
-    friction_nodes : int64[:]
-        Interior nodes (``0 < j < N``) with a static limit > 0.
     stick_speed : float
         Wall re-stick threshold [rad/s] or [m/s].
     top_kind, bit_kind : int
@@ -244,7 +241,9 @@ def run_kernel(
         Top-drive inertia [kg·m²], Coulomb friction [N·m], viscous friction [N·m·s/rad], quill
         side.
     a, b, w : float64[:], shape (N+1,)
-        Initial outgoing waves and node speeds; the final state on return.
+        Initial outgoing waves and node speeds (a string at rest or in rigid rotation:
+        ``a = b = w/2``); updated in place to the final waves (``w``: the final speeds of
+        the ends and of the nodes with friction or inertia).
     probe_nodes : int64[:]
         Nodes whose speed and load are written.
     output_dt : float
@@ -265,7 +264,7 @@ def run_kernel(
         :data:`STATUS_OK`, or :data:`STATUS_BLOWN_UP` (the run stopped at the first
         non-finite or absurd value; rows after ``written`` are not valid).
     a, b : float64[:], shape (N+1,)
-        The outgoing waves at the last step (``w`` holds the node speeds).
+        The outgoing waves at the last step.
     """
     n = cell_impedance.size
     n_nodes = n + 1
@@ -274,13 +273,14 @@ def run_kernel(
     n_out = out.shape[0]
     n_ch = out.shape[1]
 
-    a2 = a.copy()
-    b2 = b.copy()
     zu2 = np.zeros(n_nodes)  # 2 Z of the cell above
     zd2 = np.zeros(n_nodes)  # 2 Z of the cell below
+    ku = np.zeros(n_nodes)  # 2 Z_u / Z_eff: a massless linear node's speed is ku a + kd b
+    kd = np.zeros(n_nodes)
     inv_z = np.zeros(n_nodes)
     z_eff = np.zeros(n_nodes)
     j_dt = np.zeros(n_nodes)
+    n_special = 0
     for j in range(n_nodes):
         zu = cell_impedance[j - 1] if j > 0 else 0.0
         zd = cell_impedance[j] if j < n else 0.0
@@ -289,7 +289,26 @@ def run_kernel(
         j_dt[j] = node_inertia[j] / dt
         z_eff[j] = zu + zd + node_damping[j] + j_dt[j]
         inv_z[j] = 1.0 / z_eff[j] if z_eff[j] > 0.0 else 0.0
-    n_fric = friction_nodes.size
+        ku[j] = zu2[j] * inv_z[j]
+        kd[j] = zd2[j] * inv_z[j]
+        if 0 < j < n and (static_limit[j] > 0.0 or node_inertia[j] > 0.0):
+            n_special += 1
+    # interior nodes with friction or inertia: solved after the linear sweep
+    special = np.zeros(n_special, dtype=np.int64)
+    k = 0
+    for j in range(1, n):
+        if static_limit[j] > 0.0 or node_inertia[j] > 0.0:
+            special[k] = j
+            k += 1
+    w_special = np.zeros(n_special)
+    for k in range(n_special):
+        w_special[k] = w[special[k]]
+    in_a = np.zeros(n_special)  # waves arriving at the special nodes this step
+    in_b = np.zeros(n_special)
+    probe_in_b = np.zeros(n_probes)  # wave arriving from below at each probe this step
+    for p in range(n_probes):
+        j = probe_nodes[p]
+        probe_in_b[p] = w[j] - a[j] if j < n else 0.0
     rest = True
     for j in range(n_nodes):
         if w[j] != 0.0:
@@ -301,15 +320,16 @@ def run_kernel(
             mode[j] = 2
         else:
             mode[j] = start_mode
-    w_old = np.zeros(n_fric)
 
     # ends
     z_top = cell_impedance[0]
     z_bot = cell_impedance[n - 1]
-    b_top_prev = w[0] - a[0]  # wave arriving at the top at t_0
-    a_bit_prev = w[n] - b[n]  # wave arriving at the bit at t_0
+    w0 = w[0]
+    wn = w[n]
+    b_top_prev = w0 - a[0]  # wave arriving at the top at t_0
+    a_bit_prev = wn - b[n]  # wave arriving at the bit at t_0
     quill_h = quill_inertia / h
-    quill_mode = start_mode if w[0] == 0.0 or rest else 2
+    quill_mode = start_mode if w0 == 0.0 or rest else 2
     top_mass_h = node_inertia[0] / h
     bit_mass_h = node_inertia[n] / h
     top_mode = mode[0]
@@ -317,13 +337,21 @@ def run_kernel(
     if rest:
         bit_mode = 0
     elif bit_kind == BIT_LAW:
-        bit_mode = 2 if abs(w[n]) >= cutoff else 1
+        bit_mode = 2 if abs(wn) >= cutoff else 1
     else:
         bit_mode = mode[n]
     motor = 0.0
     bit_load = 0.0
     if top_kind == TOP_FIXED:
-        motor = z_top * (2.0 * a[0] - w[0])
+        motor = z_top * (2.0 * a[0] - w0)
+    count = 0
+    for k in range(n_special):
+        if static_limit[special[k]] > 0.0 and mode[special[k]] == 0:
+            count += 1
+    if static_limit[0] > 0.0 and top_kind == TOP_FREE and top_mode == 0:
+        count += 1
+    if static_limit[n] > 0.0 and bit_kind != BIT_FIXED and bit_mode == 0:
+        count += 1
 
     prev = np.zeros(n_ch)
     cur = np.zeros(n_ch)
@@ -334,7 +362,7 @@ def run_kernel(
         if step > 0:
             # ---------------- top node (incoming b[1]) ----------------
             b_in0 = b[1]
-            w0_old = w[0]
+            w0_old = w0
             if top_kind == TOP_FIXED:
                 w0 = 0.0
             elif top_kind == TOP_SPEED:
@@ -345,7 +373,6 @@ def run_kernel(
                     d, z_eff[0], static_limit[0], kinetic_limit[0], top_mode, stick_speed
                 )
             else:  # top drive: quill mass + node 0, chain at the sub-step
-                w0 = w0_old
                 zq = quill_h + top_mass_h + z_top + node_damping[0] + quill_viscous
                 fs_q = quill_friction + static_limit[0]
                 fk_q = quill_friction + kinetic_limit[0]
@@ -366,35 +393,44 @@ def run_kernel(
                     w0, quill_mode = junction(d, zq, fs_q, fk_q, quill_mode, 0.0)
                 top_mode = quill_mode
             b_top_prev = b_in0
-            a2[0] = w0 - b_in0
-            w[0] = w0
 
-            # ---------------- interior nodes ----------------
-            for k in range(n_fric):
-                w_old[k] = w[friction_nodes[k]]
-            for j in range(1, n):
-                ain = a[j - 1]
+            # ---------------- interior nodes, in place ----------------
+            for k in range(n_special):
+                in_a[k] = a[special[k] - 1]
+                in_b[k] = b[special[k] + 1]
+            for p in range(n_probes):
+                if probe_nodes[p] < n:
+                    probe_in_b[p] = b[probe_nodes[p] + 1]
+            a_prev = a[0]  # the wave node 1 receives (sent by the top last step)
+            a[0] = w0 - b_in0
+            for j in range(1, n):  # massless linear junctions
+                ain = a_prev
                 bin_ = b[j + 1]
-                wj = (zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w[j]) * inv_z[j]
-                w[j] = wj
-                a2[j] = wj - bin_
-                b2[j] = wj - ain
-            for k in range(n_fric):
-                j = friction_nodes[k]
-                ain = a[j - 1]
-                bin_ = b[j + 1]
-                d = zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w_old[k]
-                wj, mj = junction(
-                    d, z_eff[j], static_limit[j], kinetic_limit[j], mode[j], stick_speed
-                )
-                mode[j] = mj
-                w[j] = wj
-                a2[j] = wj - bin_
-                b2[j] = wj - ain
+                a_prev = a[j]
+                wj = ku[j] * ain + kd[j] * bin_
+                a[j] = wj - bin_
+                b[j] = wj - ain
+            a_inn = a_prev  # arrives at the bit
+            count = 0
+            for k in range(n_special):  # friction and inertia: redo these nodes
+                j = special[k]
+                ain = in_a[k]
+                bin_ = in_b[k]
+                d = zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w_special[k]
+                if static_limit[j] > 0.0:
+                    wj, mj = junction(
+                        d, z_eff[j], static_limit[j], kinetic_limit[j], mode[j], stick_speed
+                    )
+                    mode[j] = mj
+                    if mj == 0:
+                        count += 1
+                else:
+                    wj = d * inv_z[j]
+                w_special[k] = wj
+                a[j] = wj - bin_
+                b[j] = wj - ain
 
-            # ---------------- bit node (incoming a[N-1]) ----------------
-            a_inn = a[n - 1]
-            wn = w[n]
+            # ---------------- bit node ----------------
             if bit_kind == BIT_FIXED:
                 wn = 0.0
                 bit_load = zu2[n] * a_inn
@@ -425,49 +461,41 @@ def run_kernel(
                         )
                     bit_load = d - zk * wn
             a_bit_prev = a_inn
-            b2[n] = wn - a_inn
-            w[n] = wn
-
-            # swap buffers
-            tmp = a
-            a = a2
-            a2 = tmp
-            tmp = b
-            b = b2
-            b2 = tmp
+            b[n] = wn - a_inn
 
             if top_kind == TOP_SPEED or top_kind == TOP_FIXED:
-                motor = z_top * (2.0 * a[0] - w[0]) + node_damping[0] * w[0]
-                motor += node_inertia[0] * (w[0] - w0_old) / dt
-                if w[0] > 0.0:
+                motor = z_top * (2.0 * a[0] - w0) + node_damping[0] * w0
+                motor += node_inertia[0] * (w0 - w0_old) / dt
+                if w0 > 0.0:
                     motor += kinetic_limit[0]
-                elif w[0] < 0.0:
+                elif w0 < 0.0:
                     motor -= kinetic_limit[0]
+            if static_limit[0] > 0.0 and top_kind == TOP_FREE and top_mode == 0:
+                count += 1
+            if static_limit[n] > 0.0 and bit_kind != BIT_FIXED and bit_mode == 0:
+                count += 1
 
         # ---------------- outputs at t = step·dt ----------------
-        pipe_top = z_top * (2.0 * a[0] - w[0])
-        cur[CH_TOP_SPEED] = w[0]
-        cur[CH_BIT_SPEED] = w[n]
-        cur[CH_TOP_LOAD] = pipe_top
+        cur[CH_TOP_SPEED] = w0
+        cur[CH_BIT_SPEED] = wn
+        cur[CH_TOP_LOAD] = z_top * (2.0 * a[0] - w0)
         cur[CH_MOTOR_LOAD] = motor
         cur[CH_BIT_LOAD] = bit_load
-        count = 0
-        for k in range(n_fric):
-            if mode[friction_nodes[k]] == 0:
-                count += 1
-        if static_limit[0] > 0.0 and top_kind == TOP_FREE and top_mode == 0:
-            count += 1
-        if static_limit[n] > 0.0 and bit_kind != BIT_FIXED and bit_mode == 0:
-            count += 1
         cur[CH_STUCK] = count
         cur[CH_BIT_STUCK] = 1.0 if bit_mode == 0 else 0.0
         for p in range(n_probes):
             j = probe_nodes[p]
-            cur[N_FIXED_CHANNELS + p] = w[j]
-            if j < n:
-                cur[N_FIXED_CHANNELS + n_probes + p] = cell_impedance[j] * (2.0 * a[j] - w[j])
+            if j == 0:
+                wp = w0
+            elif j == n:
+                wp = wn
             else:
-                cur[N_FIXED_CHANNELS + n_probes + p] = z_bot * (w[j] - 2.0 * b[j])
+                wp = a[j] + probe_in_b[p]  # sent down plus what arrived from below
+            cur[N_FIXED_CHANNELS + p] = wp
+            if j < n:
+                cur[N_FIXED_CHANNELS + n_probes + p] = cell_impedance[j] * (2.0 * a[j] - wp)
+            else:
+                cur[N_FIXED_CHANNELS + n_probes + p] = z_bot * (wp - 2.0 * b[j])
 
         # blown up?
         bad = False
@@ -487,10 +515,11 @@ def run_kernel(
                 for j in range(n):
                     energy += cell_impedance[j] * (a[j] * a[j] + b[j + 1] * b[j + 1])
                 energy *= dt
-                for j in range(n_nodes):
-                    energy += 0.5 * node_inertia[j] * w[j] * w[j]
+                for k in range(n_special):
+                    energy += 0.5 * node_inertia[special[k]] * w_special[k] ** 2
+                energy += 0.5 * node_inertia[0] * w0 * w0 + 0.5 * node_inertia[n] * wn * wn
                 if top_kind == TOP_DRIVE:
-                    energy += 0.5 * quill_inertia * w[0] * w[0]
+                    energy += 0.5 * quill_inertia * w0 * w0
             cur[CH_ENERGY] = energy
             while written < n_out and written * output_dt <= t_new + 1e-9 * dt:
                 if step == 0:
@@ -512,6 +541,11 @@ def run_kernel(
         for c in range(n_ch):
             prev[c] = cur[c]
 
+    # final speeds of the ends and of the special nodes (the waves hold the rest)
+    w[0] = w0
+    w[n] = wn
+    for k in range(n_special):
+        w[special[k]] = w_special[k]
     return written, status, a, b
 
 
