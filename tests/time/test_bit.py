@@ -143,3 +143,21 @@ def test_velocity_weakening_gives_stick_slip(uniform_pipe_case):
     assert 0.02 < np.mean(stuck) < 0.98
     assert np.count_nonzero(np.diff(stuck.astype(int)) == 1) >= 3  # repeated sticking
     assert np.max(run.bit_speed_rad_s[late]) > 1.5  # the slip phases overshoot the top
+
+
+def test_law_from_the_case_section(stickslip_case):
+    """The embedded stickslip case's bit_rock section is Table 5.3 (its cutoff the case's);
+    with a reference WOB the law scales with the weight (proportional), and a zero weight is
+    refused (off bottom the bit is free)."""
+    law = BitLaw.from_case(stickslip_case)
+    assert (law.a, law.b, law.c) == (100.0, 30.0, 4000.0)
+    assert law.cutoff_speed_rad_s == pytest.approx(stickslip_case.bit_rock.cutoff_speed)
+    rock = stickslip_case.bit_rock.model_copy(update={"reference_wob": 1e5})
+    case = stickslip_case.model_copy(update={"bit_rock": rock})
+    assert BitLaw.from_case(case, wob_n=5e4).wob_scale == pytest.approx(0.5, rel=1e-15)
+    with pytest.raises(InputError) as err:
+        BitLaw.from_case(case, wob_n=0.0)
+    assert err.value.parameter == "wob_n"
+    with pytest.raises(InputError) as err:
+        BitLaw.from_case(stickslip_case.model_copy(update={"bit_rock": None}))
+    assert err.value.where == "bit_rock"

@@ -89,6 +89,46 @@ class BitLaw:
         """
         return cls(cutoff_speed_rad_s=cutoff_speed_rad_s, wob_scale=wob_scale, **TABLE_5_3)
 
+    @classmethod
+    def from_case(cls, case, wob_n: float | None = None) -> BitLaw:
+        """The law of a case's ``bit_rock`` section at a weight on bit.
+
+        Parameters
+        ----------
+        case : drillwave.case.Case
+            Needs a ``bit_rock`` section (a, b, c, ``cutoff_speed``, optional
+            ``reference_wob``).
+        wob_n : float, optional
+            Weight on bit [N], > 0; default the case's ``operation.wob``. With a
+            ``reference_wob`` the law is scaled by ``wob_n / reference_wob``; without one it
+            holds as written at any weight.
+
+        Raises
+        ------
+        InputError
+            No ``bit_rock`` section; a zero weight with a ``reference_wob`` (off bottom the
+            bit is a free end).
+        """
+        spec = getattr(case, "bit_rock", None)
+        if spec is None:
+            raise InputError(
+                "the case has no bit_rock section (a, b, c, cutoff_speed)",
+                file=getattr(case, "source", None),
+                where="bit_rock",
+            )
+        law = cls(a=spec.a, b=spec.b, c=spec.c, cutoff_speed_rad_s=spec.cutoff_speed)
+        reference = getattr(spec, "reference_wob", None)
+        if reference is None:
+            return law
+        wob = case.operation.wob if wob_n is None else wob_n
+        if number_argument(wob, "wob_n", minimum=0) == 0:
+            raise InputError(
+                "with bit_rock.reference_wob the law needs a weight on bit > 0; off bottom the "
+                "bit is a free end (bit='free')",
+                parameter="wob_n",
+            )
+        return law.at_wob(wob, reference)
+
     def at_wob(self, wob_n: float, reference_wob_n: float) -> BitLaw:
         """The law at another weight on bit: every term scaled by ``wob_n / reference_wob_n``.
 
