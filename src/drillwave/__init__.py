@@ -28,7 +28,8 @@ arguments are SI numbers (``bit_depths_m=[2500.0, 3000.0]``); a bad argument rai
 
 Verbs: :func:`survey` (a survey file), :func:`check`, :func:`torque_drag`, :func:`modes`,
 :func:`bounce`, :func:`spectra`, :func:`aot`, :func:`attenuation`, :func:`recorder`,
-:func:`report`, :func:`demo`; and :func:`broomstick`, :func:`formation_spectra`,
+:func:`simulate`, :func:`report`, :func:`demo`; and :func:`compare_controllers` (``simulate
+--compare``), :func:`broomstick`, :func:`formation_spectra`,
 :func:`aot_response`, :func:`aot_benefit` (in the report). Note that ``drillwave.report`` is
 the function; the report module's other contents import with ``from drillwave.reporting import``.
 """
@@ -38,6 +39,7 @@ from drillwave.analysis.attenuation import attenuation, recorder
 from drillwave.analysis.bounce import bounce
 from drillwave.analysis.check import check
 from drillwave.analysis.modes import modes
+from drillwave.analysis.simulate import compare_controllers, simulate
 from drillwave.analysis.spectra import formation_spectra, spectra
 from drillwave.analysis.torque_drag import broomstick, torque_drag
 from drillwave.case import Case, as_case, embedded_case_names, load_case
@@ -65,6 +67,7 @@ __all__ = [
     "broomstick",
     "build_model",
     "check",
+    "compare_controllers",
     "demo",
     "demo_cases",
     "embedded_case_names",
@@ -73,6 +76,7 @@ __all__ = [
     "modes",
     "recorder",
     "report",
+    "simulate",
     "spectra",
     "survey",
     "torque_drag",
