@@ -583,8 +583,7 @@ def simulate(
     spec_setpoint = _setpoint_spec(case, setpoint)
 
     model = build_model(run_case, motion="torsional")
-    inertia = case.bit_rock.bha_inertia if (on_bottom and case.bit_rock) else None
-    line = time_line(model, cell_length_m, bit_inertia_kg_m2=inertia or 0.0)
+    line = time_line(model, cell_length_m)  # with bit_rock.bha_inertia at the bit, on or off
     chain_dt = line.chain_dt_s()
     times = line.chain_times(duration, chain_dt)
     speeds = setpoint_series(spec_setpoint, target, times, base_dir=case.base_dir)
