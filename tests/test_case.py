@@ -7,7 +7,7 @@ Expected SI values follow from the exact unit definitions (1 in = 0.0254 m, 1 ft
 import pytest
 
 from drillwave.case import case_from_mapping, embedded_case_names, load_case
-from drillwave.errors import InputError
+from drillwave.errors import InputError, InputErrors
 
 
 def minimal(**overrides):
@@ -134,12 +134,28 @@ def test_si_case_takes_si_defaults():
         ),
         (lambda d: d["well"].update(plan=None, stations=[[0, 0, 0]]), "well", "at least two rows"),
         (lambda d: d.update(damping={"levels": []}), "damping.levels", "at least 1"),
+        # bounds in the case's units (oilfield: 0.1 m = 0.328084 ft, 3000 kg/m3 = 25.04 ppg),
+        # the value as written
         (
             lambda d: d.update(grid={"element_length": "1 cm"}),
             "grid.element_length",
-            "must be >= 0.1",
+            "must be >= 0.328084 ft, got '1 cm'",
         ),
-        (lambda d: d["fluid"].update(density="40 ppg"), "fluid.density", "must be <= 3000"),
+        (
+            lambda d: d["fluid"].update(density="40 ppg"),
+            "fluid.density",
+            "must be <= 25.0362 ppg, got '40 ppg'",
+        ),
+        (
+            lambda d: d["string"][0].update(length=-10),
+            "string[0].length",
+            "must be >= 0 ft, got -10",
+        ),
+        (
+            lambda d: d["well"].update(hole_diameter=-8.5),
+            "well.hole_diameter",
+            "must be > 0 in, got -8.5",
+        ),
     ],
 )
 def test_schema_errors_name_field_and_rule(mutate, where, message):
@@ -369,3 +385,21 @@ def test_a_comment_problem_and_schema_problems_together(tmp_path):
     with pytest.raises(InputErrors) as info:
         load_case(path)
     assert [p.where for p in info.value.problems] == ["string[0].weight", "string[0].id"]
+
+
+def test_schema_bounds_are_in_the_case_units_of_each_system():
+    # Source: the unit systems' bare-number units (drillwave.units.DEFAULT_UNITS): an SI case
+    # states its bounds in m and N, an oilfield case in ft and klbf; the value as written.
+    data = minimal(units="si")
+    data["string"][0]["length"] = "-10 ft"
+    data["operation"] = {"wob": -5}
+    with pytest.raises(InputErrors) as info:
+        case_from_mapping(data, source="si.yaml")
+    messages = {p.where: p.message for p in info.value.problems}
+    assert messages["string[0].length"] == "must be >= 0 m, got '-10 ft'"
+    assert messages["operation.wob"] == "must be >= 0 N, got -5"  # a bare SI WOB is in N
+    # a whole-number bound (lobes) has no unit
+    data = minimal()
+    data["string"][2]["lobes"] = 0
+    with pytest.raises(InputError, match=r"must be >= 1, got 0"):
+        case_from_mapping(data, source="c.yaml")

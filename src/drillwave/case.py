@@ -88,6 +88,7 @@ def _quantity(kind: str):
         except InputError as exc:
             raise ValueError(exc.message) from None
 
+    convert.quantity_kind = kind  # what _field_kind reads to word errors in the case's units
     return BeforeValidator(convert)
 
 
@@ -1026,7 +1027,71 @@ def _format_loc(loc: tuple) -> str:
     return path
 
 
-def _message(err: dict) -> str:
+def _annotation_kind(annotation: Any) -> tuple[str | None, Any]:
+    """The quantity kind of a field's annotation (its :func:`_quantity` validator), and the
+    model or element type to look into for the next part of a location."""
+    import typing
+
+    kind, inner = None, None
+    stack = [annotation]
+    while stack:
+        item = stack.pop()
+        func = getattr(item, "func", None)
+        if kind is None and getattr(func, "quantity_kind", None):
+            kind = func.quantity_kind
+        if isinstance(item, type) and issubclass(item, BaseModel):
+            inner = item
+        stack.extend(typing.get_args(item))
+        stack.extend(getattr(item, "__metadata__", ()))
+    return kind, inner
+
+
+def _field_kind(loc: tuple) -> str | None:
+    """The quantity kind of the case field at a pydantic location (``('string', 2, 'length')``
+    → ``length``); None where the field is not a quantity or cannot be told."""
+    model: Any = Case
+    kind = None
+    for part in loc:
+        if isinstance(part, int) or "[" in str(part) or str(part) in _PYDANTIC_LOC_PARTS:
+            continue
+        fields = getattr(model, "model_fields", None)
+        if not fields or part not in fields:
+            return None
+        kind, model = _annotation_kind(fields[part].annotation)
+        for meta in fields[part].metadata:  # Annotated metadata that pydantic moved here
+            found, _ = _annotation_kind(meta)
+            kind = kind or found
+    return kind
+
+
+def _written_at(data: Any, loc: tuple) -> Any:
+    """The value at a pydantic location in the mapping as written (``_MISSING`` if none)."""
+    value = data
+    for part in loc:
+        if isinstance(part, str) and ("[" in part or part in _PYDANTIC_LOC_PARTS):
+            continue
+        try:
+            value = value[part]
+        except (KeyError, IndexError, TypeError):
+            return _MISSING
+    return value
+
+
+_MISSING = object()
+
+
+def _in_case_units(value: float, kind: str, units: str) -> str:
+    """An SI value in the case's unit for ``kind``: ``-10 ft``, ``8.5 in``."""
+    unit = DEFAULT_UNITS[units].get(kind)
+    if unit is None:
+        return f"{value:.6g}"
+    shown = float(from_si(float(value), kind, unit)) + 0.0  # + 0.0: no "-0"
+    return f"{shown:.6g}" + ("" if unit == "1" else f" {unit}")
+
+
+def _message(err: dict, data: Any = None, units: str = "si") -> str:
+    """The text of one pydantic error; bounds and values in the case's units (``must be >= 0
+    ft, got -10``: the value as written, the bound in the unit a bare number means)."""
     kind = err.get("type", "")
     msg = str(err.get("msg", ""))
     if msg.startswith("Value error, "):
@@ -1048,20 +1113,36 @@ def _message(err: dict) -> str:
     if kind in ops:
         key, op = ops[kind]
         limit = (err.get("ctx") or {}).get(key)
+        given = err.get("input")
+        quantity = _field_kind(tuple(err.get("loc", ())))
+        written = _MISSING if data is None else _written_at(data, tuple(err.get("loc", ())))
+        if quantity is not None and isinstance(limit, int | float) and not isinstance(limit, bool):
+            bound = _in_case_units(limit, quantity, units)
+            if isinstance(written, _SI) or written is _MISSING:  # SI already: say it in units
+                shown = (
+                    _in_case_units(given, quantity, units)
+                    if isinstance(given, float)
+                    else repr(given)
+                )
+            else:
+                shown = f"{written:g}" if isinstance(written, int | float) else repr(written)
+            return f"must be {op} {bound}, got {shown}"
         # A zero or whole-number limit (counts such as lobes) needs no unit; others are SI.
         unit = "" if limit == 0 or isinstance(limit, int) else " (in SI units)"
-        given = err.get("input")
         shown = f"{given:.6g}" if isinstance(given, float) else repr(given)
         return f"must be {op} {limit}{unit}, got {shown}"
     return msg
 
 
-def _validation_problems(exc: pydantic.ValidationError, source: str) -> list[InputError]:
-    """Every error pydantic found, as InputErrors naming the field (duplicates dropped)."""
+def _validation_problems(
+    exc: pydantic.ValidationError, source: str, data: Any = None, units: str = "si"
+) -> list[InputError]:
+    """Every error pydantic found, as InputErrors naming the field (duplicates dropped), their
+    bounds and values in the case's units (``data``: the mapping as written)."""
     problems: list[InputError] = []
     seen: set[tuple[str, str]] = set()
     for err in exc.errors():
-        where, message = _format_loc(err["loc"]), _message(err)
+        where, message = _format_loc(err["loc"]), _message(err, data, units)
         if (where, message) not in seen:
             seen.add((where, message))
             problems.append(InputError(message, file=source, where=where or None))
@@ -1116,7 +1197,8 @@ def _validated(data: Any, *, source: str) -> Case:
         case = Case.model_validate(data, context={"units": units})
     except pydantic.ValidationError as exc:
         flagged = {where for where, _ in commented}
-        problems += [p for p in _validation_problems(exc, source) if p.where not in flagged]
+        found = _validation_problems(exc, source, data, units)
+        problems += [p for p in found if p.where not in flagged]
         raise _combined(problems) from None
     _raise_all(problems)
     return case

@@ -47,7 +47,7 @@ from drillwave.analysis.spectra import check_frequencies, default_bit_depths_m
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError
 from drillwave.model import aot_components, aot_frequency_hz, check_bit_depths, models_for_depths
-from drillwave.results import Result
+from drillwave.results import Result, length_text
 from drillwave.string.grid import GRAVITY
 
 SOURCES = ("bit", "aot")
@@ -692,15 +692,20 @@ def attenuation(
         raise InputError("friction scales must be finite and >= 0", parameter="friction_scales")
     upper = _distance(upper_sensor_from_bit_m, "upper_sensor_from_bit_m")
     lower = _distance(lower_sensor_from_bit_m, "lower_sensor_from_bit_m")
+    units = case.units  # the errors' lengths in the case's units
+
+    def shown(value_m: float) -> str:
+        return length_text(value_m, units)
+
     if lower < 0:
         raise InputError(
-            f"the lower sensor must be at or above the bit (distance >= 0 m), got {lower:g} m",
+            f"the lower sensor must be at or above the bit (distance >= 0), got {shown(lower)}",
             parameter="lower_sensor_from_bit_m",
         )
     if upper <= lower:
         raise InputError(
-            f"the upper sensor ({upper:g} m above the bit) must be farther above the bit than "
-            f"the lower sensor ({lower:g} m)",
+            f"the upper sensor ({shown(upper)} above the bit) must be farther above the bit "
+            f"than the lower sensor ({shown(lower)})",
             parameter="upper_sensor_from_bit_m",
         )
     survey = well_survey(case)
@@ -709,8 +714,8 @@ def attenuation(
     )
     if upper >= float(depths.min()):
         raise InputError(
-            f"the upper sensor ({upper:g} m above the bit) is outside the string at the "
-            f"shallowest bit depth {depths.min():.2f} m",
+            f"the upper sensor ({shown(upper)} above the bit) is outside the string at the "
+            f"shallowest bit depth {shown(float(depths.min()))}",
             parameter="upper_sensor_from_bit_m",
         )
     models = models_for_depths(case, depths, motion="axial", top=top, bit=bit, survey=survey)
@@ -861,10 +866,11 @@ def recorder(
         target = grid.node_md_m[node] - distance
         if target < -1e-9 or target > grid.bit_depth_m + 1e-9:
             raise InputError(
-                f"the recorder ({distance:g} m above the AOT) is outside the string at bit "
-                f"depth {depth:.2f} m, where the AOT is at MD {grid.node_md_m[node]:.2f} m; "
-                f"allowed: {grid.node_md_m[node] - grid.bit_depth_m:.2f} m to "
-                f"{grid.node_md_m[node]:.2f} m",
+                f"the recorder ({length_text(distance, case.units)} above the AOT) is outside "
+                f"the string at bit depth {length_text(float(depth), case.units)}, where the "
+                f"AOT is at MD {length_text(float(grid.node_md_m[node]), case.units)}; allowed: "
+                f"{length_text(float(grid.node_md_m[node] - grid.bit_depth_m), case.units)} "
+                f"(below it) to {length_text(float(grid.node_md_m[node]), case.units)}",
                 parameter="recorder_from_aot_m",
             )
         sources = model.aot_sources()

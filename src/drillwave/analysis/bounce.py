@@ -654,10 +654,13 @@ def case_with_collar_below_shock_sub(case: Case, length_m: float) -> Case:
         other than a collar or the bit directly below it, or when the upper collar would get
         a length ≤ 0.
     """
+    from drillwave.results import length_text
+
     where = "shock_sub_collar_lengths_m"
     if not math.isfinite(length_m) or length_m < 0:
         raise InputError(
-            f"collar length below the shock sub must be finite and >= 0 m, got {length_m:.6g} m",
+            "collar length below the shock sub must be finite and >= 0, got "
+            + (length_text(length_m, case.units) if math.isfinite(length_m) else f"{length_m}"),
             parameter=where,
         )
     subs = [i for i, c in enumerate(case.string) if c.kind == "shock_sub"]
@@ -690,9 +693,10 @@ def case_with_collar_below_shock_sub(case: Case, length_m: float) -> Case:
     new_upper = upper.length + current - length_m
     if new_upper <= 1e-9:
         raise InputError(
-            f"{length_m:.4g} m of collar below the shock sub leaves none above it: the collars "
-            f"around the shock sub are {upper.length + current:.4g} m long in total; give "
-            "lengths below that",
+            f"{length_text(length_m, case.units)} of collar below the shock sub leaves none "
+            f"above it: the collars around the shock sub are "
+            f"{length_text(upper.length + current, case.units)} long in total; give lengths "
+            "below that",
             parameter=where,
         )
     string = list(case.string)

@@ -433,7 +433,9 @@ def _sensor_end(grid: Grid, node: int) -> str | None:
     return None
 
 
-def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, float, str]:
+def resolve_sensor(
+    sensor, sensor_from_bit_m, depths: np.ndarray, units: str = "si"
+) -> tuple[str, float, str]:
     """Check the sensor options: returns ``(mode, value, label)``.
 
     ``mode`` is ``bit``, ``surface``, ``md`` (fixed MD ``value``) or ``from_bit`` (``value``
@@ -449,6 +451,8 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
         excludes a ``sensor`` other than None or ``bit``.
     depths : ndarray
         The bit depths of the analysis [m]; the shallowest bounds the sensor position.
+    units : {'si', 'oilfield'}
+        Unit system of the lengths in the errors (the case's); default SI.
 
     Returns
     -------
@@ -458,6 +462,8 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
     label : str
         Human description (``"MD 1200 m"``, ``"30 m above the bit"``).
     """
+    from drillwave.results import length_text
+
     shallowest = float(np.min(depths))
     if sensor_from_bit_m is not None:
         if sensor not in (None, "bit"):
@@ -469,7 +475,8 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
         if not np.isfinite(d) or d < 0 or d >= shallowest:
             raise InputError(
                 f"the sensor must be inside the string: its distance above the bit must be "
-                f">= 0 and below the shallowest bit depth {shallowest:.2f} m, got {d:.6g} m",
+                f">= 0 and below the shallowest bit depth {length_text(shallowest, units)}, "
+                f"got {length_text(d, units) if np.isfinite(d) else d}",
                 parameter="sensor_from_bit_m",
             )
         return "from_bit", d, f"{d:g} m above the bit"
@@ -488,9 +495,10 @@ def resolve_sensor(sensor, sensor_from_bit_m, depths: np.ndarray) -> tuple[str, 
     md = float(sensor)
     if not np.isfinite(md) or md < 0 or md > shallowest:
         raise InputError(
-            f"sensor MD {md:.6g} m is outside the string: it must be between 0 m and the "
-            f"shallowest bit depth {shallowest:.2f} m; a sensor that moves with the bit is "
-            "placed by its distance above the bit instead",
+            f"sensor MD {length_text(md, units) if np.isfinite(md) else md} is outside the "
+            f"string: it must be between 0 and the shallowest bit depth "
+            f"{length_text(shallowest, units)}; a sensor that moves with the bit is placed by "
+            "its distance above the bit instead",
             parameter="sensor",
         )
     return "md", md, f"MD {md:g} m"
@@ -1304,7 +1312,7 @@ def spectra(
     depths = check_bit_depths(
         case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
     )
-    mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, depths)
+    mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, depths, case.units)
     models = models_for_depths(
         case,
         depths,
@@ -1488,7 +1496,7 @@ def formation_spectra(
             case, case.bit_depth_m if bit_depth_m is None else bit_depth_m, survey, "bit_depth_m"
         )[0]
     )
-    mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, np.array([depth]))
+    mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, np.array([depth]), case.units)
     (model,) = models_for_depths(
         case, [depth], motion="axial", top=top, bit="free", survey=survey, parameter="bit_depth_m"
     )
