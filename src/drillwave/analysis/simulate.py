@@ -206,7 +206,9 @@ class SimulationResult(Result):
                 writer.writerow(list(columns))
                 writer.writerows(np.column_stack(list(columns.values())).tolist())
         except OSError as exc:
-            raise InputError(f"cannot write {path}: {exc.strerror}", parameter="csv") from None
+            raise InputError(
+                f"cannot write {path}: {exc.strerror or exc}", parameter="csv_path"
+            ) from None
         return path
 
     def summary(self, units: str | None = None) -> str:
@@ -500,6 +502,7 @@ def simulate(
     window_s: tuple[float, float] | None = None,
     cell_length_m: float | None = None,
     output_rate_hz: float = 200.0,
+    csv_path=None,
 ) -> SimulationResult:
     """Simulate the torsional motion of the string in time (Shor 2016 §5.3–5.6).
 
@@ -537,6 +540,8 @@ def simulate(
         Cell length of the wave solver [m]; default the case's element length.
     output_rate_hz : float
         Samples per second of the outputs [Hz], at least 100.
+    csv_path : str or os.PathLike, optional
+        Also write the time series there (:meth:`SimulationResult.to_csv`).
 
     Returns
     -------
@@ -648,6 +653,8 @@ def simulate(
         case_label=case.name,
         warnings=tuple(warnings),
     )
+    if csv_path is not None:
+        result.to_csv(csv_path)
     return result
 
 

@@ -26,12 +26,14 @@ from drillwave import (
     attenuation,
     bounce,
     check,
+    compare_controllers,
     demo,
     demo_cases,
     formation_spectra,
     modes,
     recorder,
     report,
+    simulate,
     spectra,
     survey,
     torque_drag,
@@ -741,6 +743,98 @@ VERBS: tuple[Verb, ...] = (
             ),
             _TOP,
             _BIT,
+        ),
+    ),
+    Verb(
+        "simulate",
+        simulate,
+        "time-domain torsional run with the top drive, controller and bit (Fig. 5.19-5.24)",
+        CASE,
+        (
+            Option(
+                "--controller",
+                parameter="controller",
+                help="a controllers entry of the case (default: its first)",
+            ),
+            Option(
+                "--controllers",
+                parameter="controllers",
+                help="with --compare: controllers to compare, comma-separated (default: all)",
+            ),
+            Option(
+                "--compare",
+                parameter=None,
+                action="store_true",
+                help="run the controllers side by side over the same set point (120 s by "
+                "default) and tabulate the stick-slip metrics",
+            ),
+            Option(
+                "--duration",
+                parameter="duration_s",
+                parse=parse.quantity("time"),
+                help="run length [s, or with a unit] (default 60 s; 120 s with --compare)",
+            ),
+            Option(
+                "--bit",
+                parameter="bit",
+                choices=("on", "off"),
+                help="on the rock (the case's bit_rock) or a free end (default: on when the "
+                "case has bit_rock)",
+            ),
+            Option(
+                "--rpm",
+                parameter="rpm",
+                parse=parse.quantity("angular_velocity"),
+                help="final set-point speed [rpm, or with a unit] (default: operation.rpm)",
+            ),
+            Option(
+                "--wob",
+                parameter="wob",
+                parse=parse.quantity("wob"),
+                help="weight on bit [case's WOB unit, or with a unit] (default: operation.wob)",
+            ),
+            Option(
+                "--setpoint",
+                parameter="setpoint",
+                choices=("step", "ramp"),
+                help="set point from rest (default: the case's setpoint, else a 1 s ramp)",
+            ),
+            Option(
+                "--probe-md",
+                parameter="probe_md_m",
+                parse=parse.lengths,
+                help="measured depths to record speed and torque at, comma-separated",
+            ),
+            Option(
+                "--window",
+                parameter="window_s",
+                parse=parse.numbers,
+                metavar="START,END",
+                help="window of the metrics [s] (default: the last quarter of the run)",
+            ),
+            Option(
+                "--cell-length",
+                parameter="cell_length_m",
+                parse=parse.length,
+                help="cell length of the wave solver (default: the case's element length)",
+            ),
+            Option(
+                "--csv",
+                parameter="csv_path",
+                metavar="PATH",
+                help="also write the time series as CSV",
+            ),
+        ),
+        variants=(
+            Variant(
+                "--compare",
+                compare_controllers,
+                why={
+                    "--controller": "--compare runs several; name them with --controllers",
+                    "--probe-md": "the comparison records the bit and the top only",
+                    "--csv": "the comparison writes no time series; run one controller",
+                },
+            ),
         ),
     ),
 )
