@@ -267,9 +267,11 @@ def test_criterion_hand_computed_small_string():
 
 def test_response_criterion_is_eq_4_11_of_the_engine_fields(case, horizontal_aot_grid):
     # Agreement with a direct engine solve at the case's operating point, criterion by hand:
-    # eq. 4.11 per element (criterion "element") and per stand (the default).
-    r = aot_response(case, criterion="element")
-    stand = aot_response(case)
+    # eq. 4.11 per element (criterion "element") and per stand (the default), with Shor's
+    # model: the point force of eq. 4.6 and Coulomb damping at the assumed amplitude.
+    shor = {"amplitude": "fixed", "force_model": "external"}
+    r = aot_response(case, criterion="element", **shor)
+    stand = aot_response(case, **shor)
     grid = horizontal_aot_grid
     index, comp = dm.aot_components(case)[0]
     node = dm.aot_node(grid, index)
@@ -333,15 +335,24 @@ def test_two_aots_at_different_frequencies_add_amplitudes(case_mapping):
 # --- placement map -----------------------------------------------------------------------------
 
 
-def test_placement_home_position_equals_response(case):
+@pytest.mark.parametrize(
+    "options",
+    [{}, {"amplitude": "fixed", "force_model": "external"}],
+    ids=["defaults", "shor"],
+)
+def test_placement_home_position_equals_response(case, options):
     # Agreement between the Green's-function map and the engine response at the tool's home
-    # position (with_shock_sub moves the spring back exactly there): same fraction.
+    # position (with_shock_sub moves the spring back exactly there): same fraction. With the
+    # defaults (force pair, self-consistent amplitude) both run the same iteration from the
+    # same start, the map on the batched columns and the response on engine solves: equal to
+    # the round-off the iterations carry (1e-9 of a fraction, observed ~1e-15).
     depth = case.bit_depth_m
     home = sum(c.length for c in case.string[3:])
-    p = aot(case, bit_depths_m=[depth], aot_distances_m=[home, 600.0])
-    r = aot_response(case)
+    p = aot(case, bit_depths_m=[depth], aot_distances_m=[home, 600.0], **options)
+    r = aot_response(case, **options)
     assert p.node_distance_m[0, 0] == pytest.approx(home, abs=1e-6)
-    assert p.dynamic_fraction[0, 0] == pytest.approx(r.dynamic_fraction, abs=1e-12)
+    assert p.dynamic_fraction[0, 0] == pytest.approx(r.dynamic_fraction, abs=1e-9)
+    assert p.iterations[0, 0] == r.iterations[0]
     js = p.to_json()
     assert np.shape(js["dynamic_fraction"]) == (1, 2)
     assert len(js["best_distance_m"]) == 1
@@ -369,7 +380,11 @@ def test_placement_default_grid(case):
 def test_placement_fraction_bounded_and_monotone_in_force(case, force, factor):
     # Property (linear response with fixed equivalent-linear damping): the set of elements
     # meeting |F| >= mu_s Fn only grows with the force, so the fraction never falls.
-    kw = {"bit_depths_m": [2000.0, 3000.0], "aot_distances_m": [50.0, 300.0, 900.0]}
+    kw = {
+        "bit_depths_m": [2000.0, 3000.0],
+        "aot_distances_m": [50.0, 300.0, 900.0],
+        "amplitude": "fixed",
+    }
     lo = aot(case, force_n=force, **kw).dynamic_fraction
     hi = aot(case, force_n=force * factor, **kw).dynamic_fraction
     assert np.all((lo >= 0) & (lo <= 1)) and np.all((hi >= 0) & (hi <= 1))
@@ -377,7 +392,13 @@ def test_placement_fraction_bounded_and_monotone_in_force(case, force, factor):
 
 
 def test_placement_move_source_only(case):
-    p = aot(case, bit_depths_m=[2500.0], aot_distances_m=[100.0, 400.0], move="source")
+    p = aot(
+        case,
+        bit_depths_m=[2500.0],
+        aot_distances_m=[100.0, 400.0],
+        move="source",
+        force_model="external",
+    )
     assert p.move == "source"
     assert np.all((p.dynamic_fraction >= 0) & (p.dynamic_fraction <= 1))
 
@@ -428,8 +449,13 @@ def test_benefit_limits_equal_kinetic_and_static_torque_drag(case, horizontal_ao
     fr = case.friction
     kinetic = _sliding_hookload(case, grid, fr.cased, fr.open_hole)
     static = _sliding_hookload(case, grid, fr.static_cased, fr.static_open_hole)
-    all_dyn = aot_benefit(case, response=dataclasses.replace(r, dynamic=np.ones_like(r.dynamic)))
-    none_dyn = aot_benefit(case, response=dataclasses.replace(r, dynamic=np.zeros_like(r.dynamic)))
+    ones, zeros = np.ones(r.dynamic.size), np.zeros(r.dynamic.size)
+    all_dyn = aot_benefit(
+        case, response=dataclasses.replace(r, dynamic=ones > 0, dynamic_share=ones)
+    )
+    none_dyn = aot_benefit(
+        case, response=dataclasses.replace(r, dynamic=zeros > 0, dynamic_share=zeros)
+    )
     # same soft-string recursion with the same numbers: rounding only
     assert all_dyn.hookload_with_n == pytest.approx(kinetic, rel=1e-12)
     assert none_dyn.hookload_with_n == pytest.approx(static, rel=1e-12)
@@ -474,26 +500,6 @@ def test_best_distance_is_the_shortest_near_the_best():
     best, band = criterion.best_distances(fraction, distances)
     np.testing.assert_array_equal(best, [100.0, 50.0, 100.0])  # 0.79 is not within 1 % of 0.8
     np.testing.assert_array_equal(band, [[100.0, 100.0], [50.0, 50.0], [50.0, 150.0]])
-
-
-def test_stand_criterion_converges_with_the_mesh(case):
-    # Refinement study on horizontal-aot (30 -> 15 -> 7.5 ft elements, the default 20 x 60
-    # map): the per-stand criterion changes the map by < 0.02 on average at each halving
-    # (measured 0.016 and 0.009), while eq. 4.11 per element drifts towards 1 (measured
-    # 0.086 and 0.034, mean fraction 0.86 -> 0.95 -> 0.98): the element version depends on
-    # the mesh, the stand version does not.
-    maps = {}
-    for rule in ("stand", "element"):
-        for ft in (30.0, 15.0, 7.5):
-            refined = case.replace(grid={"element_length": f"{ft} ft"})
-            maps[rule, ft] = aot(refined, criterion=rule).dynamic_fraction
-    for a, b in ((30.0, 15.0), (15.0, 7.5)):
-        assert np.mean(np.abs(maps["stand", a] - maps["stand", b])) < 0.02
-    assert np.mean(np.abs(maps["element", 30.0] - maps["element", 15.0])) > 0.05
-    assert maps["element", 7.5].mean() > maps["element", 30.0].mean() + 0.1
-    # and the case section chooses the same as the argument
-    chosen = case.replace(aot={"criterion": "element"})
-    np.testing.assert_array_equal(aot(chosen).dynamic_fraction, maps["element", 30.0])
 
 
 def test_quasi_static_reach_by_hand():

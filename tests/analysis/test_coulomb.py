@@ -36,14 +36,21 @@ def test_iteration_converges_to_its_fixed_point(case, setup_case):
     # floor; the stopping rule guarantees a relative residual <= tol (1e-3).
     grid, source, model = setup_case
     tol, floor = 1e-3, 1e-6
-    resp, iterations, converged = self_consistent_response(
+    found = self_consistent_response(
         model,
         [16.0, 24.0],
         [source],
         tol=tol,
         amplitude_floor_m=floor,
     )
-    assert converged and 1 < iterations <= 50
+    resp, iterations, converged = found.response, found.iterations, found.converged
+    assert converged and 1 < iterations <= 50 and found.residual <= tol
+    # the amplitude the response was computed with is the computed one to tol on every
+    # element in contact (and on the floor where the computed one is below it)
+    contact = model.wall.normal_force_n > 0
+    computed = np.maximum(element_amplitude(resp.displacement), floor)
+    used = found.amplitude_m
+    assert np.max(np.abs(computed - used)[contact] / used[contact]) <= tol
     x_final = element_amplitude(resp.displacement)
     # Re-solve with X = the computed amplitude: one more substitution moves it by <= ~tol.
     x = np.maximum(x_final, floor)
@@ -75,9 +82,9 @@ def test_self_consistent_differs_from_fixed_amplitude(case, setup_case):
         sources=[source],
         damping_per_length=model.damping_per_length([16.0]),
     )
-    sc, _, ok = self_consistent_response(model, [16.0], [source])
-    assert ok
-    assert np.abs(sc.displacement[0, 0]) < np.abs(fixed.displacement[0, 0])
+    found = self_consistent_response(model, [16.0], [source])
+    assert found.converged
+    assert np.abs(found.response.displacement[0, 0]) < np.abs(fixed.displacement[0, 0])
 
 
 def test_vertical_hole_self_consistent_equals_fixed(case_mapping):
@@ -104,22 +111,24 @@ def test_vertical_hole_self_consistent_equals_fixed(case_mapping):
         sources=[source],
         damping_per_length=model.damping_per_length([16.0]),
     )
-    sc, iterations, ok = self_consistent_response(model, [16.0], [source])
-    assert ok
-    np.testing.assert_allclose(sc.displacement, fixed.displacement, rtol=1e-12, atol=0)
-    # and the switch in the case gives the same AOT response as the default
-    switched = case_from_mapping({**data, "damping": {**data["damping"], "self_consistent": True}})
-    a = aot_response(vertical)
-    b = aot_response(switched)
-    assert b.self_consistent and b.converged
+    found = self_consistent_response(model, [16.0], [source])
+    assert found.converged and found.iterations == 1
+    np.testing.assert_allclose(found.response.displacement, fixed.displacement, rtol=1e-12, atol=0)
+    # and the AOT response's self-consistent default gives the fixed amplitude's response
+    a = aot_response(vertical, amplitude="fixed")
+    b = aot_response(vertical)
+    assert b.amplitude == "self_consistent" and b.converged and b.iterations == (1,)
     np.testing.assert_allclose(b.displacement_m, a.displacement_m, rtol=1e-12)
 
 
 def test_case_switch_runs_the_iteration(case, case_mapping):
-    data = case_mapping("horizontal-aot")
-    data["damping"]["self_consistent"] = True
-    r = aot_response(case_from_mapping(data))
+    # aot.amplitude chooses: self_consistent (the default) iterates, fixed solves once
+    r = aot_response(case)
     assert r.self_consistent and r.converged and r.iterations[0] > 1
+    data = case_mapping("horizontal-aot")
+    data["aot"] = {"amplitude": "fixed"}
+    fixed = aot_response(case_from_mapping(data))
+    assert not fixed.self_consistent and fixed.iterations == (1,) and fixed.residual == (0.0,)
 
 
 @pytest.mark.parametrize("bad", [0.0, -3.0, float("nan")])

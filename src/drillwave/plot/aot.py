@@ -76,8 +76,10 @@ def plot_aot_response(result, ax=None, units: str = "si"):
         light_grid(a)
     depth_downwards(axes[0])
     fig.suptitle(
-        f"AOT response, bit at {to_display(result.bit_depth_m, 'length', lu):.0f} {lu}, "
+        f"{_case(result)}AOT response, bit at {to_display(result.bit_depth_m, 'length', lu):.0f} "
+        f"{lu}, "
         + ", ".join(f"{f:g} Hz" for f in result.aot_frequency_hz)
+        + f"; {_assumptions(result)}"
     )
     if new:
         fig.subplots_adjust(left=0.2)
@@ -136,7 +138,11 @@ def plot_aot_placement(result, ax=None, units: str = "si"):
     ax.set_ylabel(axis_label("bit depth", lu))
     depth_downwards(ax)
     ax.legend(loc="lower right")
-    ax.set_title(f"AOT placement ({result.aot_frequency_hz:g} Hz, move: {result.move})")
+    ax.set_title(
+        f"{_case(result)}AOT placement ({result.aot_frequency_hz:g} Hz, move: {result.move})\n"
+        f"{_assumptions(result)}",
+        fontsize="medium",
+    )
     return fig
 
 
@@ -167,5 +173,29 @@ def plot_aot_benefit(result, ax=None, units: str = "si"):
     ax.set_xticks(x, labels)
     ax.set_ylabel(axis_label("force", fu))
     ax.legend()
-    ax.set_title(f"AOT benefit while sliding ({100 * result.dynamic_fraction:.0f} % dynamic)")
+    title = (
+        f"{_case(result)}AOT benefit while sliding ({100 * result.dynamic_fraction:.0f} % dynamic)"
+    )
+    if result.response is not None:
+        title += f"\n{_assumptions(result.response)}"
+    ax.set_title(title, fontsize="medium")
     return fig
+
+
+def _case(result) -> str:
+    """``"<case>: "`` or nothing."""
+    name = getattr(result, "case_title", "")
+    return f"{name}: " if name else ""
+
+
+def _assumptions(result) -> str:
+    """Criterion, force model and Coulomb amplitude rule of an AOT result, short."""
+    criterion = "μs N′ per stand" if result.criterion == "stand" else "μs Fn per element"
+    force = "force pair on the shock sub" if result.force_model == "pair" else "point force"
+    if getattr(result, "fixed_amplitude_m", None) is None:
+        amplitude = "no Coulomb damping"
+    elif result.amplitude == "fixed":
+        amplitude = "Coulomb at the assumed amplitude"
+    else:
+        amplitude = "self-consistent Coulomb amplitude"
+    return f"{criterion}, {force}, {amplitude}"

@@ -39,6 +39,12 @@ class AotBenefit(Result):
         Of the AOT response [-].
     friction_with, friction_without : ndarray (n,)
         Friction factors used per element [-].
+    friction_relief_n : float
+        Static friction removed, ``Σ (μ_s − μ_k) F_n`` over the freed elements [N]: the
+        first-order estimate of ``hookload_with − hookload_without`` (exact in a straight
+        hole, where the normal force does not depend on the tension).
+    response : AotResponse or None
+        The response the freed elements come from (its assumptions are the benefit's).
     """
 
     bit_depth_m: float
@@ -52,6 +58,8 @@ class AotBenefit(Result):
     dynamic_fraction: float
     friction_with: np.ndarray
     friction_without: np.ndarray
+    friction_relief_n: float = 0.0
+    response: AotResponse | None = None
 
     def to_json(self) -> dict:
         """Plain JSON, SI unit-suffixed keys."""
@@ -66,6 +74,10 @@ class AotBenefit(Result):
             "slack_off_n": self.slack_off_n,
             "wob_n": {"without_aot": self.wob_without_n, "with_aot": self.wob_with_n},
             "dynamic_fraction": self.dynamic_fraction,
+            "friction_relief_n": float(self.friction_relief_n),
+            "force_model": None if self.response is None else self.response.force_model,
+            "amplitude": None if self.response is None else self.response.amplitude,
+            "converged": None if self.response is None else bool(self.response.converged),
         }
 
     def to_dataframe(self):
@@ -113,19 +125,40 @@ class AotBenefit(Result):
         def force(x):
             return f"{from_si(x, 'force', f):.2f} {f}"
 
-        return "\n".join(
-            [
-                heading(
-                    self,
-                    f"sliding at bit depth {from_si(self.bit_depth_m, 'length', length):.1f} "
-                    f"{length}, dynamic fraction {self.dynamic_fraction:.2f}",
-                ),
-                f"  hookload for WOB {force(self.wob_case_n)}: {force(self.hookload_without_n)}"
-                f" without the AOT, {force(self.hookload_with_n)} with it",
-                f"  WOB for a slack-off of {force(self.slack_off_n)}: "
-                f"{force(self.wob_without_n)} without the AOT, {force(self.wob_with_n)} with it",
-            ]
-        )
+        lines = [
+            heading(
+                self,
+                f"sliding at bit depth {from_si(self.bit_depth_m, 'length', length):.1f} "
+                f"{length}, dynamic fraction {self.dynamic_fraction:.2f}",
+            ),
+            f"  hookload for WOB {force(self.wob_case_n)}: {force(self.hookload_without_n)}"
+            f" without the AOT, {force(self.hookload_with_n)} with it (gain "
+            f"{force(self.hookload_with_n - self.hookload_without_n)})",
+            f"  WOB for a slack-off of {force(self.slack_off_n)}: "
+            f"{force(self.wob_without_n)} without the AOT, {force(self.wob_with_n)} with it (gain "
+            f"{force(self.wob_with_n - self.wob_without_n)})",
+            f"  static friction removed over the freed string: {force(self.friction_relief_n)}",
+        ]
+        if self.response is not None:
+            from drillwave.analysis.aot.summary import assumption_lines
+            from drillwave.analysis.coulomb import AOT_TOLERANCE
+
+            r = self.response
+            lines.extend(
+                assumption_lines(
+                    units=self.display_units(units),
+                    criterion=r.criterion,
+                    reference_length_m=r.reference_length_m,
+                    force_model=r.force_model,
+                    amplitude=r.amplitude,
+                    amplitude_floor_m=r.amplitude_floor_m,
+                    fixed_amplitude_m=r.fixed_amplitude_m,
+                    iterations=np.asarray(r.iterations, dtype=int),
+                    residual=np.asarray(r.residual or (0.0,), dtype=float),
+                    tolerance=AOT_TOLERANCE,
+                )
+            )
+        return "\n".join(lines)
 
     def plot(self, ax=None, units: str | None = None):
         """Bars of WOB at the bit and surface hookload, without and with the tool
@@ -247,14 +280,17 @@ def aot_benefit(
     response: AotResponse | None = None,
     criterion: str | None = None,
     reference_length_m: float | None = None,
+    amplitude: str | None = None,
+    force_model: str | None = None,
 ) -> AotBenefit:
     """WOB transfer and hookload while sliding, with and without the AOT.
 
     Sliding soft-string torque and drag (:func:`~drillwave.mechanics.torque_drag.soft_string`,
-    which takes a per-element friction array) with the elements in dynamic friction at the
-    kinetic factor (``friction.cased`` / ``open_hole``) and the rest at the static factor
-    (``friction.static_cased`` / ``static_open_hole``, default the kinetic one); without the
-    tool every element is at the static factor. Reported: the hookload for the case's WOB
+    which takes a per-element friction array) with the freed part of each element
+    (``AotResponse.dynamic_share``) at the kinetic factor (``friction.cased`` / ``open_hole``)
+    and the rest at the static factor (``friction.static_cased`` / ``static_open_hole``,
+    default the kinetic one): ``μ = μ_s − (μ_s − μ_k) s``; without the tool every element is
+    at the static factor. Reported: the hookload for the case's WOB
     (``operation.wob``) with and without the tool, and the WOB transferred for the case's
     surface slack-off (the slack-off from the free off-bottom weight that gives the case's WOB
     without the tool).
@@ -267,9 +303,9 @@ def aot_benefit(
         [m]; default the case's (or the model's).
     response : AotResponse, optional
         A response already computed for the same case and depth (saves the solve).
-    criterion, reference_length_m : optional
-        The static-friction criterion of the response (:func:`aot_response`) when it is
-        computed here.
+    criterion, reference_length_m, amplitude, force_model : optional
+        The static-friction criterion, the Coulomb amplitude rule and the force model of the
+        response (:func:`aot_response`) when it is computed here.
 
     Returns
     -------
@@ -280,7 +316,11 @@ def aot_benefit(
     model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
     case = model.case
     response = response or aot_response(
-        model, criterion=criterion, reference_length_m=reference_length_m
+        model,
+        criterion=criterion,
+        reference_length_m=reference_length_m,
+        amplitude=amplitude,
+        force_model=force_model,
     )
     if abs(response.bit_depth_m - model.bit_depth_m) > 1e-9 * max(1.0, model.bit_depth_m):
         raise InputError(
@@ -290,7 +330,12 @@ def aot_benefit(
         )
     grid = model.grid
     mu_k, mu_s = model.wall.kinetic, model.wall.static
-    with_tool = np.where(response.dynamic, mu_k, mu_s)
+    share = (
+        np.asarray(response.dynamic, dtype=float)
+        if response.dynamic_share is None
+        else np.asarray(response.dynamic_share, dtype=float)
+    )
+    with_tool = mu_s - (mu_s - mu_k) * share  # kinetic over the freed part of each element
     weight = _buoyed_weight(case, grid)
     wob = float(case.operation.wob)
     hook = sliding_hookload(grid, weight, np.stack([mu_s, with_tool]), wob)
@@ -318,6 +363,8 @@ def aot_benefit(
         dynamic_fraction=response.dynamic_fraction,
         friction_with=with_tool,
         friction_without=mu_s,
+        friction_relief_n=float(np.sum(share * (mu_s - mu_k) * model.wall.normal_force_n)),
+        response=response,
         case_units=case.units,
         case_label=case.name,
     )

@@ -42,6 +42,12 @@ BAND_TOLERANCE = 0.05
 MOVE_MODES = ("with_shock_sub", "source")
 """How the placement map moves the AOT (see :func:`aot`)."""
 
+AMPLITUDE_RULES = ("self_consistent", "fixed")
+"""Amplitude of the Coulomb equivalent (:func:`amplitude_rule_of`)."""
+
+FORCE_MODELS = ("pair", "external")
+"""How the tool's force acts (:func:`force_model_of`)."""
+
 
 # ---------------------------------------------------------------------------------------------
 # Pure array functions
@@ -164,6 +170,117 @@ def criterion_of(case: Case, criterion: str | None, reference_length_m: float | 
     return chosen, float(length)
 
 
+def amplitude_rule_of(case: Case, amplitude: str | None) -> str:
+    """The amplitude rule of the Coulomb damping: the argument, else ``aot.amplitude``.
+
+    ``self_consistent``: eq. 4.5 per element at the amplitude the model computes there
+    (:mod:`drillwave.analysis.coulomb`); ``fixed``: ``damping.axial_amplitude`` everywhere.
+
+    Parameters
+    ----------
+    case : Case
+    amplitude : {'self_consistent', 'fixed'}, optional
+
+    Returns
+    -------
+    str
+    """
+    chosen = case.aot.amplitude if amplitude is None else amplitude
+    if chosen not in AMPLITUDE_RULES:
+        raise InputError(
+            f"amplitude '{chosen}' is not one of {', '.join(AMPLITUDE_RULES)}",
+            parameter="amplitude",
+        )
+    return chosen
+
+
+def shock_sub_below(case: Case, tool: AotTool) -> bool:
+    """Whether a shock sub sits directly below the tool in ``case.string``.
+
+    Parameters
+    ----------
+    case : Case
+    tool : AotTool
+    """
+    below = case.string[tool.index + 1] if tool.index + 1 < len(case.string) else None
+    return below is not None and below.kind == "shock_sub"
+
+
+def force_model_of(case: Case, tools, force_model: str | None) -> str:
+    """How the tools' force acts: the argument, else ``aot.force_model``, else ``pair`` when a
+    shock sub sits directly below every tool and ``external`` otherwise.
+
+    ``pair``: the pump-open pressure acts on both ends of the shock sub, equal and opposite
+    forces (the part above pushed towards the surface, the part below towards the bit);
+    ``external``: Shor (2016) eq. 4.6, one force at the tool's lower end.
+
+    Parameters
+    ----------
+    case : Case
+    tools : sequence of AotTool
+    force_model : {'pair', 'external'}, optional
+
+    Returns
+    -------
+    str
+
+    Raises
+    ------
+    InputError
+        An unknown model; ``pair`` for a tool with no shock sub directly below it.
+    """
+    chosen = case.aot.force_model if force_model is None else force_model
+    with_shock = all(shock_sub_below(case, t) for t in tools)
+    if chosen is None:
+        return "pair" if with_shock else "external"
+    where = (
+        {"parameter": "force_model"}
+        if force_model is not None
+        else {
+            "file": case.source,
+            "where": "aot.force_model",
+        }
+    )
+    if chosen not in FORCE_MODELS:
+        raise InputError(f"force_model '{chosen}' is not one of {', '.join(FORCE_MODELS)}", **where)
+    if chosen == "pair" and not with_shock:
+        bare = next(t for t in tools if not shock_sub_below(case, t))
+        raise InputError(
+            f"force_model 'pair' acts across the shock sub directly below the AOT, and "
+            f"string[{bare.index}] ({bare.name}) has none; give force_model 'external' (Shor "
+            "2016 eq. 4.6's point force) or put a shock_sub below it",
+            **where,
+        )
+    return chosen
+
+
+def tool_sources(tool: AotTool, grid, force_model: str) -> list:
+    """The tool's harmonic sources in ``grid``: one force at its node (``external``), or −F at
+    its node and +F at the node below its shock-sub spring (``pair``).
+
+    Parameters
+    ----------
+    tool : AotTool
+        Placed in ``grid`` (its ``node`` set).
+    grid : Grid
+        The string; the element below the tool's node is its shock sub for ``pair``.
+    force_model : {'pair', 'external'}
+
+    Returns
+    -------
+    list of Source
+    """
+    from drillwave.model import Source
+
+    if force_model == "external":
+        return [tool.source()]
+    shock = grid.components[tool.index + 1]
+    return [
+        Source(node=tool.node, amplitude=-tool.force_n),
+        Source(node=shock.last_element, amplitude=tool.force_n),
+    ]
+
+
 def quasi_static_reach(
     normal_force_n, static_friction, length_m, node: int, force_n: float
 ) -> tuple[float, float]:
@@ -212,16 +329,45 @@ def quasi_static_reach(
     return above, below
 
 
+def placement_score(fraction, distance_m, window_m: float) -> np.ndarray:
+    """The fraction averaged over the distances within ``± window_m / 2`` of each distance.
+
+    Parameters
+    ----------
+    fraction : array_like, shape (d, p)
+        Dynamic fraction per depth and distance [-].
+    distance_m : array_like, shape (p,)
+        Distances [m].
+    window_m : float
+        Width of the window [m], ≥ 0 (0: the fraction itself).
+
+    Returns
+    -------
+    ndarray, shape (d, p)
+    """
+    frac = np.atleast_2d(np.asarray(fraction, dtype=float))
+    dist = np.asarray(distance_m, dtype=float)
+    near = np.abs(dist[:, None] - dist[None, :]) <= 0.5 * float(window_m) * (1 + 1e-12)
+    return frac @ near.T / near.sum(axis=1)
+
+
 def best_distances(
-    fraction, distance_m, *, tolerance: float = BEST_TOLERANCE, band: float = BAND_TOLERANCE
+    fraction,
+    distance_m,
+    *,
+    window_m: float = 0.0,
+    tolerance: float = BEST_TOLERANCE,
+    band: float = BAND_TOLERANCE,
 ):
     """The best AOT distance per depth and the band of good ones.
 
-    The best is the **shortest** distance whose fraction is within ``tolerance`` (relative) of
-    the largest fraction of that depth, so that a flat optimum does not make the answer jump
-    between neighbouring depths; the band is the run of neighbouring distances around the best
-    whose fractions all stay within ``band`` of the largest (a contiguous interval: the map
-    is jagged, and distances outside the run may be far worse).
+    Both are taken on the *score*, the fraction averaged over a window of distances
+    (:func:`placement_score`; the AOT analyses use a quarter wavelength of the tool's
+    frequency, docs/models/aot-criterion.md). The best is the **shortest** distance whose
+    score is within ``tolerance`` (relative) of the largest score of that depth, so that a
+    flat optimum does not make the answer jump between distances far apart; the band is the
+    run of neighbouring distances around the best whose scores all stay within ``band`` of
+    the largest (a contiguous interval: distances outside the run may be far worse).
 
     Parameters
     ----------
@@ -229,10 +375,12 @@ def best_distances(
         Dynamic fraction per depth and distance [-].
     distance_m : array_like, shape (p,)
         Distances [m], ascending.
+    window_m : float
+        Width of the averaging window [m] (0: the fraction itself).
     tolerance : float
-        Share of the best fraction within which the shortest distance is taken [-].
+        Share of the best score within which the shortest distance is taken [-].
     band : float
-        Share of the best fraction that defines the band [-].
+        Share of the best score that defines the band [-].
 
     Returns
     -------
@@ -241,12 +389,13 @@ def best_distances(
     band_m : ndarray, shape (d, 2)
         Shortest and longest distance of the contiguous band around the best [m].
     """
-    frac = np.atleast_2d(np.asarray(fraction, dtype=float))
     dist = np.asarray(distance_m, dtype=float)
-    top = frac.max(axis=1, keepdims=True)
-    near = frac >= top * (1.0 - tolerance)
+    score = placement_score(fraction, dist, window_m)
+    top = score.max(axis=1, keepdims=True)
+    # a relative margin of 1e-12 keeps equal scores equal after the averaging's round-off
+    near = score >= top * (1.0 - tolerance) - 1e-12 * top
     best_index = np.argmax(near, axis=1)
-    inside = frac >= top * (1.0 - band)
+    inside = score >= top * (1.0 - band) - 1e-12 * top
     positions = np.arange(dist.size)[None, :]
     # the run of `inside` around the best: bounded by the nearest outside points on each side
     outside_left = np.where(~inside & (positions < best_index[:, None]), positions, -1)
@@ -256,8 +405,57 @@ def best_distances(
     return dist[best_index], np.stack([dist[lo], dist[hi]], axis=1)
 
 
+def best_window_m(model, frequency_hz: float) -> float:
+    """The averaging window of the best distance: a quarter wavelength ``c / (4 f)`` of the
+    tool's frequency in the top drill pipe (its axial wave speed ``c``) [m].
+
+    Parameters
+    ----------
+    model : drillwave.model.StringModel
+        Axial model (its line's wave speed of element 0).
+    frequency_hz : float
+        Tool frequency [Hz], > 0.
+    """
+    return float(model.line.wave_speed_m_s[0]) / (4.0 * float(frequency_hz))
+
+
+def dynamic_share(force_top_n, force_bottom_n, limit_n, *, criterion: str) -> np.ndarray:
+    """Share of each element's length in dynamic friction [-], in [0, 1] (broadcasting).
+
+    ``stand``: the force amplitude is taken linear along the element between its two ends, and
+    the share is the part of the element where it reaches the element's limit
+    (``μ_s N′ L_ref``, constant along the element): the freed length is then resolved below
+    the element length, so that it converges with the mesh (docs/models/aot-criterion.md).
+    ``element``: Shor (2016) eq. 4.11 as printed, all or nothing: 1 where the mean of ``|F|`` at
+    the two ends reaches ``μ_s F_n``.
+
+    Parameters
+    ----------
+    force_top_n, force_bottom_n : array_like, shape (n, ...)
+        ``|F|`` at the top and the bottom end of each element [N].
+    limit_n : array_like, shape (n,)
+        Static-friction limit of each element [N] (:func:`friction_limit_n`).
+    criterion : {'stand', 'element'}
+
+    Returns
+    -------
+    ndarray, shape (n, ...)
+    """
+    top = np.abs(np.asarray(force_top_n))
+    bottom = np.abs(np.asarray(force_bottom_n))
+    limit = np.asarray(limit_n, dtype=float)
+    limit = limit.reshape(limit.shape + (1,) * (top.ndim - 1))
+    if criterion == "element":
+        return (0.5 * (top + bottom) >= limit).astype(float)
+    hi, lo = np.maximum(top, bottom), np.minimum(top, bottom)
+    span = hi - lo
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+        partial = np.clip((hi - limit) / span, 0.0, 1.0)
+    return np.where(span > 0, partial, (hi >= limit).astype(float))
+
+
 def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:
-    """Length-weighted fraction of elements in dynamic friction [-], over axis 0.
+    """Length-weighted fraction of the string in dynamic friction [-], over axis 0.
 
     With ``normal_force_n`` only elements in wall contact (``N > 0``) count, in the numerator
     and the denominator: the fraction of the string held by wall friction that the tool frees.
@@ -267,8 +465,9 @@ def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:
 
     Parameters
     ----------
-    dynamic : array_like of bool, shape (n, ...)
-        Whether each element is in dynamic friction (eq. 4.11, :func:`dynamic_friction`).
+    dynamic : array_like of bool or float, shape (n, ...)
+        Whether each element is in dynamic friction (eq. 4.11, :func:`dynamic_friction`), or
+        the share of its length that is (:func:`dynamic_share`).
     length_m : array_like, shape (n,)
         Element lengths [m], the weights.
     normal_force_n : array_like, shape (n,), optional
@@ -279,16 +478,17 @@ def dynamic_fraction(dynamic, length_m, normal_force_n=None) -> np.ndarray:
     ndarray, shape (...), or float
         Fraction in [0, 1] [-].
     """
-    dyn = np.asarray(dynamic, dtype=bool)
+    dyn = np.asarray(dynamic)
+    share = dyn.astype(float) if dyn.dtype == bool else np.asarray(dyn, dtype=float)
     length = np.asarray(length_m, dtype=float)
     if normal_force_n is not None:
         length = length * (np.asarray(normal_force_n, dtype=float) > 0.0)
         if not np.any(length > 0):
-            return np.ones(dyn.shape[1:]) if dyn.ndim > 1 else np.float64(1.0)
-    length = np.broadcast_to(length.reshape(length.shape + (1,) * (dyn.ndim - 1)), dyn.shape)
+            return np.ones(share.shape[1:]) if share.ndim > 1 else np.float64(1.0)
+    length = np.broadcast_to(length.reshape(length.shape + (1,) * (share.ndim - 1)), share.shape)
     # The same reduction above and below the line, so that an all-dynamic string gives 1.0
     # exactly rather than 1 + 1 ulp.
-    return np.sum(np.where(dyn, length, 0.0), axis=0) / np.sum(length, axis=0)
+    return np.sum(np.where(share >= 1.0, length, length * share), axis=0) / np.sum(length, axis=0)
 
 
 # ---------------------------------------------------------------------------------------------

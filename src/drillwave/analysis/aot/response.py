@@ -7,15 +7,24 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.analysis.aot.criterion import (
+    amplitude_rule_of,
     case_tools,
     criterion_of,
     dynamic_fraction,
+    dynamic_share,
     element_force_amplitude,
+    force_model_of,
     friction_limit_n,
     quasi_static_reach,
+    tool_sources,
 )
-from drillwave.analysis.coulomb import self_consistent_response
-from drillwave.frequency.solve import Source, solve
+from drillwave.analysis.coulomb import (
+    AOT_TOLERANCE,
+    DEFAULT_START_AMPLITUDE_M,
+    self_consistent_response,
+    serial_sweeps,
+)
+from drillwave.frequency.solve import solve
 from drillwave.model import as_model
 from drillwave.results import Result
 
@@ -46,7 +55,8 @@ class AotResponse(Result):
         μ_s per element [-].
     dynamic : ndarray of bool (n,)
         Whether the force reaching each element is at least its static-friction limit
-        (:func:`~drillwave.analysis.aot.criterion.friction_limit_n`).
+        (:func:`~drillwave.analysis.aot.criterion.friction_limit_n`) over at least half its
+        length (the mean of ``|F|`` at its ends reaches it).
     dynamic_fraction : float
         Length-weighted fraction of the string in wall contact that is in dynamic friction
         [-] (see :func:`dynamic_fraction`).
@@ -74,6 +84,8 @@ class AotResponse(Result):
     iterations : tuple of int
         Solves per frequency (1 each with the fixed amplitude).
     converged : bool
+        Whether every frequency's iteration reached :data:`~drillwave.analysis.coulomb.
+        AOT_TOLERANCE`.
     criterion : {'stand', 'element'}
         How the static-friction limit was taken.
     reference_length_m : float
@@ -84,6 +96,26 @@ class AotResponse(Result):
         Length of string above and below the (first) tool that its force can drag against the
         accumulated static friction, the string taken as rigid [m]
         (:func:`~drillwave.analysis.aot.criterion.quasi_static_reach`).
+    force_model : {'pair', 'external'}
+        How the tools' force acts (:func:`~drillwave.analysis.aot.criterion.force_model_of`).
+    amplitude : {'self_consistent', 'fixed'}
+        Amplitude rule of the Coulomb equivalent.
+    amplitude_floor_m : float
+        Floor of the self-consistent amplitude [m].
+    residual : tuple of float
+        Final ``max |(|U| − X)/X|`` over the elements in contact, per frequency [-].
+    amplitude_m : ndarray (n, k) or None
+        The amplitude X the Coulomb damping was formed with, per frequency [m] (None without
+        Coulomb damping).
+    friction_relief_n : float
+        Static friction removed, ``Σ (μ_s − μ_k) F_n`` over the freed elements in contact [N]
+        (the first-order hookload / WOB gain while sliding).
+    fixed_amplitude_m : float or None
+        ``damping.axial_amplitude`` [m] (None without Coulomb damping).
+    dynamic_share : ndarray (n,) or None
+        Share of each element's length in dynamic friction [-]
+        (:func:`~drillwave.analysis.aot.criterion.dynamic_share`); ``dynamic`` is
+        ``share ≥ 1/2``.
     """
 
     bit_depth_m: float
@@ -121,6 +153,14 @@ class AotResponse(Result):
     reference_length_m: float = 0.0
     friction_limit_n: np.ndarray | None = None
     quasi_static_reach_m: tuple = ()
+    force_model: str = "external"
+    amplitude: str = "fixed"
+    amplitude_floor_m: float = 0.0
+    residual: tuple = ()
+    amplitude_m: np.ndarray | None = None
+    friction_relief_n: float = 0.0
+    fixed_amplitude_m: float | None = None
+    dynamic_share: np.ndarray | None = None
 
     def to_json(self) -> dict:
         """Plain JSON: node arrays (n+1) and element arrays (n); per-tool lists."""
@@ -135,6 +175,7 @@ class AotResponse(Result):
             "normal_force_n": self.normal_force_n.tolist(),
             "static_friction": self.static_friction.tolist(),
             "dynamic": [bool(d) for d in self.dynamic],
+            "dynamic_share": [] if self.dynamic_share is None else self.dynamic_share.tolist(),
             "dynamic_fraction": float(self.dynamic_fraction),
             "dynamic_fraction_of_string": float(self.dynamic_fraction_of_string),
             "aot_name": list(self.aot_names),
@@ -158,6 +199,12 @@ class AotResponse(Result):
             "friction_limit_n": []
             if self.friction_limit_n is None
             else self.friction_limit_n.tolist(),
+            "force_model": self.force_model,
+            "amplitude": self.amplitude,
+            "amplitude_floor_m": float(self.amplitude_floor_m),
+            "residual": [float(r) for r in self.residual],
+            "coulomb_amplitude_m": [] if self.amplitude_m is None else self.amplitude_m.tolist(),
+            "friction_relief_n": float(self.friction_relief_n),
         }
 
     def to_dataframe(self):
@@ -205,6 +252,7 @@ class AotResponse(Result):
         -------
         str
         """
+        from drillwave.analysis.aot.summary import assumption_lines
         from drillwave.results import heading
         from drillwave.units import display_units, from_si
 
@@ -223,15 +271,31 @@ class AotResponse(Result):
             self.aot_names, self.aot_force_n, self.aot_frequency_hz, self.aot_md_m, strict=True
         ):
             lines.append(
-                f"  {name}: {from_si(force, 'force', f):.2f} {f} at {freq:g} Hz, MD "
+                f"  {name}: {from_si(force, 'force', f):.3g} {f} at {freq:g} Hz, MD "
                 f"{from_si(md, 'length', length):.1f} {length}"
             )
-        criterion = (
-            f"per {from_si(self.reference_length_m, 'length', length):.0f} {length} of string"
-            if self.criterion == "stand"
-            else "per element (eq. 4.11 as printed)"
+        small = "mm" if self.display_units(units) == "si" else "in"
+        lines.append(
+            f"  static friction removed {from_si(self.friction_relief_n, 'force', f):.3g} {f} "
+            "(≈ the WOB gain at the same slack-off); displacement amplitude at the tool "
+            f"{from_si(float(self.displacement_m[self.aot_nodes[0]]), 'length', small):.3g} "
+            f"{small}, at the bit {from_si(float(self.displacement_m[-1]), 'length', small):.3g} "
+            f"{small}"
         )
-        lines.append(f"  static-friction limit {criterion}")
+        lines.extend(
+            assumption_lines(
+                units=self.display_units(units),
+                criterion=self.criterion,
+                reference_length_m=self.reference_length_m,
+                force_model=self.force_model,
+                amplitude=self.amplitude,
+                amplitude_floor_m=self.amplitude_floor_m,
+                fixed_amplitude_m=self.fixed_amplitude_m,
+                iterations=np.asarray(self.iterations, dtype=int),
+                residual=np.asarray(self.residual or (0.0,), dtype=float),
+                tolerance=AOT_TOLERANCE,
+            )
+        )
         if self.quasi_static_reach_m:
             above, below = (from_si(x, "length", length) for x in self.quasi_static_reach_m)
             lines.append(
@@ -271,6 +335,8 @@ def aot_response(
     bit_depth_m: float | None = None,
     criterion: str | None = None,
     reference_length_m: float | None = None,
+    amplitude: str | None = None,
+    force_model: str | None = None,
 ) -> AotResponse:
     """The axial response of the string to all AOTs of ``case`` (Shor 2016 §4.4.3–4.5).
 
@@ -286,6 +352,16 @@ def aot_response(
     reference_length_m : float, optional
         Reference length of the ``stand`` criterion [m]; default the case's
         ``aot.reference_length``, else one stand (three joints of the top drill pipe).
+    amplitude : {'self_consistent', 'fixed'}, optional
+        Amplitude of the Coulomb equivalent (Shor 2016 eq. 4.5): iterated to the computed
+        amplitude per element (:mod:`drillwave.analysis.coulomb`, from 1 mm, to 1 %) or the
+        case's ``damping.axial_amplitude``; default the case's ``aot.amplitude``
+        (``self_consistent``). Each tool frequency is iterated with its own tools.
+    force_model : {'pair', 'external'}, optional
+        ``pair``: −F at the tool's node and +F at the node below its shock sub (the pump-open
+        force on both ends of the shock sub); ``external``: +F at the tool's node (eq. 4.6).
+        Default the case's ``aot.force_model``, else ``pair`` when a shock sub sits directly
+        below every tool (:func:`~drillwave.analysis.aot.criterion.force_model_of`).
 
     Returns
     -------
@@ -295,13 +371,17 @@ def aot_response(
     ------
     InputError
         No AOT in the string; no friction section; a bit depth the string cannot reach; an AOT
-        force or frequency that is not > 0.
+        force or frequency that is not > 0; ``force_model='pair'`` for a tool without a shock
+        sub below it.
     """
     model = as_model(case, bit_depth_m=bit_depth_m, motion="axial")
     case = model.case
     case_tools(case)  # a case without AOTs is refused before any work
     rule, reference = criterion_of(case, criterion, reference_length_m)
+    rule_of_amplitude = amplitude_rule_of(case, amplitude)
     tools = model.aots
+    forces = force_model_of(case, tools, force_model)
+    floor = case.aot.amplitude_floor
     grid = model.grid
     wall = model.wall
     normal, mu_s = wall.normal_force_n, wall.static
@@ -312,16 +392,23 @@ def aot_response(
     disp = np.zeros((n + 1, len(freqs)), dtype=complex)
     force = np.zeros((n + 1, len(freqs)), dtype=complex)
     el_force = np.zeros((n, len(freqs)))
-    iterations = []
-    converged = True
+    ends = np.zeros((2, n))  # |F| at the top and the bottom of each element, summed
+    x_used = np.zeros((n, len(freqs)))
+    iterations, residuals = [], []
     for k, f in enumerate(freqs):
-        sources = [
-            Source(node, t.force_n)
-            for t, node in zip(tools, nodes, strict=True)
-            if t.frequency_hz == f
-        ]
-        if model.damping.self_consistent:
-            resp, its, ok = self_consistent_response(model, [f], sources)
+        sources = [s for t in tools if t.frequency_hz == f for s in tool_sources(t, grid, forces)]
+        if rule_of_amplitude == "self_consistent":
+            with serial_sweeps(1):
+                found = self_consistent_response(
+                    model,
+                    [f],
+                    sources,
+                    tol=AOT_TOLERANCE,
+                    amplitude_floor_m=floor,
+                    initial_amplitude_m=DEFAULT_START_AMPLITUDE_M,
+                )
+            resp, its, res = found.response, found.iterations, found.residual
+            x_used[:, k] = found.amplitude_m[:, 0]
         else:
             damping = model.damping_per_length([f])
             resp = solve(
@@ -333,12 +420,14 @@ def aot_response(
                 sources=sources,
                 damping_per_length=damping,
             )
-            its, ok = 1, True
+            its, res = 1, 0.0
+            x_used[:, k] = model.damping.displacement_amplitude_m
         iterations.append(its)
-        converged = converged and ok
+        residuals.append(res)
         disp[:, k] = resp.displacement[:, 0]
         force[:, k] = resp.force[:, 0]
         el_force[:, k] = element_force_amplitude(resp.force, resp.force_above)[:, 0]
+        ends += np.abs([resp.force[:-1, 0], resp.force_above[1:, 0]])
     omega = 2 * np.pi * np.asarray(freqs)
     disp_amp = np.abs(disp).sum(axis=1)
     force_amp = np.abs(force).sum(axis=1)
@@ -346,7 +435,9 @@ def aot_response(
     limit = friction_limit_n(
         normal, grid.length_m, mu_s, criterion=rule, reference_length_m=reference
     )
-    dyn = element_amp >= limit
+    share = dynamic_share(ends[0], ends[1], limit, criterion=rule)
+    dyn = share >= 0.5  # for |F| linear along the element: its mean reaches the limit
+    coulomb = model.damping.coulomb
     return AotResponse(
         bit_depth_m=float(grid.bit_depth_m),
         md_m=np.asarray(grid.node_md_m, dtype=float),
@@ -359,8 +450,8 @@ def aot_response(
         normal_force_n=normal,
         static_friction=mu_s,
         dynamic=dyn,
-        dynamic_fraction=float(dynamic_fraction(dyn, grid.length_m, normal)),
-        dynamic_fraction_of_string=float(dynamic_fraction(dyn, grid.length_m)),
+        dynamic_fraction=float(dynamic_fraction(share, grid.length_m, normal)),
+        dynamic_fraction_of_string=float(dynamic_fraction(share, grid.length_m)),
         aot_names=tuple(t.name for t in tools),
         aot_force_n=tuple(t.force_n for t in tools),
         aot_frequency_hz=tuple(t.frequency_hz for t in tools),
@@ -376,19 +467,23 @@ def aot_response(
         north_m=np.asarray(grid.north_m, dtype=float),
         east_m=np.asarray(grid.east_m, dtype=float),
         operating_mode=wall.mode,
-        self_consistent=bool(model.damping.self_consistent),
+        self_consistent=rule_of_amplitude == "self_consistent" and coulomb,
         iterations=tuple(iterations),
-        converged=converged,
+        converged=all(r <= AOT_TOLERANCE for r in residuals),
         criterion=rule,
         reference_length_m=reference,
         friction_limit_n=limit,
         quasi_static_reach_m=quasi_static_reach(
             normal, mu_s, grid.length_m, nodes[0], tools[0].force_n
         ),
+        force_model=forces,
+        amplitude=rule_of_amplitude,
+        amplitude_floor_m=floor,
+        residual=tuple(float(r) for r in residuals),
+        amplitude_m=x_used if coulomb else None,
+        friction_relief_n=float(np.sum(share * (mu_s - wall.kinetic) * normal)),
+        dynamic_share=share,
+        fixed_amplitude_m=model.damping.displacement_amplitude_m if coulomb else None,
         case_units=case.units,
         case_label=case.name,
     )
-
-
-# ---------------------------------------------------------------------------------------------
-# Placement map
