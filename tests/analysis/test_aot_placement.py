@@ -463,3 +463,18 @@ def test_single_column_iteration_is_the_response_iteration(case):
     )
     assert col.iterations[0] == found.iterations
     np.testing.assert_allclose(col.amplitude_m[:, 0], found.amplitude_m[:, 0], rtol=1e-9)
+
+
+def test_an_unconverged_amplitude_is_a_warning(case, monkeypatch):
+    # Three solves cannot reach 1 % from a 1 mm start (the residual after three is ~0.9): the
+    # map and the response say so in a warning (JSON and summary), and converged is False.
+    import drillwave.analysis.coulomb as coulomb
+
+    monkeypatch.setattr(coulomb, "DEFAULT_MAX_ITERATIONS", 3)
+    p = aot(case, bit_depths_m=[3000.0], aot_distances_m=[100.0, 300.0])
+    assert not p.converged and p.iterations.max() == 3
+    assert any("did not converge at 2 of 2" in w for w in p.to_json()["warnings"])
+    r = aot_response(case)
+    assert not r.converged
+    assert "warning: the self-consistent Coulomb amplitude did not converge" in r.summary()
+    assert "NOT converged" in r.summary()

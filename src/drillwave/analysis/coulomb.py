@@ -505,7 +505,8 @@ def self_consistent_columns(
     contact = contact_elements(model)
     x = _start(model, initial_amplitude_m, n, m, floor)
 
-    upper = _upper_of(model, p, f, contact, nodes, x)
+    with serial_sweeps(1):
+        upper = _upper_of(model, p, f, contact, nodes, x)
 
     def run(columns, amplitude):
         damping = model.damping_per_length(

@@ -435,6 +435,10 @@ class UpperPart:
         ``log(λ_i / λ_k)`` for the nodes ``i < k`` above the cut.
     node_load : ndarray (k,) complex
         Lumped dynamic stiffness of the nodes above the cut [N/m].
+    below : LineParameters
+        The line from the cut down (elements ``k..n−1``).
+    top : Attachment
+        The part above as an attachment (:meth:`Attachment.impedance` of :attr:`stiffness`).
     """
 
     node: int
@@ -445,6 +449,8 @@ class UpperPart:
     upper_f: np.ndarray
     log_ratio: np.ndarray
     node_load: np.ndarray
+    below: LineParameters
+    top: Attachment
 
 
 def upper_part(
@@ -492,6 +498,14 @@ def upper_part(
             parameter="node",
         )
     log_ratio = np.cumsum(ns.upper_log_ratio[:k, 0][::-1])[::-1]
+    below = LineParameters(
+        p.length_m[k:],
+        p.stiffness[k:],
+        p.inertia_per_length[k:],
+        p.loss_factor[k:],
+        p.spring[k:],
+        p.node_mass[k:],
+    )
     return UpperPart(
         k,
         float(ns.frequency_hz[0]),
@@ -501,6 +515,8 @@ def upper_part(
         ns.upper_f[: k + 1, 0].copy(),
         log_ratio,
         ns.node_load[:k, 0].copy(),
+        below,
+        Attachment.impedance(lambda omega: np.full(np.shape(omega), stiffness)),
     )
 
 
@@ -590,16 +606,9 @@ def greens_columns(
                 "and every source node at or below its node",
                 parameter="upper",
             )
-        line = LineParameters(
-            p.length_m[cut:],
-            p.stiffness[cut:],
-            p.inertia_per_length[cut:],
-            p.loss_factor[cut:],
-            p.spring[cut:],
-            p.node_mass[cut:],
-        )
-        stiffness = upper.stiffness
-        line_top = Attachment.impedance(lambda omega: np.full(np.shape(omega), stiffness))
+        if upper.below.n_elements != n - cut:
+            raise InputError("upper is the upper_part of another line", parameter="upper")
+        line, line_top = upper.below, upper.top
         c = c[cut:]
         nodes_in = nodes_in - cut
     ns = node_dynamic_stiffness(

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis import coulomb
 from drillwave.analysis.aot.criterion import (
     LATERAL_INCLINATION_DEG,
     MOVE_MODES,
@@ -25,6 +26,7 @@ from drillwave.analysis.aot.criterion import (
     friction_limit_n,
     shock_sub_below,
 )
+from drillwave.analysis.aot.summary import not_converged_warning
 from drillwave.analysis.coulomb import (
     AOT_TOLERANCE,
     DEFAULT_START_AMPLITUDE_M,
@@ -472,7 +474,7 @@ def aot(
     pick = np.searchsorted(distances, best) if np.all(np.diff(distances) > 0) else None
     if pick is None:
         pick = np.array([int(np.flatnonzero(distances == b)[0]) for b in best])
-    return AotPlacementResult(
+    result = AotPlacementResult(
         bit_depth_m=depths,
         aot_distance_m=distances,
         dynamic_fraction=fractions,
@@ -493,9 +495,11 @@ def aot(
         friction_relief_n=relief,
         best_friction_relief_n=relief[np.arange(depths.size), pick],
         fixed_amplitude_m=(case.damping.axial_amplitude if case.damping.coulomb else None),
+        best_window_m=window,
         case_units=case.units,
         case_label=case.name,
     )
+    return result.with_warnings(not_converged_warning(result.residual))
 
 
 @dataclass(frozen=True)
@@ -573,6 +577,7 @@ def _placement_one_depth(
             source=source,
             amplitude_floor_m=floor,
             initial_amplitude_m=_warm_start(previous, grid, DEFAULT_START_AMPLITUDE_M),
+            max_iterations=coulomb.DEFAULT_MAX_ITERATIONS,
             restart_amplitude_m=None if previous is None else DEFAULT_START_AMPLITUDE_M,
             **kwargs,
         )

@@ -6,6 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from drillwave.analysis import coulomb as coulomb_module
 from drillwave.analysis.aot.criterion import (
     amplitude_rule_of,
     case_tools,
@@ -18,6 +19,7 @@ from drillwave.analysis.aot.criterion import (
     quasi_static_reach,
     tool_sources,
 )
+from drillwave.analysis.aot.summary import not_converged_warning
 from drillwave.analysis.coulomb import (
     AOT_TOLERANCE,
     DEFAULT_START_AMPLITUDE_M,
@@ -406,6 +408,7 @@ def aot_response(
                     tol=AOT_TOLERANCE,
                     amplitude_floor_m=floor,
                     initial_amplitude_m=DEFAULT_START_AMPLITUDE_M,
+                    max_iterations=coulomb_module.DEFAULT_MAX_ITERATIONS,
                 )
             resp, its, res = found.response, found.iterations, found.residual
             x_used[:, k] = found.amplitude_m[:, 0]
@@ -438,7 +441,7 @@ def aot_response(
     share = dynamic_share(ends[0], ends[1], limit, criterion=rule)
     dyn = share >= 0.5  # for |F| linear along the element: its mean reaches the limit
     coulomb = model.damping.coulomb
-    return AotResponse(
+    result = AotResponse(
         bit_depth_m=float(grid.bit_depth_m),
         md_m=np.asarray(grid.node_md_m, dtype=float),
         element_md_m=np.asarray(grid.element_md_m, dtype=float),
@@ -487,3 +490,4 @@ def aot_response(
         case_units=case.units,
         case_label=case.name,
     )
+    return result.with_warnings(not_converged_warning(np.asarray(residuals)))

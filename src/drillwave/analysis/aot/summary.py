@@ -90,3 +90,31 @@ def assumption_lines(
         f"  AOT force: {force}",
         f"  Coulomb amplitude: {rule}",
     ]
+
+
+def not_converged_warning(residual) -> str:
+    """The warning of a self-consistent amplitude that did not converge, or ``""``.
+
+    Parameters
+    ----------
+    residual : array_like or None
+        Final relative residual per column (position or frequency) [-].
+
+    Returns
+    -------
+    str
+    """
+    from drillwave.analysis.coulomb import AOT_TOLERANCE
+
+    if residual is None:
+        return ""
+    res = np.asarray(residual, dtype=float).ravel()
+    bad = int(np.sum(res > AOT_TOLERANCE))
+    if bad == 0:
+        return ""
+    return (
+        f"the self-consistent Coulomb amplitude did not converge at {bad} of {res.size} "
+        f"positions or frequencies (largest residual {float(res.max()):.2g}, aim "
+        f"{AOT_TOLERANCE:g}): their damping follows an amplitude up to that share off the "
+        "computed one"
+    )
