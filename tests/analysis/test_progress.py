@@ -41,7 +41,7 @@ def test_lines_on_the_stream_when_asked():
 
 def test_a_short_run_prints_nothing_with_the_default_thresholds():
     stream = io.StringIO()
-    with progress.reporting(stream):  # 2 s before the first line: a 3-depth map is shorter
+    with progress.reporting(stream):  # 5 s before the first line: a 3-depth map is shorter
         run = progress.Progress("test", 3)
         run.advance()
         run.done()

@@ -141,8 +141,10 @@ def test_modes_figure(modes_result, units):
         assert label == expected
     title = ax.get_title()
     assert title.startswith(f"vibounce: Axial modes, top {r.top}, bit {r.bit}, bit at ")
-    # the damping with its value in the case file's unit (N·s/m² in either system)
-    assert "damping: constant 50 N·s/m²" in title
+    # the damping with its value, in lbf·s/ft² in an oilfield figure (no SI there):
+    # 50 N·s/m² × 0.3048² m²/ft² / 4.448 N/lbf = 1.04 lbf·s/ft²
+    level = {"si": "50 N·s/m²", "oilfield": "1.04 lbf·s/ft²"}[units]
+    assert f"damping: constant {level}" in title
     shown = np.isfinite(damped)
     assert ("damped peaks at the bit (dots)" in title) == bool(np.any(shown))
     assert ("no damped peak of these modes at the bit" in title) == (not np.any(shown))
@@ -248,8 +250,9 @@ def test_spectra_map(spectra_result, units):
     # a unit force at the bit: the colour bar says the map is per unit force
     unit = {"si": "m/s^2 per N", "oilfield": "ft/s^2 per lbf"}[units]
     assert fig.axes[1].get_ylabel() == f"|acceleration| per unit force at the bit [{unit}]"
+    level = {"si": "50 N·s/m²", "oilfield": "1.04 lbf·s/ft²"}[units]  # as in the modes figure
     assert ax.get_title() == (
-        "vibounce: axial acceleration at the bit\ntop rig, bit rock; damping: constant 50 N·s/m²"
+        f"vibounce: axial acceleration at the bit\ntop rig, bit rock; damping: constant {level}"
     )
 
 
@@ -266,7 +269,7 @@ def test_spectra_single_depth_is_a_curve(vibounce):
     assert ax.get_ylabel() == "|acceleration| per unit force at the bit [ft/s^2 per lbf]"
     assert ax.get_title() == (
         "vibounce: axial acceleration at the bit, bit at 8484.25 ft\n"
-        "top rig, bit rock; damping: constant 50 N·s/m²"
+        "top rig, bit rock; damping: constant 1.04 lbf·s/ft²"  # oilfield figure
     )
 
 
@@ -297,7 +300,7 @@ def test_spectra_titles_show_the_sensor_in_the_display_units(vibounce, where):
     title = formations.plot().axes[0].get_title()
     assert title == (
         f"vibounce: axial acceleration at {in_ft}, bit at 8487.2 ft\n"
-        "top rig, bit rock; damping: constant 50 N·s/m²"
+        "top rig, bit rock; damping: constant 1.04 lbf·s/ft²"  # oilfield figure
     )
     assert formations.to_json()["sensor"] == in_m.removeprefix("the ")
 

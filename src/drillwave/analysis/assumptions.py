@@ -45,7 +45,15 @@ damping part of an end attachment (the rig's ``c``, or another damped top or bit
 _CONSTANT_KIND = {"axial": "damping_per_length", "torsional": "torsional_damping_per_length"}
 """Unit kind (:data:`drillwave.units.DEFAULT_UNITS`) of a constant level by motion."""
 
-_SHOWN = {"N.s/m2": "N·s/m²", "N.m.s/m": "N·m·s/m"}
+_FIGURE_UNIT = {"axial": "lbf*s/ft^2", "torsional": "ft*lbf*s/ft"}
+"""The unit of a constant level in an oilfield figure (no SI there)."""
+
+_SHOWN = {
+    "N.s/m2": "N·s/m²",
+    "N.m.s/m": "N·m·s/m",
+    "lbf*s/ft^2": "lbf·s/ft²",
+    "ft*lbf*s/ft": "ft·lbf·s/ft",
+}
 """How a unit of :data:`drillwave.units.DEFAULT_UNITS` is written in texts."""
 
 
@@ -177,18 +185,23 @@ class DampingAssumptions:
             parts.append(f"none below {span} Hz")
         return ", ".join(parts)
 
-    def text(self, units: str = "si", *, constant: bool = True) -> str:
+    def text(self, units: str = "si", *, constant: bool = True, figure: bool = False) -> str:
         """The damping for a summary or a title: ``damping: loss factor 0.04 + constant 50
         N·s/m² + mud + Coulomb (reversing, X = 0.5 in)``, or ``no damping``.
 
         Parameters
         ----------
         units : {'si', 'oilfield'}
-            Unit system of the constant level (the unit a case file of that system writes it
-            in, :data:`drillwave.units.DEFAULT_UNITS`: N·s/m² in either) and the amplitude.
+            Unit system of the constant level and the amplitude. A summary gives the level in
+            the unit a case file of that system writes it in
+            (:data:`drillwave.units.DEFAULT_UNITS`: N·s/m² in either, the number the user
+            wrote); a figure (``figure``) in that system's own unit, lbf·s/ft² for oilfield
+            (as the bounce diagram's legend).
         constant : bool
             Give the constant level's value (False where the analysis names its levels
             itself, as a bounce diagram's curves do).
+        figure : bool
+            For a figure's title (the level in lbf·s/ft² in an oilfield one); default False.
 
         Returns
         -------
@@ -213,6 +226,8 @@ class DampingAssumptions:
             elif name == "constant" and constant and self.constant_per_length is not None:
                 kind = _CONSTANT_KIND[self.motion]
                 unit = DEFAULT_UNITS[units][kind]  # the unit a case file writes it in
+                if figure and units == "oilfield":
+                    unit = _FIGURE_UNIT[self.motion]
                 level = float(from_si(self.constant_per_length, kind, unit))
                 shown.append(f"constant {level:.3g} {_SHOWN.get(unit, unit)}")
             elif name == "Coulomb":

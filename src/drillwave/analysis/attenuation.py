@@ -124,7 +124,7 @@ class _Assumptions:
     """``assumptions_text()`` of a result with ``top``, ``bit``, ``damping_sources`` and
     ``damping_assumptions``."""
 
-    def assumptions_text(self, units: str | None = None) -> str:
+    def assumptions_text(self, units: str | None = None, *, figure: bool = False) -> str:
         """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping: mud
         + Coulomb (reversing, X = 0.5 in)`` (what the result recorded; empty when it recorded
         neither).
@@ -133,6 +133,8 @@ class _Assumptions:
         ----------
         units : {'si', 'oilfield'}, optional
             Unit system of the damping values; None for the case's.
+        figure : bool
+            For a figure's title (:meth:`DampingAssumptions.text`); default False.
 
         Returns
         -------
@@ -145,7 +147,7 @@ class _Assumptions:
         if self.top is not None and self.bit is not None:
             parts.append(f"top {self.top}, bit {self.bit}")
         if self.damping_assumptions is not None:
-            parts.append(self.damping_assumptions.text(shown))
+            parts.append(self.damping_assumptions.text(shown, figure=figure))
         elif self.damping_sources is not None:
             parts.append(damping_sources_text(self.damping_sources))
         return "; ".join(parts)
@@ -340,7 +342,7 @@ class AttenuationResult(_Assumptions, Result):
         if assumed:
             lines.append(f"  {assumed} (the Coulomb part × each curve's scale)")
         deepest = int(np.argmax(self.bit_depth_m))
-        at = length_text(float(self.bit_depth_m[deepest]), shown)
+        at = _depth_text(self.bit_depth_m[deepest], shown)
         for label, z in self.attenuation.items():
             z = np.asarray(z, dtype=float)
             lines.append(
@@ -526,12 +528,12 @@ class RecorderResult(_Assumptions, Result):
             lines.append(f"  {assumed}")
         for what, i in (("largest", int(np.argmax(g))), ("smallest", int(np.argmin(g)))):
             lines.append(
-                f"  {what} with the bit at {length_text(float(self.bit_depth_m[i]), shown)}: "
+                f"  {what} with the bit at {_depth_text(self.bit_depth_m[i], shown)}: "
                 f"{g[i]:.3f} g peak, {rms[i]:.3f} g RMS"
             )
         deepest = int(np.argmax(self.bit_depth_m))
         lines.append(
-            f"  with the bit at {length_text(float(self.bit_depth_m[deepest]), shown)}: "
+            f"  with the bit at {_depth_text(self.bit_depth_m[deepest], shown)}: "
             f"{g[deepest]:.3f} g peak, {rms[deepest]:.3f} g RMS"
         )
         return "\n".join(lines)
@@ -591,6 +593,15 @@ def _aot_frequency(case: Case, where: str = "frequency_hz") -> float:
             parameter=where,
         )
     return freqs.pop()
+
+
+def _depth_text(depth_m: float, units: str) -> str:
+    """A bit depth for a summary line, to 0.1 of the case's length unit: ``3452.3 ft``."""
+    from drillwave.results import length_unit
+    from drillwave.units import from_si
+
+    unit = length_unit(units)
+    return f"{float(from_si(float(depth_m), 'length', unit)):.1f} {unit}"
 
 
 def _force_text(force_n: float, units: str) -> str:

@@ -332,7 +332,7 @@ class ModesResult(Result):
         """Periods of the natural frequencies [s]."""
         return 1.0 / self.frequencies_hz
 
-    def damping_text(self, units: str | None = None) -> str:
+    def damping_text(self, units: str | None = None, *, figure: bool = False) -> str:
         """``"damping: constant 50 N·s/m² + Coulomb (reversing, X = 0.5 in)"``
         (:meth:`DampingAssumptions.text`), ``"damping: constant + mud"`` when only the sources
         were recorded (:func:`damping_sources_text`), ``"no damping"``; ``""`` when the
@@ -342,13 +342,15 @@ class ModesResult(Result):
         ----------
         units : {'si', 'oilfield'}, optional
             Unit system of the values; None for the case's.
+        figure : bool
+            For a figure's title (:meth:`DampingAssumptions.text`); default False.
 
         Returns
         -------
         str
         """
         if self.damping_assumptions is not None:
-            return self.damping_assumptions.text(self.display_units(units))
+            return self.damping_assumptions.text(self.display_units(units), figure=figure)
         return "" if self.damping_sources is None else damping_sources_text(self.damping_sources)
 
     def critical_speeds_rpm(self) -> np.ndarray:
@@ -504,8 +506,8 @@ class ModesResult(Result):
         if self.lobes and np.any(np.isfinite(critical)):
             reached = ", ".join(f"{v:.0f}" for v in critical[np.isfinite(critical)])
             lines.append(
-                f"  critical surface speeds: {reached} rpm (the bit's {self.lobes} lobes "
-                "excite these modes; avoid operating there)"
+                f"  critical surface speeds: {reached} rpm (where the bit's {self.lobes} lobes "
+                "excite these modes)"
             )
         return "\n".join(lines)
 

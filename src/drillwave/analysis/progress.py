@@ -4,10 +4,10 @@ An analysis that loops over bit depths (or another long axis) makes a :class:`Pr
 calls :meth:`Progress.advance` once per step. Nothing is printed unless the caller has turned
 reporting on with :func:`reporting` (the command line does, except with ``--json``; the Python
 API stays silent by default), and then only for runs that last: the first line comes after
-``after_s`` seconds (2 s by default) and the next ones at most every ``every_s`` seconds, so a
-short run prints nothing at all::
+``after_s`` seconds and the next ones at most every ``every_s`` seconds (5 s each by
+default), so a short run prints nothing at all::
 
-    spectra: 12/40 bit depths, 8 s, about 19 s left
+    spectra: 8/40 bit depths, 5 s, about 20 s left
     spectra: done, 40 bit depths in 26.4 s
 
 Reporting is a context variable (:mod:`contextvars`): it applies to the calls made inside the
@@ -28,10 +28,11 @@ from dataclasses import dataclass
 
 from drillwave.errors import number_argument
 
-DEFAULT_AFTER_S = 2.0
-"""Seconds a run lasts before its first progress line [s]."""
+DEFAULT_AFTER_S = 5.0
+"""Seconds a run lasts before its first progress line [s]: a default map (a few seconds)
+stays quiet, a fine one (``spectra --df 0.01``, about half a minute) reports."""
 
-DEFAULT_EVERY_S = 2.0
+DEFAULT_EVERY_S = 5.0
 """Seconds between progress lines [s]."""
 
 
@@ -57,9 +58,9 @@ def reporting(stream=None, *, after_s: float | None = None, every_s: float | Non
         Where the lines go; default ``sys.stderr`` (never stdout: the command line's results
         and JSON are there).
     after_s : float, optional
-        Seconds before a run's first line [s], ≥ 0; default :data:`DEFAULT_AFTER_S` (2 s).
+        Seconds before a run's first line [s], ≥ 0; default :data:`DEFAULT_AFTER_S` (5 s).
     every_s : float, optional
-        Seconds between lines [s], ≥ 0; default :data:`DEFAULT_EVERY_S` (2 s).
+        Seconds between lines [s], ≥ 0; default :data:`DEFAULT_EVERY_S` (5 s).
 
     Yields
     ------

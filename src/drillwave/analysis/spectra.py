@@ -709,7 +709,7 @@ class BitExcitation:
         why = zero_at_sensor(self.quantity, at, self.top, self.bit, self.motion)
         return None if why is None else why[0]
 
-    def assumptions_text(self, units: str | None = None) -> str:
+    def assumptions_text(self, units: str | None = None, *, figure: bool = False) -> str:
         """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping:
         constant 50 N·s/m²`` (with the Coulomb regime and amplitude where there is Coulomb
         damping, :class:`~drillwave.analysis.assumptions.DampingAssumptions`; what the result
@@ -719,6 +719,8 @@ class BitExcitation:
         ----------
         units : {'si', 'oilfield'}, optional
             Unit system of the damping values; None for the case's.
+        figure : bool
+            For a figure's title (:meth:`DampingAssumptions.text`); default False.
 
         Returns
         -------
@@ -732,7 +734,7 @@ class BitExcitation:
             parts.append(f"top {self.top}, bit {self.bit}")
         assumed = getattr(self, "damping_assumptions", None)
         if assumed is not None:
-            parts.append(assumed.text(shown))
+            parts.append(assumed.text(shown, figure=figure))
         elif self.damping_sources is not None:
             parts.append(damping_sources_text(self.damping_sources))
         return "; ".join(parts)

@@ -21,7 +21,7 @@ def _titled(result, head: str, units: str = "si") -> str:
     regime and amplitude) on the next lines."""
     if result.case_title:
         head = f"{result.case_title}: {head}"
-    extra = result.assumptions_text(units)
+    extra = result.assumptions_text(units, figure=True)
     return wrapped_title(f"{head}\n{extra}" if extra else head, 95)
 
 

@@ -160,7 +160,7 @@ def plot_bounce(result, ax=None, units: str = "si"):
     second = f"{result.lobes} lobes{spring}; shaded: phase > threshold"
     assumed = getattr(result, "damping_assumptions", None)
     if assumed is not None and assumed.coulomb_regime is not None:
-        second += f"\nadded to every level: {assumed.text(units, constant=False)}"
+        second += f"\nadded to every level: {assumed.text(units, constant=False, figure=True)}"
     critical = getattr(result, "critical_rpm_by_curve", None)
     if critical:
         speeds = sorted({round(v, 6) for curve in critical for v in curve})

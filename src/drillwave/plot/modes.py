@@ -77,7 +77,7 @@ def plot_modes(result, ax=None, units: str = "si"):
         if np.any(np.isfinite(damped))
         else f"no damped peak of these modes at {where} (damped out, or it hardly moves)"
     )
-    damping = result.damping_text(units)
+    damping = result.damping_text(units, figure=True)
     if damping:
         second += f"; {damping}"
     critical = result.critical_speeds_rpm()

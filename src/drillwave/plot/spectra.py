@@ -61,7 +61,7 @@ def spectra_title(result, units: str = "si", bit_depth_m: float | None = None) -
         head += f", bit at {length_text(bit_depth_m, units)}"
     if result.case_title:
         head = f"{result.case_title}: {head}"
-    assumptions = result.assumptions_text(units)
+    assumptions = result.assumptions_text(units, figure=True)
     return wrapped_title(f"{head}\n{assumptions}" if assumptions else head, 85)
 
 
