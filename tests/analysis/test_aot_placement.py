@@ -371,8 +371,16 @@ def test_force_model_rules(case, case_mapping):
     with pytest.raises(InputError) as err:
         aot_response(case_from_mapping(data))
     assert err.value.where == "aot.force_model"
+    moved_alone = aot(case, bit_depths_m=[2500.0], aot_distances_m=[100.0], move="source")
+    assert moved_alone.force_model == "external"  # the shock sub stays: no pair by default
     with pytest.raises(InputError) as err:
-        aot(case, bit_depths_m=[2500.0], aot_distances_m=[100.0], move="source")
+        aot(
+            case,
+            bit_depths_m=[2500.0],
+            aot_distances_m=[100.0],
+            move="source",
+            force_model="pair",
+        )
     assert err.value.parameter == "move"
     for bad, parameter in (
         ({"amplitude": "guess"}, "amplitude"),

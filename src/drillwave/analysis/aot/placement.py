@@ -368,7 +368,8 @@ def aot(
     force_model : {'pair', 'external'}, optional
         ``pair``: the pump-open force on both ends of the shock sub that moves with the tool;
         ``external``: Shor (2016) eq. 4.6's point force at the tool's lower end. Default the
-        case's ``aot.force_model``, else ``pair`` when a shock sub sits directly below the AOT.
+        case's ``aot.force_model``, else ``pair`` when the shock sub moves with the tool
+        (``move='with_shock_sub'``) and ``external`` when the force moves alone.
 
     Returns
     -------
@@ -414,7 +415,10 @@ def aot(
             "move 'with_shock_sub' needs a shock_sub directly below the AOT in the string",
             parameter="move",
         )
-    forces = force_model_of(case, [tool], force_model)
+    if move == "source" and force_model is None and case.aot.force_model is None:
+        forces = "external"  # the shock sub stays behind: nothing for a pair to act across
+    else:
+        forces = force_model_of(case, [tool], force_model)
     if forces == "pair" and move == "source":
         raise InputError(
             "the pair acts across the shock sub, which stays where the case puts it with move "
