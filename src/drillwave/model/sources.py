@@ -231,6 +231,37 @@ class AotTool:
             )
         return Source(node=at, amplitude=self.force_n, kind="force")
 
+    def sources(self, force_model: str = "external", node_below: int | None = None):
+        """The tool's harmonic forces for a force model.
+
+        ``external``: one force +F at its node (Shor 2016 eq. 4.6). ``pair``: the pump-open
+        pressure on both ends of the shock sub, −F at its node (the part above pushed towards
+        the surface) and +F at ``node_below``, the node below the shock-sub spring (the part
+        below pushed towards the bit).
+
+        Parameters
+        ----------
+        force_model : {'external', 'pair'}
+        node_below : int, optional
+            The node at the lower end of the shock sub (``pair``).
+
+        Returns
+        -------
+        tuple of Source
+        """
+        if force_model == "external":
+            return (self.source(),)
+        if force_model != "pair" or node_below is None:
+            raise InputError(
+                "force_model must be 'external', or 'pair' with the node below the shock sub",
+                parameter="force_model",
+            )
+        at = self.source().node
+        return (
+            Source(node=at, amplitude=-self.force_n, kind="force"),
+            Source(node=int(node_below), amplitude=self.force_n, kind="force"),
+        )
+
 
 def aot_tools(case, grid=None, *, force_n: float | None = None) -> tuple[AotTool, ...]:
     """The case's AOTs, with force, frequency and (in ``grid``) node; empty without AOTs.

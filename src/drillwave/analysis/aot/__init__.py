@@ -9,14 +9,28 @@ times the shock sub's pump-open area (eq. 4.8–4.9 with ``C_d`` squared, see do
 
 Dynamic-friction criterion (eq. 4.11)
 ------------------------------------
-An element is in dynamic friction when the force amplitude reaching it can overcome static
-friction, ``|F_i| ≥ μ_s,i F_n,i`` with ``F_n,i`` the element's torque-and-drag normal force
-[N] (integrated over the element, in the case's operating mode) and ``μ_s`` the static factor
-(``friction.static_cased`` / ``static_open_hole``, default the kinetic factor). The element force
-``|F_i|`` is the mean of ``|F|`` at its two ends (the internal force at the element's top and
-bottom, so a force jump at a source node does not count twice). Elements without contact
-(``F_n = 0``) satisfy the criterion trivially. The **dynamic fraction** is the length-weighted
-fraction of the string's elements in dynamic friction.
+A part of an element is in dynamic friction where the force amplitude reaching it can overcome
+static friction: ``|F| ≥ μ_s N′ L_ref`` over a reference length of string (criterion
+``stand``, one stand by default: independent of the mesh), or ``|F_i| ≥ μ_s F_n,i`` per element
+as eq. 4.11 prints it (``element``), with the torque-and-drag normal force of the case's
+operating mode and the static factor (``friction.static_cased`` / ``static_open_hole``, default
+the kinetic one). ``|F|`` is taken linear along each element between its two ends, and the
+freed share of the element is where it reaches the limit (:func:`dynamic_share`). The
+**dynamic fraction** is the length-weighted share of the string in wall contact that is freed.
+See docs/models/aot-criterion.md.
+
+The tool's force
+----------------
+``force_model: pair`` (the default when a shock sub sits directly below the AOT): the
+pump-open pressure pushes on both ends of the shock sub, −F above the spring and +F below it;
+``external``: Shor's point force at the AOT's lower end (eq. 4.6).
+
+Coulomb damping
+---------------
+:meth:`drillwave.model.StringModel.damping_per_length` with the torque-and-drag normal force of
+the case's operating mode, at the amplitude the model computes per element
+(``aot.amplitude: self_consistent``, the default; :mod:`drillwave.analysis.coulomb`), or at the
+case's assumed ``damping.axial_amplitude`` (``fixed``, Shor's).
 
 Several AOTs
 ------------
@@ -29,26 +43,27 @@ string sees (an upper bound for commensurate frequencies).
 
 Acceleration is ``a = −ω² U`` (eq. 4.10 prints ``+ω² U``, docs/models/errata.md); the amplitude
 ``ω² |U|`` is reported.
-
-Damping is :meth:`drillwave.model.StringModel.damping_per_length` with the torque-and-drag
-normal force of the case's operating mode (Coulomb at the case's assumed amplitude, Shor's
-default), or the self-consistent amplitude of :mod:`drillwave.analysis.coulomb` when
-``case.damping.self_consistent`` is set.
 """
 
 from __future__ import annotations
 
 from drillwave.analysis.aot.benefit import AotBenefit, aot_benefit
 from drillwave.analysis.aot.criterion import (
+    AMPLITUDE_RULES,
+    FORCE_MODELS,
     MOVE_MODES,
+    best_distances,
     dynamic_fraction,
     dynamic_friction,
+    dynamic_share,
     element_force_amplitude,
 )
 from drillwave.analysis.aot.placement import AotPlacementResult, aot
 from drillwave.analysis.aot.response import AotResponse, aot_response
 
 __all__ = [
+    "AMPLITUDE_RULES",
+    "FORCE_MODELS",
     "MOVE_MODES",
     "AotBenefit",
     "AotPlacementResult",
@@ -56,7 +71,9 @@ __all__ = [
     "aot",
     "aot_benefit",
     "aot_response",
+    "best_distances",
     "dynamic_fraction",
     "dynamic_friction",
+    "dynamic_share",
     "element_force_amplitude",
 ]

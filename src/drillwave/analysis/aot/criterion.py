@@ -270,15 +270,8 @@ def tool_sources(tool: AotTool, grid, force_model: str) -> list:
     -------
     list of Source
     """
-    from drillwave.model import Source
-
-    if force_model == "external":
-        return [tool.source()]
-    shock = grid.components[tool.index + 1]
-    return [
-        Source(node=tool.node, amplitude=-tool.force_n),
-        Source(node=shock.last_element, amplitude=tool.force_n),
-    ]
+    below = grid.components[tool.index + 1].last_element if force_model == "pair" else None
+    return list(tool.sources(force_model, below))
 
 
 def quasi_static_reach(
