@@ -84,5 +84,28 @@ def test_spectra_summary_names_the_strongest_peak(vibounce_case):
     assert best == pytest.approx(f[top]) and value == row[top]
     lines = result.summary().splitlines()
     assert lines[1] == "  top rig, bit rock; damping: constant 50 N·s/m²"
-    assert lines[2].startswith(f"  strongest peaks, bit at 8484.3 ft: {f[top]:.4g} Hz (")
-    assert f"{60 * f[top] / 3:.0f} rpm × 3 lobes" in lines[2]
+    # the summary gives the refined peak (next test), within a grid step of the grid's
+    (refined, _), *_ = result.resonance_peaks
+    assert abs(refined - f[top]) <= 0.1
+    assert lines[2].startswith(f"  strongest peaks, bit at 8484.3 ft: {refined:.4g} Hz (")
+    assert f"{60 * refined / 3:.0f} rpm × 3 lobes" in lines[2]
+
+
+def test_summary_peaks_are_refined_between_the_grid_points(vibounce_case):
+    # Source: the same engine on an independent fine grid (0.0005 Hz over the peak's window,
+    # 20x finer than the refinement's 0.01 Hz): the refined peak is within one refinement step
+    # of the fine grid's maximum and its height within 0.5 % (the damped peak's curvature over
+    # half a step, 0.005 Hz, of a peak about 0.5 Hz wide). The 0.2 Hz map grid alone misses it.
+    f = np.arange(30.0, 45.0, 0.2)
+    result = dw.spectra(vibounce_case, bit_depths_m=[2586.0], frequency_hz=f)
+    (peak_hz, peak), *_ = result.resonance_peaks
+    fine = np.arange(peak_hz - 0.2, peak_hz + 0.2, 0.0005)
+    exact = dw.spectra(vibounce_case, bit_depths_m=[2586.0], frequency_hz=fine).magnitude[0]
+    assert peak_hz == pytest.approx(fine[np.argmax(exact)], abs=0.4 / 40)
+    assert peak == pytest.approx(exact.max(), rel=5e-3)
+    assert peak >= result.magnitude[0].max()  # never below the grid's own sample
+    data = result.to_json()["resonance_peaks"]
+    assert data[0] == {"frequency_hz": peak_hz, "magnitude": peak}
+    formations = dw.formation_spectra(vibounce_case, frequency_hz=f)
+    medium = formations.resonance_peaks["medium"][0]
+    assert medium[0] == pytest.approx(peak_hz, abs=0.4 / 40)  # the case's own spring

@@ -35,9 +35,12 @@ Coulomb wall friction (eq. 4.5) uses the torque-and-drag normal force of each bi
 or formation response of a motion with no damping at all (no loss factor, no viscous, mud or
 Coulomb damping, no damper at the ends; :func:`drillwave.analysis.modes.undamped`) is computed
 with a warning: its peak heights depend on how close the frequency grid falls to each
-resonance. The grid is not refined near the peaks: without damping a peak is infinite, so a
+resonance. The map's grid is not refined near the peaks (without damping a peak is infinite, so a
 finer grid only moves the number, and with damping the 0.1 Hz default resolves the drill-pipe
-harmonics.
+harmonics), but the strongest peaks the summary reports (``resonance_peaks``, at the deepest bit
+depth, and per formation) are: each is searched again on a fine grid between its neighbours
+(:func:`refine_peaks_of`), so its frequency and height do not depend on where the map's grid
+falls (with damping).
 
 Zero at the sensor
 ------------------
@@ -785,6 +788,11 @@ class SpectraResult(BitExcitation, Result):
     lobes : int or None
         Lobes of the case's bit, for the critical speeds of the peaks (``60 f / lobes``);
         None when the bit has none.
+    resonance_peaks : tuple of (float, float) or None
+        The strongest resonance peaks at the deepest bit depth, each refined on a fine grid
+        between its neighbouring frequencies of the map: ``(frequency [Hz], magnitude)``,
+        largest first (:func:`refine_peaks_of`); None when not computed (the summary then
+        takes them from the map's grid).
 
     :attr:`sensor` is SI and stays so in :meth:`to_json`; :meth:`summary` and :meth:`plot`
     show the place in the display unit system (:meth:`sensor_label`). With the default unit
@@ -809,6 +817,7 @@ class SpectraResult(BitExcitation, Result):
     damping_sources: tuple | None = None
     damping_assumptions: DampingAssumptions | None = None
     lobes: int | None = None
+    resonance_peaks: tuple | None = None
 
     def strongest_peaks(self, depth_index: int, count: int = 3) -> list[tuple[float, float]]:
         """The largest local maxima of the map at one bit depth: ``(frequency [Hz],
@@ -854,6 +863,7 @@ class SpectraResult(BitExcitation, Result):
                 None if self.damping_assumptions is None else self.damping_assumptions.to_json()
             ),
             "lobes": self.lobes,
+            "resonance_peaks": _peaks_json(self.resonance_peaks),
         }
 
     def to_dataframe(self):
@@ -936,14 +946,12 @@ class SpectraResult(BitExcitation, Result):
         if assumed:
             lines.append(f"  {assumed}")
         deepest = int(np.argmax(self.bit_depth_m))
-        lines.extend(
-            _peak_lines(
-                self,
-                self.strongest_peaks(deepest),
-                f"bit at {depth[deepest]:.1f} {lu}",
-                shown,
-            )
+        peaks = (
+            self.strongest_peaks(deepest)
+            if self.resonance_peaks is None
+            else list(self.resonance_peaks)
         )
+        lines.extend(_peak_lines(self, peaks, f"bit at {depth[deepest]:.1f} {lu}", shown))
         return "\n".join(lines)
 
     def peak_frequencies_hz(self, depth_index: int) -> np.ndarray:
@@ -1008,6 +1016,9 @@ class FormationSpectraResult(BitExcitation, Result):
         As :class:`SpectraResult`.
     lobes : int or None
         As :class:`SpectraResult`.
+    resonance_peaks : dict of str to tuple, or None
+        Per formation, its strongest resonance peaks refined as :class:`SpectraResult`'s;
+        None when not computed.
     """
 
     frequency_hz: np.ndarray
@@ -1026,6 +1037,7 @@ class FormationSpectraResult(BitExcitation, Result):
     damping_sources: tuple | None = None
     damping_assumptions: DampingAssumptions | None = None
     lobes: int | None = None
+    resonance_peaks: dict | None = None
 
     @property
     def bit(self) -> str | None:
@@ -1070,6 +1082,11 @@ class FormationSpectraResult(BitExcitation, Result):
                 None if self.damping_assumptions is None else self.damping_assumptions.to_json()
             ),
             "lobes": self.lobes,
+            "resonance_peaks": (
+                None
+                if self.resonance_peaks is None
+                else {k: _peaks_json(v) for k, v in self.resonance_peaks.items()}
+            ),
         }
 
     def to_dataframe(self):
@@ -1154,7 +1171,11 @@ class FormationSpectraResult(BitExcitation, Result):
         ku = display_units(shown)["stiffness"]
         for name, values in self.magnitude.items():
             k = float(from_si(float(self.stiffness_n_per_m[name]), "stiffness", ku))
-            peaks = _strongest(self.frequency_hz, np.asarray(values), 3)
+            peaks = (
+                _strongest(self.frequency_hz, np.asarray(values), 3)
+                if self.resonance_peaks is None
+                else list(self.resonance_peaks[name])
+            )
             lines.extend(_peak_lines(self, peaks, f"{name} ({k:.3g} {ku})", shown))
         return "\n".join(lines)
 
@@ -1199,6 +1220,58 @@ def _strongest(frequency_hz, row, count: int) -> list[tuple[float, float]]:
     inner, _ = find_peaks(logs, prominence=PEAK_PROMINENCE_DECADES)
     best = inner[np.argsort(row[inner])[::-1][:count]]
     return [(float(frequency_hz[i]), float(row[i])) for i in best]
+
+
+REFINE_POINTS = 41
+"""Frequencies of the fine grid that refines a peak between its neighbours on the map [-]."""
+
+
+def refine_peaks_of(frequency_hz, row, evaluate, count: int = 3) -> tuple:
+    """The strongest resonance peaks of a row, refined: each peak of the frequency grid
+    (:func:`_strongest`) is searched again on :data:`REFINE_POINTS` frequencies between its two
+    neighbours on the grid, with ``evaluate(f) -> magnitudes`` (one engine call for all).
+
+    On a grid coarser than a peak's width the sampled maximum can be far below the peak (the
+    height then depends on where the grid falls); the refined one is the peak's own to the fine
+    grid's spacing (2 grid steps / 40).
+
+    Parameters
+    ----------
+    frequency_hz : array_like, shape (nf,)
+        The grid [Hz], increasing.
+    row : array_like, shape (nf,)
+        Magnitudes on it.
+    evaluate : callable
+        ``evaluate(f)`` for a 1-D array of frequencies [Hz] (inside the grid's range), the
+        magnitudes there.
+    count : int
+        Most peaks; default 3.
+
+    Returns
+    -------
+    tuple of (float, float)
+        ``(frequency [Hz], magnitude)``, largest first.
+    """
+    f = np.asarray(frequency_hz, dtype=float)
+    peaks = _strongest(f, row, count)
+    if not peaks:
+        return ()
+    windows = []
+    for f0, _ in peaks:
+        i = int(np.argmin(np.abs(f - f0)))
+        windows.append(np.linspace(f[max(i - 1, 0)], f[min(i + 1, f.size - 1)], REFINE_POINTS))
+    values = np.abs(np.asarray(evaluate(np.concatenate(windows)))).reshape(len(peaks), -1)
+    found = [
+        (float(w[int(np.argmax(v))]), float(np.max(v)))
+        for w, v in zip(windows, values, strict=True)
+    ]
+    return tuple(sorted(found, key=lambda pair: -pair[1]))
+
+
+def _peaks_json(peaks) -> list | None:
+    if peaks is None:
+        return None
+    return [{"frequency_hz": f, "magnitude": v} for f, v in peaks]
 
 
 def _peak_lines(result, peaks, where: str, units: str) -> list[str]:
@@ -1335,7 +1408,11 @@ def spectra(
     assumed = []
     without_damping = 0
     progress = Progress("spectra", depths.size, "bit depths")
+    deepest = int(np.argmax(depths))  # its strongest peaks are refined for the summary
+    deepest_model = None
     for i, model in enumerate(models):
+        if i == deepest:
+            deepest_model = model
         grid = model.grid
         top_b, bit_b = model.top, model.bit
         node = sensor_node(grid, mode, value)
@@ -1376,6 +1453,13 @@ def spectra(
             modes.append(np.empty(0))
     progress.done()
     top_kind, bit_kind = model.top_kind, model.bit_kind  # the same at every depth
+    peaks = refine_peaks_of(
+        f,
+        rows[deepest],
+        _sensor_response(
+            deepest_model, sensor_node(deepest_model.grid, mode, value), quantity, amplitude
+        ),
+    )
     return SpectraResult(
         frequency_hz=f,
         bit_depth_m=depths,
@@ -1394,6 +1478,7 @@ def spectra(
         damping_sources=merge_damping_sources(*sources),
         damping_assumptions=assumed[0].merged(*assumed[1:]),
         lobes=_lobes_of(case),
+        resonance_peaks=peaks,
         case_units=case.units,
         case_label=case.name,
         warnings=(
@@ -1401,6 +1486,29 @@ def spectra(
             *_zero_warnings(motion, quantity, rows, ends, top_kind, bit_kind, "map"),
         ),
     )
+
+
+def _sensor_response(model, node: int, quantity: str, amplitude, bit=None):
+    """``evaluate(f)``: the magnitude of ``quantity`` at ``node`` for the bit excitation, with
+    the model's damping at those frequencies (and ``bit`` instead of the model's)."""
+    from drillwave.frequency.solve import solve
+
+    def evaluate(frequency_hz):
+        fs = np.asarray(frequency_hz, dtype=float)
+        response = solve(
+            model.grid,
+            fs,
+            motion=model.motion,
+            top=model.top,
+            bit=model.bit if bit is None else bit,
+            sources=(model.bit_source(amplitude),),
+            damping_per_length=model.damping_per_length(fs),
+        )
+        return np.abs(
+            sensor_quantity(response.displacement[node], response.force[node], fs, quantity)
+        )
+
+    return evaluate
 
 
 def _lobes_of(case: Case) -> int | None:
@@ -1513,6 +1621,7 @@ def formation_spectra(
     without_damping = undamped(model, f, damping_per_length=damping, ends=(top_b,))
     sources = damping_sources(model, f, breakdown=parts, ends={"top": top_b})
     magnitude = {}
+    peaks = {}
     for name, k in springs.items():
         response = solve(
             grid,
@@ -1525,6 +1634,11 @@ def formation_spectra(
         )
         magnitude[name] = np.abs(
             sensor_quantity(response.displacement[node], response.force[node], f, quantity)
+        )
+        peaks[name] = refine_peaks_of(
+            f,
+            magnitude[name],
+            _sensor_response(model, node, quantity, amplitude, bit=rock_boundary(float(k))),
         )
     return FormationSpectraResult(
         frequency_hz=f,
@@ -1543,6 +1657,7 @@ def formation_spectra(
         damping_sources=sources,
         damping_assumptions=damping_assumptions(model, sources),
         lobes=_lobes_of(case),
+        resonance_peaks=peaks,
         case_units=case.units,
         case_label=case.name,
         warnings=(
@@ -1568,6 +1683,7 @@ __all__ = [
     "default_formation_stiffnesses",
     "default_frequencies_hz",
     "formation_spectra",
+    "refine_peaks_of",
     "sensor_quantity",
     "spectra",
     "uniform_rod_bit_displacement",
