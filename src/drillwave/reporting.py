@@ -59,9 +59,10 @@ class NotApplicable(Exception):
 
 
 def _survey(case: Case):
+    from drillwave.results import for_case
     from drillwave.string.builder import well_survey
 
-    return well_survey(case)
+    return for_case(well_survey(case), case)  # the figure and findings name the case
 
 
 def _needs_friction(case: Case) -> None:

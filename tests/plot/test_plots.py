@@ -39,6 +39,7 @@ from drillwave.plot.modes import plot_modes  # noqa: E402
 from drillwave.plot.spectra import plot_formation_spectra, plot_spectra  # noqa: E402
 from drillwave.plot.survey import plot_survey  # noqa: E402
 from drillwave.plot.torque_drag import plot_broomstick, plot_torque_drag  # noqa: E402
+from drillwave.results import for_case  # noqa: E402
 from drillwave.string.builder import build_grid, well_survey  # noqa: E402
 
 UNITS = ("si", "oilfield")
@@ -569,6 +570,10 @@ def test_broomstick_figure(horizontal, units):
     _close(ax.lines[0].get_ydata(), r.bit_depth_m[order] / LENGTH[units])
     assert ax.get_xlabel() == f"hookload [{FORCE_NAME[units]}]"
     assert ax.get_ylabel() == f"bit depth [{LENGTH_NAME[units]}]"
+    # the title names the case and the deepest bit depth (3000 m = 9843 ft)
+    deepest = {"si": "3000 m", "oilfield": "9843 ft"}[units]
+    assert ax.get_title().startswith("horizontal-aot: Broomstick chart")
+    assert ax.get_title().endswith(f"bit depths to {deepest}")
     fig2, ax2 = _given_axes()
     assert plot_broomstick(r, ax=ax2, units=units) is fig2
 
@@ -618,6 +623,13 @@ def test_survey_figure(horizontal, units):
     assert section.get_ylabel() == f"TVD [{lu}]" and section.yaxis_inverted()
     assert dls.get_xlabel() == f"MD [{lu}]"
     assert dls.get_ylabel() == f"DLS [{ {'si': 'deg/30m', 'oilfield': 'deg/100ft'}[units] }]"
+    assert fig._suptitle.get_text() == "Survey: <plan:horizontal>"  # a survey without a case
+    # a case's well path (as a report draws it) names the case and the MD
+    named = for_case(survey, horizontal).plot(units=units)
+    md = {"si": "3139 m", "oilfield": "10300 ft"}[units]
+    assert (
+        named._suptitle.get_text() == f"horizontal-aot: well path (<plan:horizontal>), MD to {md}"
+    )
 
 
 def test_survey_on_given_axes_or_figure(horizontal):

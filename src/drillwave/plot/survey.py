@@ -88,6 +88,10 @@ def plot_survey(survey, ax=None, units: str = "si", *, azimuth_deg: float | None
     light_grid(ax_dls)
 
     source = survey.source if survey.source.startswith("<") else Path(survey.source).name
-    fig.suptitle(f"Survey: {source}")
+    title = f"Survey: {source}"
+    if getattr(survey, "case_title", ""):  # a case's well path names the case
+        title = f"{survey.case_title}: well path ({source}), MD to {length(survey.md_m[-1]):.0f} "
+        title += length_unit
+    fig.suptitle(title)
     fig.tight_layout()
     return fig

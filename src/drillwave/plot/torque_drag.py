@@ -278,5 +278,9 @@ def plot_broomstick(result, ax=None, units: str = "si"):
     title = "Broomstick chart (friction factors labelled)"
     if result.cased_factor_fixed is not None:
         title += f", cased μ = {result.cased_factor_fixed:g}"
-    ax.set_title(title)
+    deepest = float(np.max(result.bit_depth_m))
+    title += f"\nbit depths to {to_display(deepest, 'length', u['length']):.0f} {u['length']}"
+    if result.case_title:
+        title = f"{result.case_title}: {title}"
+    ax.set_title(title, fontsize=10)
     return fig
