@@ -29,7 +29,7 @@ arguments are SI numbers (``bit_depths_m=[2500.0, 3000.0]``); a bad argument rai
 Verbs: :func:`survey` (a survey file), :func:`check`, :func:`torque_drag`, :func:`modes`,
 :func:`bounce`, :func:`spectra`, :func:`aot`, :func:`attenuation`, :func:`recorder`,
 :func:`simulate`, :func:`report`, :func:`demo`; and :func:`compare_controllers` (``simulate
---compare``), :func:`broomstick`, :func:`formation_spectra`,
+--compare``), :func:`stick_slip_map`, :func:`broomstick`, :func:`formation_spectra`,
 :func:`aot_response`, :func:`aot_benefit` (in the report). Note that ``drillwave.report`` is
 the function; the report module's other contents import with ``from drillwave.reporting import``.
 """
@@ -41,6 +41,7 @@ from drillwave.analysis.check import check
 from drillwave.analysis.modes import modes
 from drillwave.analysis.simulate import compare_controllers, simulate
 from drillwave.analysis.spectra import formation_spectra, spectra
+from drillwave.analysis.stickslip_map import stick_slip_map
 from drillwave.analysis.torque_drag import broomstick, torque_drag
 from drillwave.case import Case, as_case, embedded_case_names, load_case
 from drillwave.errors import InputError, InputErrors
@@ -78,6 +79,7 @@ __all__ = [
     "report",
     "simulate",
     "spectra",
+    "stick_slip_map",
     "survey",
     "torque_drag",
 ]

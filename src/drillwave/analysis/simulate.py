@@ -490,6 +490,126 @@ def _setpoint_spec(case, setpoint):
     return Setpoint(kind=setpoint)
 
 
+@dataclass(frozen=True)
+class _Setup:
+    """What a run needs besides its set point: the case, the controller, the bit end, the line
+    and the packed chain (shared by the runs of a map at one WOB)."""
+
+    case: object
+    name: str
+    spec: object
+    on_bottom: bool
+    wob_n: float
+    bit_end: object
+    line: object
+    chain: object
+    chain_dt_s: float
+    bit_depth_m: float
+    warnings: tuple
+
+
+def _setup(case, controller, bit, wob, cell_length_m, damping_frequency_hz, duration_s):
+    """Check the arguments that do not depend on the set point and build the line and chain."""
+    from drillwave.control.chain import check_delays, pack_chain
+    from drillwave.errors import number_argument
+    from drillwave.model import build_model
+    from drillwave.time.characteristics import time_line
+
+    name, spec = _controller(case, controller)
+    if bit is None:
+        bit = "on" if case.bit_rock is not None else "off"
+    if bit not in BIT_CHOICES:
+        raise InputError(f"bit '{bit}' is not one of {', '.join(BIT_CHOICES)}", parameter="bit")
+    on_bottom = bit == "on"
+    wob_n = case.operation.wob if wob is None else number_argument(wob, "wob", minimum=0.0)
+    if wob is not None and wob_n != case.operation.wob:
+        run_case = case.replace(operation={"wob": f"{wob_n!r} N"})
+    else:
+        run_case = case
+    warnings: list[str] = []
+    bit_end = _bit_law(case, on_bottom, wob_n, warnings)
+    if spec.kind != "speed":
+        check_delays(case.top_drive, duration_s)
+    model = build_model(run_case, motion="torsional")
+    # bit_rock.bha_inertia is at the bit, on or off bottom
+    line = time_line(model, cell_length_m, damping_frequency_hz=damping_frequency_hz)
+    chain_dt = line.chain_dt_s()
+    chain = None
+    if spec.kind != "speed":
+        chain = pack_chain(case.top_drive, spec, chain_dt, line.top_mobility)
+    return _Setup(
+        case=case,
+        name=name,
+        spec=spec,
+        on_bottom=on_bottom,
+        wob_n=float(wob_n),
+        bit_end=bit_end,
+        line=line,
+        chain=chain,
+        chain_dt_s=chain_dt,
+        bit_depth_m=model.bit_depth_m,
+        warnings=tuple(warnings),
+    )
+
+
+def _run(setup, target, duration, setpoint, probe_md_m, window_s, output_rate_hz):
+    """One run of a prepared setup to the set point's target [rad/s]."""
+    from drillwave.analysis.metrics import stick_slip_metrics
+    from drillwave.control.setpoint import setpoint_series
+    from drillwave.time.characteristics import run_line
+
+    case, line, chain_dt = setup.case, setup.line, setup.chain_dt_s
+    spec_setpoint = _setpoint_spec(case, setpoint)
+    times = line.chain_times(duration, chain_dt)
+    speeds = setpoint_series(spec_setpoint, target, times, base_dir=case.base_dir)
+    run = run_line(
+        line,
+        duration,
+        top="speed" if setup.chain is None else "top_drive",
+        bit=setup.bit_end,
+        chain=setup.chain,
+        setpoint_rad_s=speeds,
+        chain_dt_s=chain_dt,
+        probe_positions_m=tuple(probe_md_m),
+        output_rate_hz=output_rate_hz,
+    )
+    motor = None if setup.chain is None else run.motor_torque_nm
+    sampled_setpoint = np.interp(run.time_s, times, speeds)
+    # An unstable run stops early: the default window is the last quarter of what it computed.
+    metrics = stick_slip_metrics(run.time_s, run.bit_speed_rad_s, motor, window_s)
+    probes = tuple(
+        ProbeSeries(
+            md_m=float(md), speed_rad_s=run.probe_speed_rad_s[i], torque_nm=run.probe_torque_nm[i]
+        )
+        for i, md in enumerate(run.probe_md_m)
+    )
+    return SimulationResult(
+        case_name=case.name,
+        controller=setup.name,
+        controller_kind=setup.spec.kind,
+        bit_on_bottom=setup.on_bottom,
+        bit_depth_m=setup.bit_depth_m,
+        target_rad_s=float(target),
+        wob_n=setup.wob_n if setup.on_bottom else 0.0,
+        time_s=run.time_s,
+        setpoint_rad_s=sampled_setpoint,
+        surface_rad_s=run.top_speed_rad_s,
+        bit_rad_s=run.bit_speed_rad_s,
+        surface_torque_nm=run.top_torque_nm,
+        vfd_torque_nm=motor,
+        bit_torque_nm=run.bit_torque_nm,
+        probes=probes,
+        metrics=metrics,
+        cell_length_m=float(line.length_m / line.n_cells),
+        time_step_s=float(run.time_step_s),
+        chain_step_s=float(run.chain_dt_s),
+        stable=bool(run.stable),
+        case_units=case.units,
+        case_label=case.name,
+        warnings=(*setup.warnings, *run.warnings),
+    )
+
+
 def simulate(
     case,
     controller: str | None = None,
@@ -503,6 +623,7 @@ def simulate(
     cell_length_m: float | None = None,
     output_rate_hz: float = 200.0,
     csv_path=None,
+    damping_frequency_hz: float | None = None,
 ) -> SimulationResult:
     """Simulate the torsional motion of the string in time (Shor 2016 §5.3–5.6).
 
@@ -542,6 +663,10 @@ def simulate(
         Samples per second of the outputs [Hz], at least 100.
     csv_path : str or os.PathLike, optional
         Also write the time series there (:meth:`SimulationResult.to_csv`).
+    damping_frequency_hz : float, optional
+        Frequency at which loss factors become viscous damping [Hz]; default the first mode of
+        the string clamped at the top and free at the bit
+        (:func:`drillwave.time.characteristics.first_mode_hz`).
 
     Returns
     -------
@@ -554,105 +679,19 @@ def simulate(
         longer than the run, a set-point file with gaps, a cell length that gives an unstable
         or impossible step — each naming its parameter or case field.
     """
-    from drillwave.analysis.metrics import stick_slip_metrics
     from drillwave.case import as_case
-    from drillwave.control.chain import check_delays, pack_chain
-    from drillwave.control.setpoint import setpoint_series
     from drillwave.errors import number_argument
-    from drillwave.model import build_model
-    from drillwave.time.characteristics import run_line, time_line
 
     case = as_case(case)
-    name, spec = _controller(case, controller)
     duration = number_argument(duration_s, "duration_s", above=0.0)
-    if bit is None:
-        bit = "on" if case.bit_rock is not None else "off"
-    if bit not in BIT_CHOICES:
-        raise InputError(f"bit '{bit}' is not one of {', '.join(BIT_CHOICES)}", parameter="bit")
-    on_bottom = bit == "on"
     target = case.operation.rpm if rpm is None else number_argument(rpm, "rpm", above=0.0)
     if not target > 0:
         raise InputError(
             f"case '{case.name}' has no operation.rpm; give rpm (the set point's final speed)",
             parameter="rpm",
         )
-    wob_n = case.operation.wob if wob is None else number_argument(wob, "wob", minimum=0.0)
-    if wob is not None and wob_n != case.operation.wob:
-        run_case = case.replace(operation={"wob": f"{wob_n!r} N"})
-    else:
-        run_case = case
-    warnings: list[str] = []
-    bit_end = _bit_law(case, on_bottom, wob_n, warnings)
-    if spec.kind != "speed":
-        check_delays(case.top_drive, duration)
-    spec_setpoint = _setpoint_spec(case, setpoint)
-
-    model = build_model(run_case, motion="torsional")
-    line = time_line(model, cell_length_m)  # with bit_rock.bha_inertia at the bit, on or off
-    chain_dt = line.chain_dt_s()
-    times = line.chain_times(duration, chain_dt)
-    speeds = setpoint_series(spec_setpoint, target, times, base_dir=case.base_dir)
-    if spec.kind == "speed":
-        run = run_line(
-            line,
-            duration,
-            top="speed",
-            bit=bit_end,
-            setpoint_rad_s=speeds,
-            chain_dt_s=chain_dt,
-            probe_positions_m=tuple(probe_md_m),
-            output_rate_hz=output_rate_hz,
-        )
-        motor = None
-    else:
-        chain = pack_chain(case.top_drive, spec, chain_dt, line.top_mobility)
-        run = run_line(
-            line,
-            duration,
-            top="top_drive",
-            bit=bit_end,
-            chain=chain,
-            setpoint_rad_s=speeds,
-            chain_dt_s=chain_dt,
-            probe_positions_m=tuple(probe_md_m),
-            output_rate_hz=output_rate_hz,
-        )
-        motor = run.motor_torque_nm
-    warnings.extend(run.warnings)
-    sampled_setpoint = np.interp(run.time_s, times, speeds)
-    # An unstable run stops early: the default window is the last quarter of what it computed.
-    metrics = stick_slip_metrics(run.time_s, run.bit_speed_rad_s, motor, window_s)
-    probes = tuple(
-        ProbeSeries(
-            md_m=float(md), speed_rad_s=run.probe_speed_rad_s[i], torque_nm=run.probe_torque_nm[i]
-        )
-        for i, md in enumerate(run.probe_md_m)
-    )
-    result = SimulationResult(
-        case_name=case.name,
-        controller=name,
-        controller_kind=spec.kind,
-        bit_on_bottom=on_bottom,
-        bit_depth_m=model.bit_depth_m,
-        target_rad_s=float(target),
-        wob_n=float(wob_n if on_bottom else 0.0),
-        time_s=run.time_s,
-        setpoint_rad_s=sampled_setpoint,
-        surface_rad_s=run.top_speed_rad_s,
-        bit_rad_s=run.bit_speed_rad_s,
-        surface_torque_nm=run.top_torque_nm,
-        vfd_torque_nm=motor,
-        bit_torque_nm=run.bit_torque_nm,
-        probes=probes,
-        metrics=metrics,
-        cell_length_m=float(line.length_m / line.n_cells),
-        time_step_s=float(run.time_step_s),
-        chain_step_s=float(run.chain_dt_s),
-        stable=bool(run.stable),
-        case_units=case.units,
-        case_label=case.name,
-        warnings=tuple(warnings),
-    )
+    setup = _setup(case, controller, bit, wob, cell_length_m, damping_frequency_hz, duration)
+    result = _run(setup, target, duration, setpoint, probe_md_m, window_s, output_rate_hz)
     if csv_path is not None:
         result.to_csv(csv_path)
     return result

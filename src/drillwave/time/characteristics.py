@@ -124,6 +124,23 @@ def _damping_frequency(model, damping_frequency_hz) -> float:
     top and free at the bit."""
     if damping_frequency_hz is not None:
         return number_argument(damping_frequency_hz, "damping_frequency_hz", above=0)
+    return first_mode_hz(model)
+
+
+def first_mode_hz(model) -> float:
+    """The first natural frequency of a model's line clamped at the top and free at the bit
+    [Hz]: the stick-slip mode, where :func:`time_line` turns loss factors into viscous damping
+    by default.
+
+    Parameters
+    ----------
+    model : drillwave.model.StringModel
+        The string.
+
+    Returns
+    -------
+    float
+    """
     modes = natural_frequencies(
         model.line, motion=model.motion, top=Attachment.fixed(), bit=Attachment.free(), count=1
     )

@@ -175,7 +175,7 @@ def bit_law_speed(drive, impedance, a, b, c, cutoff, wall_static, wall_kinetic, 
     return (w if drive > 0.0 else -w), new
 
 
-@njit(cache=True)
+@njit(cache=True, nogil=True)
 def run_kernel(
     cell_impedance,
     node_inertia,
