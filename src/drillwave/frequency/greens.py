@@ -146,54 +146,87 @@ class GreensFunction:
         )
 
 
-def _element_half_lump(p, omega: np.ndarray, damping_per_length) -> np.ndarray:
-    """Half of each element's own ``L (iωc − ω² ρA)`` [N/m], (n, nf): what the element lumps to
-    each of its nodes when it is a (massless) spring, the engine's rule for spring elements
-    (:func:`~drillwave.frequency.elements.scaled_chain`, Shor 2016 eq. 3.69)."""
+def _element_half_lump(p, omega: np.ndarray, damping_per_length, rows, cols=None) -> np.ndarray:
+    """Half of element ``rows``' own ``L (iωc − ω² ρA)`` [N/m]: what the element lumps to each
+    of its nodes when it is a (massless) spring, the engine's rule for spring elements
+    (:func:`~drillwave.frequency.elements.scaled_chain`, Shor 2016 eq. 3.69). Shape (m, nf),
+    or (m, 1) with ``cols`` (row ``rows[c]`` at frequency column ``cols[c]``)."""
     c = damping_array(damping_per_length, p.n_elements, omega.size)
-    return (
-        0.5
-        * p.length_m[:, None]
-        * (1j * omega[None, :] * c - omega[None, :] ** 2 * p.inertia_per_length[:, None])
-    )
+    length = p.length_m[rows][:, None]
+    inertia = p.inertia_per_length[rows][:, None]
+    if cols is None:
+        w, cc = omega[None, :], c[rows]
+    else:
+        w, cc = omega[cols][:, None], c[rows, cols][:, None]
+    half = 0.5 * length * (1j * w * cc - w**2 * inertia)
+    return np.where(p.is_spring[rows][:, None], 0.0, half)  # spring halves are in node_load
+
+
+@numba.njit(cache=True)
+def _column_fields(
+    ulr, llr, tu, tf, bu, bf, nodes, start, lam_up, lam_low, kref
+):  # pragma: no cover
+    """Fields of the unit sources when source ``c`` is evaluated on frequency column ``c``
+    only (:func:`greens_columns`): ``(U, F_below)`` of shape (n+1, m) (compiled).
+
+    As :func:`_unit_fields` for the one frequency column of each source, the per-element ratios
+    taken as the exponentials of the log ratios ``ulr``, ``llr`` on the fly (no (n, m) array
+    of them).
+    """
+    n1, m = tu.shape
+    u = np.zeros((n1, m), dtype=np.complex128)
+    fb = np.zeros((n1, m), dtype=np.complex128)
+    for c in range(m):
+        j = nodes[c]
+        s = start[c]
+        k = kref[c]
+        v = lam_up[c]
+        for i in range(j - 1, -1, -1):
+            v = v * np.exp(ulr[i, c])
+            u[i, c] = v * tu[i, c]
+            fb[i, c] = v * tf[i, c] * k
+        v = lam_low[c]
+        u[s, c] = v * bu[s, c]
+        fb[s, c] = v * bf[s, c] * k
+        for i in range(s, n1 - 1):
+            v = v * np.exp(llr[i, c])
+            u[i + 1, c] = v * bu[i + 1, c]
+            fb[i + 1, c] = v * bf[i + 1, c] * k
+    return u, fb
 
 
 @numba.njit(cache=True)
 def _unit_fields(
-    rup, rlow, tu, tf, bu, bf, nodes, start, lam_up, lam_low, kref, diagonal
+    rup, rlow, tu, tf, bu, bf, nodes, start, lam_up, lam_low, kref
 ):  # pragma: no cover
-    """Fields of the unit sources, ``(U, F_below)`` of shape (n+1, m, nout) (compiled).
+    """Fields of the unit sources, ``(U, F_below)`` of shape (n+1, m, nf) (compiled).
 
     Column ``c``: nodes ``i < nodes[c]`` take ``λ_i t_i`` with ``λ_i = λ_{i+1} rup[i]``
     from ``λ = lam_up[c]`` at the source node; nodes ``i ≥ start[c]`` take ``μ_i b_i`` with
     ``μ_{i+1} = μ_i rlow[i]`` from ``μ = lam_low[c]`` at ``start[c]``. The products run
     outwards from the source (the engine's per-element ratios; values below the float range
-    underflow to 0, i.e. below 1e-308 of the source node's amplitude). With ``diagonal``
-    column ``c`` is evaluated at the sweeps' frequency column ``c`` only (``nout = 1``),
-    otherwise at every frequency (``nout = nf``).
+    underflow to 0, i.e. below 1e-308 of the source node's amplitude).
     """
     n1, nf = tu.shape
     m = nodes.size
-    nout = 1 if diagonal else nf
-    u = np.zeros((n1, m, nout), dtype=np.complex128)
-    fb = np.zeros((n1, m, nout), dtype=np.complex128)
+    u = np.zeros((n1, m, nf), dtype=np.complex128)
+    fb = np.zeros((n1, m, nf), dtype=np.complex128)
     for c in range(m):
         j = nodes[c]
         s = start[c]
-        for k in range(nout):
-            f = c if diagonal else k
-            v = lam_up[c, k]
+        for f in range(nf):
+            v = lam_up[c, f]
             for i in range(j - 1, -1, -1):
                 v = v * rup[i, f]
-                u[i, c, k] = v * tu[i, f]
-                fb[i, c, k] = v * tf[i, f] * kref[f]
-            v = lam_low[c, k]
-            u[s, c, k] = v * bu[s, f]
-            fb[s, c, k] = v * bf[s, f] * kref[f]
+                u[i, c, f] = v * tu[i, f]
+                fb[i, c, f] = v * tf[i, f] * kref[f]
+            v = lam_low[c, f]
+            u[s, c, f] = v * bu[s, f]
+            fb[s, c, f] = v * bf[s, f] * kref[f]
             for i in range(s, n1 - 1):
                 v = v * rlow[i, f]
-                u[i + 1, c, k] = v * bu[i + 1, f]
-                fb[i + 1, c, k] = v * bf[i + 1, f] * kref[f]
+                u[i + 1, c, f] = v * bu[i + 1, f]
+                fb[i + 1, c, f] = v * bf[i + 1, f] * kref[f]
     return u, fb
 
 
@@ -272,9 +305,8 @@ def _source_fields(p, ns: NodeStiffness, nodes, damping_per_length, k, eta, sour
     use_spring = k is not None
     if use_spring:
         omega = 2 * np.pi * ns.frequency_hz
-        half = _element_half_lump(p, omega, damping_per_length)
-        half[p.is_spring] = 0.0  # a spring element's halves are already in node_load
-        kh = at(half, nodes) / kref  # scaled
+        half = _element_half_lump(p, omega, damping_per_length, nodes, cols if diagonal else None)
+        kh = half / kref  # scaled
         # scaled compliance of the spring (0 for a rigid link)
         r = np.zeros_like(kref, dtype=complex) if np.isinf(k) else kref / (k * (1.0 + 1j * eta))
         tf_j = tf_j + kh * tu_j
@@ -295,23 +327,39 @@ def _source_fields(p, ns: NodeStiffness, nodes, damping_per_length, k, eta, sour
         lam_up, lam_low = r * bf_j * scale, r * tf_j * scale
     else:
         lam_up, lam_low = bu_j * scale, tu_j * scale
-    with np.errstate(under="ignore"):
-        ratio_up = np.exp(ns.upper_log_ratio)
-        ratio_low = np.exp(ns.lower_log_ratio)
-    u, fb = _unit_fields(
-        ratio_up,
-        ratio_low,
-        tu,
-        tf,
-        bu,
-        bf,
-        nodes,
-        np.ascontiguousarray(start, dtype=np.int64),
-        np.ascontiguousarray(lam_up),
-        np.ascontiguousarray(lam_low),
-        np.ascontiguousarray(ns.kref),
-        diagonal,
-    )
+    start = np.ascontiguousarray(start, dtype=np.int64)
+    if diagonal:
+        u, fb = _column_fields(
+            ns.upper_log_ratio,
+            ns.lower_log_ratio,
+            tu,
+            tf,
+            bu,
+            bf,
+            nodes,
+            start,
+            np.ascontiguousarray(lam_up[:, 0]),
+            np.ascontiguousarray(lam_low[:, 0]),
+            np.ascontiguousarray(ns.kref),
+        )
+        u, fb = u[:, :, None], fb[:, :, None]
+    else:
+        with np.errstate(under="ignore"):
+            ratio_up = np.exp(ns.upper_log_ratio)
+            ratio_low = np.exp(ns.lower_log_ratio)
+        u, fb = _unit_fields(
+            ratio_up,
+            ratio_low,
+            tu,
+            tf,
+            bu,
+            bf,
+            nodes,
+            start,
+            np.ascontiguousarray(lam_up),
+            np.ascontiguousarray(lam_low),
+            np.ascontiguousarray(ns.kref),
+        )
     if source == "pair":  # node j is above the cut: the upper field; its spring force + 1
         u[nodes, cols] = lam_up * tu_j
         fb[nodes, cols] = lam_up * tf_j * kref + 1.0
