@@ -253,8 +253,8 @@ def test_no_import_cycles():
 # the command line, whose verb table is made of the API's functions.
 LAYERS: list[tuple[str, ...]] = [
     ("errors", "units", "results"),  # base
-    ("case",),
-    ("well", "io"),
+    ("well", "io"),  # know nothing of a case
+    ("case",),  # checks a plan or stations through well/ at load
     ("string",),
     ("mechanics",),
     ("attachments", "model"),

@@ -403,3 +403,37 @@ def test_schema_bounds_are_in_the_case_units_of_each_system():
     data["string"][2]["lobes"] = 0
     with pytest.raises(InputError, match=r"must be >= 1, got 0"):
         case_from_mapping(data, source="c.yaml")
+
+
+def test_plan_problems_come_with_the_schema_problems_in_the_case_units(tmp_path):
+    """A plan that makes no well path is one of the load's problems (not found later, when a
+    grid is built), and its lengths are in the case's unit: 5000 ft ends inside a build that
+    ends at 9000 ft + 30°/(3°/100 ft) = 10000 ft."""
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        "units: oilfield\n"
+        "well: {plan: {type: build_and_hold, kickoff_md: 9000, build_rate: 3,"
+        " hold_inclination: 30, total_depth: 5000}, hole_diameter: 8.5}\n"
+        "string:\n  - {kind: drill_pipe, length: -5000, od: 5, id: 4.276}\n"
+        "  - {kind: bit, od: 8.5}\n"
+        "fluid: {density: 10 ppg}\n"
+    )
+    with pytest.raises(InputErrors) as info:
+        load_case(path)
+    wheres = [p.where for p in info.value.problems]
+    assert wheres == ["string[0].length", "well.plan"]
+    assert "5000 ft" in str(info.value.problems[1]) and "10000 ft" in str(info.value.problems[1])
+
+
+def test_stations_that_make_no_path_are_refused_at_load(tmp_path):
+    """MD must increase along the stations (minimum curvature needs it)."""
+    path = tmp_path / "bad.yaml"
+    path.write_text(
+        "units: si\n"
+        "well: {stations: [[0, 0, 0], [500, 10, 0], [400, 20, 0]], hole_diameter: 0.2}\n"
+        "string:\n  - {kind: drill_pipe, length: 300, od: 0.127, id: 0.108}\n"
+        "fluid: {density: 1200}\n"
+    )
+    with pytest.raises(InputError) as info:
+        load_case(path)
+    assert "well.stations" in str(info.value)

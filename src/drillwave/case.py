@@ -1199,9 +1199,121 @@ def _validated(data: Any, *, source: str) -> Case:
         flagged = {where for where, _ in commented}
         found = _validation_problems(exc, source, data, units)
         problems += [p for p in found if p.where not in flagged]
+        problems += _path_problems(_well_alone(data, units), units, source)
         raise _combined(problems) from None
+    problems += _path_problems(case.well, units, source)
     _raise_all(problems)
     return case
+
+
+def _well_alone(data: dict, units: str) -> Well | None:
+    """The ``well`` section validated on its own (None when it is itself invalid: the schema
+    problems already say why)."""
+    try:
+        return Well.model_validate(data.get("well"), context={"units": units})
+    except pydantic.ValidationError:
+        return None
+
+
+def plan_in_si(plan: dict, units: str, source: str = "<case>") -> dict:
+    """A plan mapping with its bare-named quantities converted to SI numbers.
+
+    Keys keep their spelling so that errors name what the user wrote. Bare-named keys
+    (``kickoff_md``, ``build_rate`` ...) take the case's unit system; keys with a unit suffix
+    (``kickoff_md_m``) and strings with a unit are left to
+    :func:`drillwave.well.plans.plan_from_mapping`. Lengths become metres, angles degrees,
+    rates deg/30 m.
+
+    Parameters
+    ----------
+    plan : dict
+        The ``well.plan`` mapping as written.
+    units : {'oilfield', 'si'}
+        The case's unit system.
+    source : str
+        The case file, for errors.
+
+    Returns
+    -------
+    dict
+    """
+    from drillwave.well.plans import PLAN_PARAMETERS
+
+    kind_of = {alias: kind for kind, aliases in PLAN_PARAMETERS.values() for alias in aliases}
+    out: dict = {}
+    for key, value in (plan or {}).items():
+        kind = kind_of.get(key)
+        if kind is None:
+            out[key] = value
+            continue
+        try:
+            si = to_si(value, kind, units)
+        except InputError as exc:
+            raise InputError(exc.message, file=source, where=f"well.plan.{key}") from None
+        if kind == "length":
+            out[key] = si
+        elif kind == "angle":
+            out[key] = math.degrees(si)
+        else:
+            out[key] = math.degrees(si) * 30.0
+    return out
+
+
+def planned_path(well: Well, units: str, source: str = "<case>"):
+    """The well path of a ``plan`` or of ``stations`` (a :class:`drillwave.well.survey.Survey`,
+    SI), or None for a survey file (read where it is used, relative to the case file).
+
+    Parameters
+    ----------
+    well : Well
+        The validated ``well`` section.
+    units : {'oilfield', 'si'}
+        The case's unit system (bare station MDs and plan quantities).
+    source : str
+        The case file, for errors.
+
+    Raises
+    ------
+    InputError
+        A plan or a station list that does not make a well path, located at its field.
+    """
+    from drillwave.well.plans import plan_from_mapping
+    from drillwave.well.survey import survey_from_stations
+
+    if well.stations is not None:
+        rows = [list(map(float, row)) for row in well.stations]
+        factor = to_si(1.0, "length", units)
+        return survey_from_stations(
+            [r[0] * factor for r in rows],
+            [r[1] for r in rows],
+            [r[2] for r in rows],
+            source="<stations>",
+            file=source,
+            where="well.stations",
+        )
+    if well.plan is not None:
+        try:
+            return plan_from_mapping(
+                plan_in_si(well.plan, units, source),
+                file=source,
+                length_unit=DEFAULT_UNITS[units]["length"],
+            )
+        except InputError as exc:
+            raise exc.located(file=source) from None
+    return None
+
+
+def _path_problems(well: Well | None, units: str, source: str) -> list[InputError]:
+    """The problems of a plan or station list, found at load beside the schema's."""
+    if well is None:
+        return []
+    try:
+        planned_path(well, units, source)
+    except InputErrors as exc:
+        return list(exc.problems)
+    except InputError as exc:
+        return [exc]
+    return []
 
 
 def embedded_case_names() -> list[str]:

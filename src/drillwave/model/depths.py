@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from drillwave.errors import InputError
-from drillwave.units import MD_TOLERANCE
+from drillwave.units import MD_TOLERANCE, from_si
 
 
 def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m") -> np.ndarray:
@@ -45,25 +45,32 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
     if not np.all(np.isfinite(depths)):
         raise InputError("bit depths must be finite numbers [m]", parameter=parameter)
     last = float(survey.md_m[-1])
+
+    def shown(value_m: float) -> str:
+        # In the case's length unit (the command line's), with metres beside for the API.
+        if case.units == "si":
+            return f"{value_m:.2f} m"
+        return f"{from_si(value_m, 'length', 'ft'):.1f} ft ({value_m:.2f} m)"
+
     fixed = case.string[0].kind != "drill_pipe"
     lowest = case.string_length_m if fixed else sum(c.length for c in case.string[1:])
     for d in depths:
         if d > last + MD_TOLERANCE * max(last, 1.0):  # beyond float round-off (units)
             raise InputError(
-                f"bit depth {d:.2f} m is beyond the well path, which ends at {last:.2f} m",
+                f"bit depth {shown(d)} is beyond the well path, which ends at {shown(last)}",
                 parameter=parameter,
             )
         if fixed and abs(d - lowest) > 1e-6 * max(1.0, lowest):
             raise InputError(
-                f"bit depth {d:.2f} m: the string's top component is not drill pipe, so the "
-                f"only bit depth is the string length {lowest:.2f} m",
+                f"bit depth {shown(d)}: the string's top component is not drill pipe, so the "
+                f"only bit depth is the string length {shown(lowest)}",
                 parameter=parameter,
             )
         if not fixed and d <= lowest:
             raise InputError(
-                f"bit depth {d:.2f} m is outside the reach of the string: bit depths must be "
-                f"above {lowest:.2f} m (the components below the top drill pipe) and at most "
-                f"{last:.2f} m (the end of the well path)",
+                f"bit depth {shown(d)} is outside the reach of the string: bit depths must be "
+                f"above {shown(lowest)} (the components below the top drill pipe) and at most "
+                f"{shown(last)} (the end of the well path)",
                 parameter=parameter,
             )
     return depths

@@ -28,21 +28,20 @@ import math
 
 import numpy as np
 
-from drillwave.case import Case, Component, resolve_path
+from drillwave.case import Case, Component, planned_path, resolve_path
 from drillwave.errors import InputError
 from drillwave.string.grid import Grid, LumpedItem, PlacedComponent
-from drillwave.units import MD_TOLERANCE, to_si
+from drillwave.units import MD_TOLERANCE
 
 
 def well_survey(case: Case):
     """The case's well path as a :class:`~drillwave.well.survey.Survey` (SI).
 
-    Reads the survey file, takes the stations or computes the plan. Depth sweeps should call
-    it once and pass the survey to :func:`build_grid`.
+    Reads the survey file, takes the stations or computes the plan
+    (:func:`drillwave.case.planned_path`). Depth sweeps should call it once and pass the survey
+    to :func:`build_grid`.
     """
     from drillwave.io.surveys import read_survey
-    from drillwave.well.plans import plan_from_mapping
-    from drillwave.well.survey import survey_from_stations
 
     well = case.well
     if well.survey is not None:
@@ -51,51 +50,7 @@ def well_survey(case: Case):
             return read_survey(path, depth_unit=well.depth_unit)
         except InputError as exc:
             raise exc.located(file=str(path)) from None
-    if well.stations is not None:
-        rows = np.asarray(well.stations, dtype=float)
-        factor = to_si(1.0, "length", case.units)
-        return survey_from_stations(
-            rows[:, 0] * factor,
-            rows[:, 1],
-            rows[:, 2],
-            source="<stations>",
-            file=case.source,
-            where="well.stations",
-        )
-    try:
-        return plan_from_mapping(_plan_in_si(case), file=case.source, where="well.plan")
-    except InputError as exc:
-        raise exc.located(file=case.source) from None
-
-
-def _plan_in_si(case: Case) -> dict:
-    """The plan mapping with the user's bare-named quantities converted to SI numbers.
-
-    Keys keep their spelling so that errors name what the user wrote. Bare-named keys
-    (``kickoff_md``, ``build_rate`` ...) take the case's unit system; keys with a unit suffix
-    (``kickoff_md_m``) and strings with a unit are left to :func:`plan_from_mapping`.
-    Lengths become metres, angles degrees, rates deg/30 m.
-    """
-    from drillwave.well.plans import PLAN_PARAMETERS
-
-    kind_of = {alias: kind for kind, aliases in PLAN_PARAMETERS.values() for alias in aliases}
-    out: dict = {}
-    for key, value in (case.well.plan or {}).items():
-        kind = kind_of.get(key)
-        if kind is None:
-            out[key] = value
-            continue
-        try:
-            si = to_si(value, kind, case.units)
-        except InputError as exc:
-            raise InputError(exc.message, file=case.source, where=f"well.plan.{key}") from None
-        if kind == "length":
-            out[key] = si
-        elif kind == "angle":
-            out[key] = math.degrees(si)
-        else:
-            out[key] = math.degrees(si) * 30.0
-    return out
+    return planned_path(well, case.units, case.source)
 
 
 MAX_ELEMENTS = 20_000

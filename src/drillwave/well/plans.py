@@ -13,6 +13,7 @@ Build radius: ``R = 30 m / rate[rad]``; over a build from inclination θ₁ to �
 
 from __future__ import annotations
 
+import inspect
 import math
 import re
 from collections.abc import Mapping
@@ -98,6 +99,11 @@ def _rate_length(delta_deg: float, rate_deg_per_30m: float) -> float:
     return math.radians(abs(delta_deg)) / rate_rad_per_m
 
 
+def _shown(value_m: float, unit: str) -> str:
+    """A length for an error message in ``unit``."""
+    return f"{from_si(value_m, 'length', unit):.6g} {unit}"
+
+
 def vertical_plan(total_depth_m: float, *, step_m: float = 30.0) -> Survey:
     """A vertical well to ``total_depth_m``.
 
@@ -125,6 +131,7 @@ def build_and_hold_plan(
     *,
     azimuth_deg: float = 0.0,
     step_m: float = 30.0,
+    length_unit: str = "m",
 ) -> Survey:
     """A J-shaped well: vertical to the kickoff, constant build to the hold angle, hold to TD.
 
@@ -142,6 +149,8 @@ def build_and_hold_plan(
         Azimuth of the well plane [deg].
     step_m : float
         Station spacing [m].
+    length_unit : str
+        Unit of the lengths in error messages (``m``, ``ft``); the arguments stay SI.
 
     Returns
     -------
@@ -159,8 +168,8 @@ def build_and_hold_plan(
     eob = kop + _rate_length(hold, rate)
     if td < eob:
         raise InputError(
-            f"total_depth_m {td:g} m ends inside the build, which ends at "
-            f"{eob:g} m; total depth must be at or beyond the end of the build"
+            f"total_depth_m {_shown(td, length_unit)} ends inside the build, which ends at "
+            f"{_shown(eob, length_unit)}; total depth must be at or beyond the end of the build"
         )
     sections = [(0.0, kop, 0.0, 0.0), (kop, eob, 0.0, hold), (eob, td, hold, hold)]
     return _profile("build_and_hold", [s for s in sections if s[1] > s[0]], td, azi, step)
@@ -221,6 +230,7 @@ def s_shaped_plan(
     final_inclination_deg: float = 0.0,
     azimuth_deg: float = 0.0,
     step_m: float = 30.0,
+    length_unit: str = "m",
 ) -> Survey:
     """An S-shaped well: vertical, build, hold, drop to the final inclination, hold to TD.
 
@@ -242,6 +252,8 @@ def s_shaped_plan(
         Inclination after the drop [deg], in [0, hold inclination).
     azimuth_deg, step_m : float
         Azimuth of the well plane [deg]; station spacing [m].
+    length_unit : str
+        Unit of the lengths in error messages (``m``, ``ft``); the arguments stay SI.
 
     Returns
     -------
@@ -268,8 +280,8 @@ def s_shaped_plan(
     eod = sod + _rate_length(hold - final, drop_rate)
     if td < eod:
         raise InputError(
-            f"total_depth_m {td:g} m ends before the end of the drop at "
-            f"{eod:g} m; total depth must be at or beyond it"
+            f"total_depth_m {_shown(td, length_unit)} ends before the end of the drop at "
+            f"{_shown(eod, length_unit)}; total depth must be at or beyond it"
         )
     sections = [
         (0.0, kop, 0.0, 0.0),
@@ -352,7 +364,7 @@ def _si_value(parameter: str, value, *, file, where) -> float:
 
 
 def plan_from_mapping(
-    mapping: Mapping, *, file: str | None = None, where: str = "well.plan"
+    mapping: Mapping, *, file: str | None = None, where: str = "well.plan", length_unit: str = "m"
 ) -> Survey:
     """A planned well from a case-file mapping.
 
@@ -369,6 +381,8 @@ def plan_from_mapping(
         Case file named in errors.
     where : str
         Field path of the mapping in errors.
+    length_unit : str
+        Unit of the lengths in the plan rules' error messages (the case's: ``ft`` or ``m``).
 
     Returns
     -------
@@ -429,6 +443,8 @@ def plan_from_mapping(
             where=f"{where}.{missing[0]}",
         )
     positional = [given.pop(p) for p in required]
+    if "length_unit" in inspect.signature(function).parameters:
+        given["length_unit"] = length_unit
     try:
         return function(*positional, **given)
     except InputError as exc:
