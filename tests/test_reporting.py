@@ -35,3 +35,19 @@ def test_demo_index_lists_each_case_with_its_findings(tmp_path):
     assert "vibounce/index.html#bounce" in page
     bounce = next(a for a in report.analyses if a["name"] == "bounce")
     assert html.escape(bounce["findings"][0].strip()) in page
+
+
+def test_a_case_with_controllers_reports_a_run_and_their_comparison(tmp_path):
+    """The report of stickslip gains the time-domain run and the controller comparison of
+    Shor (2016) §5.6.5, each with its figure, JSON and findings; a case without controllers
+    skips them and says why."""
+    import drillwave as dw
+
+    written = dw.report("stickslip", tmp_path / "ss")
+    names = [a["name"] for a in written.analyses]
+    assert "simulate" in names and "controllers" in names
+    assert (tmp_path / "ss" / "controllers.png").exists()
+    index = (tmp_path / "ss" / "index.html").read_text()
+    assert "stick-slip index" in index and "matching-50" in index
+    other = dw.report("vibounce", tmp_path / "vb")
+    assert other.skipped["simulate"] == "the case has no controllers section"

@@ -22,9 +22,9 @@ from drillwave.errors import InputError
 from drillwave.io.json import jsonable
 from drillwave.results import Result
 
-DEMO_CASES = ("horizontal-aot", "vibounce")
-"""Cases ``drillwave demo`` runs: the default (a horizontal well with an AOT) and the
-bit-bounce case of Shor (2016) Tables 4.1-4.2."""
+DEMO_CASES = ("horizontal-aot", "vibounce", "stickslip")
+"""Cases ``drillwave demo`` runs: the default (a horizontal well with an AOT), the bit-bounce
+case of Shor (2016) Tables 4.1-4.2 and the controller comparison of Tables 5.1-5.3."""
 
 DEMO_FOLDER = "drillwave-demo"
 """Folder ``drillwave demo`` writes to by default."""
@@ -144,6 +144,27 @@ def _aot_benefit(case: Case):
     return aot_benefit(case)
 
 
+def _needs_controllers(case: Case) -> None:
+    if not case.controllers:
+        raise NotApplicable("the case has no controllers section")
+
+
+def _simulate(case: Case):
+    from drillwave.analysis.simulate import simulate
+
+    _needs_controllers(case)
+    return simulate(case)
+
+
+def _controllers(case: Case):
+    from drillwave.analysis.simulate import compare_controllers
+
+    _needs_controllers(case)
+    if len(case.controllers) < 2:
+        raise NotApplicable("the case has one controller: nothing to compare")
+    return compare_controllers(case)
+
+
 ANALYSES: tuple[Analysis, ...] = (
     Analysis("survey", "Well path: plan view, vertical section, dogleg severity", _survey),
     Analysis("torque-drag", "Soft-string torque and drag", _torque_drag),
@@ -167,6 +188,16 @@ ANALYSES: tuple[Analysis, ...] = (
         "aot-benefit",
         "What the AOT buys: sliding hookload and WOB with and without it",
         _aot_benefit,
+    ),
+    Analysis(
+        "simulate",
+        "Time-domain run with the case's first controller (Shor 2016 Fig. 5.19)",
+        _simulate,
+    ),
+    Analysis(
+        "controllers",
+        "Controllers compared over 120 s: stick-slip metrics (Shor 2016 §5.6.5)",
+        _controllers,
     ),
 )
 """The analyses a report runs, in order."""
