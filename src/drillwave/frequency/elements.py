@@ -51,6 +51,8 @@ element by element with the frequency axis innermost.
 
 from __future__ import annotations
 
+import functools
+import types
 from dataclasses import dataclass
 
 import numba
@@ -460,8 +462,31 @@ def _l1(z):
 _BLOCK = 256
 """Frequencies per parallel block of the sweeps."""
 
+_FASTMATH = {"contract", "arcp"}
 
-@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
+
+def _parallel_over_frequencies(function):
+    """Compile a kernel whose first argument has frequency on its last axis twice — in
+    parallel blocks of :data:`_BLOCK` frequencies, and serially — and call the serial one when
+    there is at most one block: starting numba's thread pool costs more than a one-block sweep
+    (about 3 ms against 30 µs for one frequency on a loaded machine)."""
+    parallel = numba.njit(cache=True, parallel=True, fastmath=_FASTMATH)(function)
+    twin = types.FunctionType(
+        function.__code__, function.__globals__, function.__name__ + "_serial"
+    )
+    twin.__qualname__ = function.__qualname__ + "_serial"
+    serial = numba.njit(cache=True, fastmath=_FASTMATH)(twin)
+
+    @functools.wraps(function)
+    def dispatch(*args):
+        return (serial if args[0].shape[-1] <= _BLOCK else parallel)(*args)
+
+    dispatch.parallel = parallel
+    dispatch.serial = serial
+    return dispatch
+
+
+@_parallel_over_frequencies
 def sweep_down(m11, m12, m21, m22, index, kappa, u0, f0, stop):  # pragma: no cover - compiled
     """Top-to-bit sweep of the upper-part state direction, nodes 0..stop (rows beyond unset).
 
@@ -515,7 +540,7 @@ def sweep_down(m11, m12, m21, m22, index, kappa, u0, f0, stop):  # pragma: no co
     return tu, tf, nu
 
 
-@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
+@_parallel_over_frequencies
 def sweep_up(m11, m12, m21, m22, index, kappa, un, fn, stop):  # pragma: no cover - compiled
     """Bit-to-top sweep of the lower-part state direction, nodes stop..n (rows above unset).
 
@@ -577,7 +602,7 @@ def _unscale(m, k):
     return out
 
 
-@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
+@_parallel_over_frequencies
 def add_upper_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # pragma: no cover
     """Add the upper-part solution at nodes 0..j-1 to ``u_out``, ``f_out`` (n+1, nf).
 
@@ -629,7 +654,7 @@ def add_upper_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # p
                 f_out[i, ff] += val * vf[i, ff] * fscale[ff]
 
 
-@numba.njit(cache=True, parallel=True, fastmath={"contract", "arcp"})
+@_parallel_over_frequencies
 def add_lower_field(eneg, index, nu, vu, vf, lam, j, fscale, u_out, f_out):  # pragma: no cover
     """Add the lower-part solution at nodes j..n to ``u_out``, ``f_out`` (n+1, nf).
 
