@@ -674,6 +674,20 @@ VERBS: tuple[Verb, ...] = (
                 help="reference length of the stand criterion (default one stand of the top "
                 "drill pipe)",
             ),
+            Option(
+                "--amplitude",
+                parameter="amplitude",
+                choices=("self_consistent", "fixed"),
+                help="Coulomb amplitude: the string's own computed motion (self_consistent, "
+                "default) or damping.axial_amplitude (fixed, Shor's 0.5 in)",
+            ),
+            Option(
+                "--force-model",
+                parameter="force_model",
+                choices=("pair", "external"),
+                help="the tool's force: a pair across the shock sub (pair, default when the "
+                "shock sub moves with the tool) or eq. 4.6's point force (external)",
+            ),
         ),
     ),
     Verb(
