@@ -29,15 +29,33 @@ controllers:                        # section 5.6; the first is simulate's defau
   tuned: {kind: pi, kp: 850, ki: 1061.65}                        # Fig. 5.12, 5.13a, 5.20
   tuned-off-bottom: {kind: pi, kp: 1350, ki: 2107.6875}          # Fig. 5.10a, 5.11a
   second-order: {kind: pi2, cf: 100, a1: 4, a2: 0.1, b1: 3, b2: 1}   # eq. 5.23, Fig. 5.13b, 5.21
-  matching-10: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.10}   # Fig. 5.16a, 5.22
-  matching-25: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.25}   # Fig. 5.16b
-  matching-50: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.50}   # Fig. 5.15a, 5.23
-  matching-100: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 1.00}  # Fig. 5.15b, 5.24
+  # Impedance matching (Fig. 5.14): the dissertation prints no filter constants. Torque high
+  # pass 1 s: a stuck bit is still wound up (the top turns at 60 rpm / (1 + fraction * 1 s /
+  # 0.38 s), 0.38 s the pipe's one-way travel time; 5 s would hold it 14x slower at 100 %).
+  # Low pass 1 s: the 100 % top's reflectivity stays at most 1.07 (3.5 Hz); 30 ms gives 2.07 at
+  # 9.5 Hz, which the time-domain string cannot absorb (its loss factors become viscous damping
+  # at the first mode: modes 2-10 keep damping ratios of 0.0002-0.002) and the VFD torque
+  # saturates. See docs/models/control.md, "Calibration of the stickslip case".
+  matching-10: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.10, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16a, 5.22
+  matching-25: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.25, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16b
+  matching-50: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.50, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.15a, 5.23
+  matching-100: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 1.00, high_pass: 1 s, low_pass: 1 s}  # Fig. 5.15b, 5.24
   ideal: {kind: speed}              # the top follows the set point exactly (a reference)
-bit_rock:                           # Table 5.3, eq. 5.17 (the cutoff is not in the dissertation)
+bit_rock:                           # Table 5.3, eq. 5.17; cutoff and BHA inertia are not in it
   kind: stribeck
   a: 100                            # N.m.rad/s
   b: 30                             # N.m.s/rad
   c: 4000                           # N.m
-  cutoff_speed: 1 rpm               # stuck below 1 rpm until the torque exceeds the law there
+  # Calibrated so that the stiff PI sticks and slips for the whole of section 5.6.5's 120 s
+  # (docs/models/control.md, "Calibration of the stickslip case"): below 0.09 rpm the bit
+  # holds until the torque on it exceeds law(0.09 rpm) = 14.6 kN.m (3.5x the 4204 N.m at
+  # 60 rpm). At 1 rpm (4958 N.m) the bit sticks only while the string first winds up: the
+  # law's rising branch (b = 30 N.m.s/rad, a damping ratio of 0.035 of the stick-slip mode)
+  # then damps the oscillation out.
+  cutoff_speed: 0.09 rpm
+  # The BHA beyond Table 5.1's 200 ft of collars (bit, stabilisers, MWD; eq. 5.18's J_BHA):
+  # 100 kg.m^2, about 240 ft more of the 8 in collars. It lowers the free-bit mode from 0.28 to
+  # 0.225 Hz and spreads the bit's break-out over J/Z = 24 ms; without it the stick-slip of
+  # this string is erratic (backward rotation, escapes to steady rotation).
+  bha_inertia: 100 kg*m^2
 setpoint: {kind: ramp, ramp_time: 1 s}

@@ -1,0 +1,234 @@
+"""The embedded ``stickslip`` case against Shor (2016) §5.6: what its calibrated constants
+(bit_rock.cutoff_speed 0.09 rpm, bit_rock.bha_inertia 100 kg·m², the impedance-matching torque
+filters 1 s / 1 s; docs/models/control.md, "Calibration of the stickslip case") make the
+compiled wave solver and the top-drive chain do over the 120 s of §5.6.5.
+
+The stick-slip of this model is a limit cycle next to a stable steady rotation, so single runs
+are chaotic: every time-domain check runs at the two cell lengths the issue names (30 ft, the
+case's element length, and 15 ft) with the ramp set point of the case, where each was measured.
+Bounds are set well inside the measured values (quoted in each test), not at them. The
+controller ordering is also checked in the frequency domain (reflectivity, eq. 5.29), which is
+deterministic.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import drillwave as dw
+from drillwave.analysis.metrics import RPM, rms_above_hz
+from drillwave.analysis.simulate import simulate
+from drillwave.control.controllers import Controller
+
+CELLS = {"30 ft": 9.144, "15 ft": 4.572}
+"""The cell lengths every time-domain check runs at [m]."""
+
+DURATION_S = 120.0
+"""§5.6.5: "broadening the simulation to 120 seconds of drilling time"."""
+
+LAST_30_S = (90.0, 120.0)
+"""The window of the issue's stuck-fraction bound."""
+
+ENDING = ("tuned", "tuned-off-bottom", "second-order", "matching-25", "matching-50", "matching-100")
+"""Controllers that end the stick-slip at both cell lengths (matching-10 does not reliably)."""
+
+
+@pytest.fixture(scope="module")
+def case():
+    return dw.load_case("stickslip")
+
+
+@pytest.fixture(scope="module")
+def runs(case):
+    """120 s on bottom for the stiff PI and every controller of ENDING, at both cell lengths."""
+    out = {}
+    for label, cell in CELLS.items():
+        for name in ("stiff", *ENDING):
+            out[name, label] = simulate(
+                case, controller=name, bit="on", duration_s=DURATION_S, cell_length_m=cell
+            )
+    return out
+
+
+def _window(run, start, end):
+    return (run.time_s >= start) & (run.time_s <= end)
+
+
+def _stuck(run, start, end):
+    w = run.bit_rad_s[_window(run, start, end)]
+    return float(np.mean(np.abs(w) < RPM))
+
+
+def _last_stuck_s(run):
+    stuck = np.abs(run.bit_rad_s) < RPM
+    return float(run.time_s[stuck].max()) if stuck.any() else 0.0
+
+
+def _noise(run, start, end):
+    keep = _window(run, start, end)
+    return rms_above_hz(run.time_s[keep], run.vfd_torque_nm[keep])
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_stiff_pi_sticks_and_slips_for_the_whole_120_s(runs, label):
+    """Shor (2016) §5.6.5, Fig. 5.19: the stiff PI (38000/100000) "gives clear stick slip while
+    maintaining a constant surface RPM" over 120 s. The issue's bound: stuck fraction > 0.1 over
+    the last 30 s (the metrics' default window); measured 0.48 at both cell lengths. Every 30 s
+    window sticks (measured ≥ 0.42), so it is a sustained cycle, not a decaying transient;
+    the bit never turns backwards by more than the stuck threshold (1 rpm); the surface holds
+    60 rpm within 10 % after 5 s (measured within 2.6 %)."""
+    run = runs["stiff", label]
+    assert run.stable
+    assert run.metrics.window_s == pytest.approx(LAST_30_S)
+    assert run.metrics.stuck_fraction > 0.1
+    for start in (0.0, 30.0, 60.0, 90.0):
+        assert _stuck(run, start, start + 30.0) > 0.1
+    assert run.bit_rad_s.min() > -RPM
+    after = run.time_s > 5.0
+    assert np.all(np.abs(run.surface_rad_s[after] / RPM - 60.0) < 6.0)
+
+
+@pytest.mark.parametrize("label", CELLS)
+@pytest.mark.parametrize(
+    "bit_rock",
+    [
+        {"cutoff_speed": "0.081 rpm"},
+        {"cutoff_speed": "0.099 rpm"},
+        {"bha_inertia": "75 kg*m^2"},
+        {"bha_inertia": "125 kg*m^2"},
+    ],
+    ids=["cutoff-10%", "cutoff+10%", "bha-25%", "bha+25%"],
+)
+def test_the_stick_slip_survives_small_changes_of_the_calibrated_constants(case, label, bit_rock):
+    """The calibration is not a knife edge: ±10 % on the cutoff and ±25 % on the BHA inertia
+    keep the stiff PI sticking over the last 30 s (measured 0.43-0.56; bound the issue's 0.1).
+    Over 10 cell lengths × ramp and step set points the stiff PI kept sticking in 20/20 runs
+    at 0.08 and 0.09 rpm and 19/20 at 0.1 rpm (the note's table)."""
+    run = simulate(
+        case.replace(bit_rock=bit_rock),
+        bit="on",
+        duration_s=DURATION_S,
+        cell_length_m=CELLS[label],
+    )
+    assert _stuck(run, *LAST_30_S) > 0.1
+
+
+def test_the_old_cutoff_of_1_rpm_does_not_sustain_stick_slip(case):
+    """Why the cutoff is not 1 rpm: its static torque law(1 rpm) = 4958 N·m is only 18 % above
+    the 4204 N·m at 60 rpm; the bit sticks while the string first winds up, then the law's
+    rising branch (b − a/ω² = 27.5 N·m·s/rad at 60 rpm, a damping ratio of 0.035 of the
+    stick-slip mode) damps the cycle out: no stuck sample after 10 s (measured: the last at
+    2.1 s) and a stick-slip index below 0.05 over the last 30 s (measured 0.002)."""
+    run = simulate(
+        case.replace(bit_rock={"cutoff_speed": "1 rpm"}), bit="on", duration_s=DURATION_S
+    )
+    assert _last_stuck_s(run) < 10.0
+    assert run.metrics.stick_slip_index < 0.05
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_off_bottom_the_stiff_pi_swings_the_bit_between_zero_and_120_rpm(case, label):
+    """Shor (2016) Fig. 5.8a: off bottom (free bit) the stiff PI holds 60 rpm at the surface
+    while the bit fluctuates from 0 to 120 rpm (a free end doubles the incident speed wave). With
+    the calibrated BHA inertia at the bit: in the first 10 s the bit comes within 15 rpm of
+    stopping and peaks at 100-130 rpm (measured 0 and 115 rpm at both cell lengths)."""
+    run = simulate(case, bit="off", duration_s=12.0, cell_length_m=CELLS[label])
+    first = run.time_s < 10.0
+    w = run.bit_rad_s[first] / RPM
+    assert w.min() < 15.0
+    assert 100.0 < w.max() < 130.0
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_the_stick_slip_on_bottom_is_slower_than_the_free_bit_oscillation(case, runs, label):
+    """Shor (2016) §5.6.1: "the change in stick slip frequency, shifting from a higher frequency
+    when the bit is free to a lower frequency when the bit is on bottom"; §5.6.2 tunes the
+    on-bottom PI (Fig. 5.12, 850/1061.65) to 1.25 rad/s = 0.199 Hz, "closer to the frequency
+    exhibited by the bit on bottom". Measured: 0.174/0.167 Hz on bottom, 0.222/0.225 Hz off
+    bottom (30/15 ft); bound: on bottom lower, and within 25 % of 0.199 Hz."""
+    on = runs["stiff", label].metrics.dominant_frequency_hz
+    off = simulate(
+        case, bit="off", duration_s=60.0, cell_length_m=CELLS[label]
+    ).metrics.dominant_frequency_hz
+    assert on < off
+    assert on == pytest.approx(1.25 / (2 * np.pi), rel=0.25)
+
+
+@pytest.mark.parametrize("label", CELLS)
+@pytest.mark.parametrize("name", ENDING)
+def test_tuned_second_order_and_matching_controllers_end_the_stick_slip(runs, label, name):
+    """Shor (2016) §5.6.5, Figs. 5.20-5.24: the tuned PI, the second-order PI and impedance
+    matching mitigate the stick-slip the stiff PI keeps. Bounds: the bit's last stuck instant
+    before 90 s (measured 9-57 s), no stuck sample over the last 30 s (stiff: 0.48), and a
+    stick-slip index there below 0.3 (measured 0.04-0.16) — 0.4 for 100 % matching, whose
+    torque noise shakes the bit (measured 0.24-0.26)."""
+    run = runs[name, label]
+    assert run.stable
+    assert _last_stuck_s(run) < 90.0
+    assert _stuck(run, *LAST_30_S) == 0.0
+    bound = 0.4 if name == "matching-100" else 0.3
+    assert run.metrics.stick_slip_index < bound
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_strong_matching_ends_the_stick_slip_sooner_than_the_tuned_pis(runs, label):
+    """Shor (2016) §5.6.5: with 50 % matching "performance can be greatly improved", with 100 %
+    "improved further"; §5.6.4: "with 50% or 100% impedance matching, stick-slip oscillations
+    attenuate almost immediately". Measured last stuck instants: matching-50 9 s, matching-100
+    14 s, against 36-57 s for the tuned and the second-order PI; bound: both matching controllers
+    end the sticking before either PI, and within 30 s."""
+    pis = min(_last_stuck_s(runs[n, label]) for n in ("tuned", "second-order"))
+    for name in ("matching-50", "matching-100"):
+        last = _last_stuck_s(runs[name, label])
+        assert last < pis
+        assert last < 30.0
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_full_matching_keeps_more_vfd_noise_than_25_percent(case, runs, label):
+    """Shor (2016) Fig. 5.24 and §5.7.3.2: 100 % matching injects high-frequency noise into the
+    VFD torque that "remains and does not attenuate with time", while 25 % injects "little or no
+    high frequency noise". Over the last 30 s the VFD torque's RMS above 1 Hz of matching-100
+    exceeds 10× that of matching-25 (measured 5105/105 and 5764/242 N·m at 30/15 ft) and
+    matching-50's (291/307 N·m); it does not decay (90-120 s at least half of 60-90 s;
+    measured 1.5: it grows, R = 1.07 at 3.5 Hz outweighing the string's damping there); and
+    within the 120 s it is noise, not the limiter: the VFD torque stays below Table 5.2's
+    40 kN·m (measured 31 kN·m; over 600 s it reaches the limit after about 3 minutes, while
+    matching-50's noise decays to 110 N·m, the note's table)."""
+    full = runs["matching-100", label]
+    noise = full.metrics.vfd_torque_rms_above_1hz_nm
+    assert noise > 10.0 * runs["matching-25", label].metrics.vfd_torque_rms_above_1hz_nm
+    assert noise > 10.0 * runs["matching-50", label].metrics.vfd_torque_rms_above_1hz_nm
+    assert noise > 0.5 * _noise(full, 60.0, 90.0)
+    assert np.abs(full.vfd_torque_nm).max() < case.top_drive.vfd.torque_limit - 1000.0
+
+
+def test_reflectivity_orders_the_controllers_as_section_5_6_5(case):
+    """The frequency-domain view of §5.6.5 (eq. 5.29, Controller.reflectivity, Table 5.2's
+    chain): at the on-bottom stick-slip frequency (0.18 Hz, measured) the stiff PI reflects
+    nearly all (≥ 0.99), "the second order PI controller can be matched with a 25% impedance
+    matching controller" (R 0.64 and 0.60: within 0.1), 50 % and 100 % absorb more than the
+    tuned PI (0.36, 0.11 < 0.43). §5.7.3.2: 10 % and 25 % keep R near 1 at high frequencies
+    (max ≤ 1.01), 50 % and 100 % exceed 1 there (the noise), 100 % the most (measured 1.000,
+    1.003, 1.022, 1.066). Not reproduced, and not asserted: "a first order PI can be matched
+    with just 10 % impedance matching" (R 0.82 against 0.43; the 1 s low pass that keeps 100 %
+    bounded also weakens 10 %)."""
+    f_ss = np.array([0.18])
+    s_ss = 2j * np.pi * f_ss
+    r = {
+        name: Controller.from_case(case, name).reflectivity(s_ss)[0]
+        for name, spec in case.controllers.items()
+        if spec.kind != "speed"
+    }
+    assert r["stiff"] >= 0.99
+    assert abs(r["matching-25"] - r["second-order"]) < 0.1
+    assert max(r["matching-50"], r["matching-100"]) < r["tuned"]
+    assert r["stiff"] > r["matching-10"] > r["matching-25"] > r["matching-50"] > r["matching-100"]
+    f = np.geomspace(0.01, 50.0, 2000)
+    peak = {
+        n: Controller.from_case(case, n).reflectivity(2j * np.pi * f).max()
+        for n in ("matching-10", "matching-25", "matching-50", "matching-100")
+    }
+    assert peak["matching-10"] <= 1.01 and peak["matching-25"] <= 1.01
+    assert 1.0 < peak["matching-50"] < peak["matching-100"]
