@@ -421,25 +421,6 @@ BIT_CHOICES = ("on", "off")
 SETPOINT_CHOICES = ("step", "ramp")
 
 
-def _controller(case, name):
-    """The name and spec of a case's controller (default its first)."""
-    controllers = case.controllers or {}
-    if not controllers:
-        raise InputError(
-            f"case '{case.name}' has no controllers section; add one (e.g. "
-            "controllers: {ideal: {kind: speed}})",
-            parameter="controller",
-        )
-    if name is None:
-        name = next(iter(controllers))
-    if name not in controllers:
-        raise InputError(
-            f"controller '{name}' is not in case '{case.name}'; it has: {', '.join(controllers)}",
-            parameter="controller",
-        )
-    return name, controllers[name]
-
-
 def _bit_law(case, on_bottom: bool, wob_n: float, warnings: list):
     """The bit end: 'free' off bottom, the case's Stribeck law (scaled to the WOB) on bottom."""
     from drillwave.time.bit import BitLaw
@@ -511,11 +492,12 @@ class _Setup:
 def _setup(case, controller, bit, wob, cell_length_m, damping_frequency_hz, duration_s):
     """Check the arguments that do not depend on the set point and build the line and chain."""
     from drillwave.control.chain import check_delays, pack_chain
+    from drillwave.control.controllers import controller_spec
     from drillwave.errors import number_argument
     from drillwave.model import build_model
     from drillwave.time.characteristics import time_line
 
-    name, spec = _controller(case, controller)
+    name, spec = controller_spec(case, controller)
     if bit is None:
         bit = "on" if case.bit_rock is not None else "off"
     if bit not in BIT_CHOICES:
@@ -737,6 +719,7 @@ def compare_controllers(
     ComparisonResult
     """
     from drillwave.case import as_case
+    from drillwave.control.controllers import controller_spec
 
     case = as_case(case)
     if controllers is None:
@@ -746,7 +729,7 @@ def compare_controllers(
     else:
         names = list(controllers)
     if not names:
-        _controller(case, None)  # raises: no controllers
+        controller_spec(case, None)  # raises: no controllers
     runs = {}
     for name in names:
         runs[name] = simulate(
