@@ -365,3 +365,37 @@ def damping_assumptions(
 
 
 __all__ = ["DAMPING_SOURCE_NAMES", "DampingAssumptions", "damping_assumptions"]
+
+
+class BoundariesAndDamping:
+    """``assumptions_text()`` of a result with ``top``, ``bit``, ``damping_sources`` and
+    (optionally) ``damping_assumptions``: the spectra, attenuation and recorder results."""
+
+    def assumptions_text(self, units: str | None = None, *, figure: bool = False) -> str:
+        """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping: mud
+        + Coulomb (reversing, X = 0.5 in)`` (what the result recorded; empty when it recorded
+        neither).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            Unit system of the damping values; None for the case's.
+        figure : bool
+            For a figure's title (:meth:`DampingAssumptions.text`); default False.
+
+        Returns
+        -------
+        str
+        """
+        from drillwave.analysis.modes import damping_sources_text
+
+        shown = self.display_units(units)
+        parts = []
+        if self.top is not None and self.bit is not None:
+            parts.append(f"top {self.top}, bit {self.bit}")
+        assumed = getattr(self, "damping_assumptions", None)
+        if assumed is not None:
+            parts.append(assumed.text(shown, figure=figure))
+        elif self.damping_sources is not None:
+            parts.append(damping_sources_text(self.damping_sources))
+        return "; ".join(parts)

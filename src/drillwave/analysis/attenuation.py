@@ -41,7 +41,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis.assumptions import DampingAssumptions, damping_assumptions
+from drillwave.analysis.assumptions import (
+    BoundariesAndDamping,
+    DampingAssumptions,
+    damping_assumptions,
+)
 from drillwave.analysis.progress import Progress
 from drillwave.analysis.spectra import check_frequencies, default_bit_depths_m
 from drillwave.case import Case, as_case
@@ -120,41 +124,8 @@ def _label(scale: float) -> str:
     return f"coulomb x{scale:g}"
 
 
-class _Assumptions:
-    """``assumptions_text()`` of a result with ``top``, ``bit``, ``damping_sources`` and
-    ``damping_assumptions``."""
-
-    def assumptions_text(self, units: str | None = None, *, figure: bool = False) -> str:
-        """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping: mud
-        + Coulomb (reversing, X = 0.5 in)`` (what the result recorded; empty when it recorded
-        neither).
-
-        Parameters
-        ----------
-        units : {'si', 'oilfield'}, optional
-            Unit system of the damping values; None for the case's.
-        figure : bool
-            For a figure's title (:meth:`DampingAssumptions.text`); default False.
-
-        Returns
-        -------
-        str
-        """
-        from drillwave.analysis.modes import damping_sources_text
-
-        shown = self.display_units(units)
-        parts = []
-        if self.top is not None and self.bit is not None:
-            parts.append(f"top {self.top}, bit {self.bit}")
-        if self.damping_assumptions is not None:
-            parts.append(self.damping_assumptions.text(shown, figure=figure))
-        elif self.damping_sources is not None:
-            parts.append(damping_sources_text(self.damping_sources))
-        return "; ".join(parts)
-
-
 @dataclass(frozen=True, eq=False)
-class AttenuationResult(_Assumptions, Result):
+class AttenuationResult(BoundariesAndDamping, Result):
     """Attenuation between two sensors against bit depth (Shor 2016 Fig. 4.20).
 
     Attributes
@@ -374,7 +345,7 @@ class AttenuationResult(_Assumptions, Result):
 
 
 @dataclass(frozen=True, eq=False)
-class RecorderResult(_Assumptions, Result):
+class RecorderResult(BoundariesAndDamping, Result):
     """Acceleration the AOT produces at a recorder as the tool moves (Shor 2016 Fig. 4.24).
 
     Attributes

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis.assumptions import DampingAssumptions
+from drillwave.analysis.assumptions import BoundariesAndDamping, DampingAssumptions
 from drillwave.results import Result
 
 _OILFIELD_UNITS = {
@@ -132,7 +132,7 @@ def sensor_text(label: str, mode: str | None, position_m: float | None, units: s
 # ------------------------------------------------------------------------------------------
 
 
-class BitExcitation:
+class BitExcitation(BoundariesAndDamping):
     """What a spectra result's magnitudes are for: the harmonic force (torque) at the bit.
 
     Shared by :class:`SpectraResult` and :class:`FormationSpectraResult` (which carry
@@ -265,36 +265,6 @@ class BitExcitation:
         at = "surface" if np.all(md == 0.0) else "bit" if np.allclose(md, depth, rtol=0.0) else None
         why = zero_at_sensor(self.quantity, at, self.top, self.bit, self.motion)
         return None if why is None else why[0]
-
-    def assumptions_text(self, units: str | None = None, *, figure: bool = False) -> str:
-        """Boundaries and damping for a title or a summary: ``top rig, bit rock; damping:
-        constant 50 N·s/m²`` (with the Coulomb regime and amplitude where there is Coulomb
-        damping, :class:`~drillwave.analysis.assumptions.DampingAssumptions`; what the result
-        recorded, empty when it recorded neither).
-
-        Parameters
-        ----------
-        units : {'si', 'oilfield'}, optional
-            Unit system of the damping values; None for the case's.
-        figure : bool
-            For a figure's title (:meth:`DampingAssumptions.text`); default False.
-
-        Returns
-        -------
-        str
-        """
-        from drillwave.analysis.modes import damping_sources_text
-
-        shown = self.display_units(units)
-        parts = []
-        if self.top is not None and self.bit is not None:
-            parts.append(f"top {self.top}, bit {self.bit}")
-        assumed = getattr(self, "damping_assumptions", None)
-        if assumed is not None:
-            parts.append(assumed.text(shown, figure=figure))
-        elif self.damping_sources is not None:
-            parts.append(damping_sources_text(self.damping_sources))
-        return "; ".join(parts)
 
 
 @dataclass(frozen=True, eq=False)
