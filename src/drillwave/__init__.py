@@ -35,13 +35,16 @@ the function; the report module's other contents import with ``from drillwave.re
 """
 
 from drillwave.analysis.aot import aot, aot_benefit, aot_response
+from drillwave.analysis.assessment import controller_assessment
 from drillwave.analysis.attenuation import attenuation, recorder
 from drillwave.analysis.bounce import bounce
 from drillwave.analysis.check import check
+from drillwave.analysis.controllers import controllers
 from drillwave.analysis.modes import modes
 from drillwave.analysis.simulate import compare_controllers, simulate
 from drillwave.analysis.spectra import formation_spectra, spectra
 from drillwave.analysis.stickslip_map import stick_slip_map
+from drillwave.analysis.top_drive_inertia import top_drive_inertia
 from drillwave.analysis.torque_drag import broomstick, torque_drag
 from drillwave.case import Case, as_case, embedded_case_names, load_case
 from drillwave.errors import InputError, InputErrors
@@ -69,6 +72,8 @@ __all__ = [
     "build_model",
     "check",
     "compare_controllers",
+    "controller_assessment",
+    "controllers",
     "demo",
     "demo_cases",
     "embedded_case_names",
@@ -81,5 +86,6 @@ __all__ = [
     "spectra",
     "stick_slip_map",
     "survey",
+    "top_drive_inertia",
     "torque_drag",
 ]

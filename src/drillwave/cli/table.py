@@ -27,6 +27,7 @@ from drillwave import (
     bounce,
     check,
     compare_controllers,
+    controllers,
     demo,
     demo_cases,
     formation_spectra,
@@ -848,6 +849,32 @@ VERBS: tuple[Verb, ...] = (
                     "--probe-md": "the comparison records the bit and the top only",
                     "--csv": "the comparison writes no time series; run one controller",
                 },
+            ),
+        ),
+    ),
+    Verb(
+        "controllers",
+        controllers,
+        "top-drive reflectivity and sensitivity of the case's controllers against frequency "
+        "(Fig. 5.36-5.37)",
+        CASE,
+        (
+            Option(
+                "--controllers",
+                parameter="controllers",
+                help="controllers to compare, comma-separated (default: all of the case's)",
+            ),
+            Option(
+                "--fmin",
+                parameter="fmin_hz",
+                parse=parse.quantity("frequency"),
+                help="lowest frequency [Hz, or with a unit] (default 0.01 Hz)",
+            ),
+            Option(
+                "--fmax",
+                parameter="fmax_hz",
+                parse=parse.quantity("frequency"),
+                help="highest frequency [Hz, or with a unit] (default 50 Hz)",
             ),
         ),
     ),
