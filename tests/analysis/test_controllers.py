@@ -357,3 +357,20 @@ def test_command_line(capsys, tmp_path):
     figure = tmp_path / "r.png"
     assert main(["controllers", "stickslip", "-o", str(figure)]) == 0
     assert figure.stat().st_size > 0
+
+
+@pytest.mark.parametrize("low_pass", [0.005, 0.03, 0.1, 0.3, 1.0, 2.0, 5.0])
+def test_a_first_order_observer_injects_only_above_1_5_hz(stickslip, low_pass):
+    """The module docstring's account of Fig. 5.37: with the chain's first-order torque low
+    pass (time constants 5 ms to 5 s), the case's 1 s high pass and Table 5.2's delays, 50 %
+    and 100 % matching reflect more than they receive (R > 1) only above 1.5 Hz (measured
+    lowest onset 1.54 Hz, at 1–2 s), never near the dissertation's 1 Hz."""
+    spec = {"kind": "impedance_matching", "kp": 38000, "ki": 100000, "high_pass": 1.0}
+    case = stickslip.replace(
+        controllers={
+            f"m{p}": {**spec, "fraction": p / 100, "low_pass": low_pass} for p in (50, 100)
+        }
+    )
+    out = dw.controllers(case, controllers=["m50", "m100"], n=3000)
+    for i in range(2):
+        assert out.frequency_hz[out.reflectivity[i] > 1.0 + 1e-9].min() > 1.5

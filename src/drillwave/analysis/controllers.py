@@ -25,8 +25,10 @@ grid points; R within :data:`ROUND_OFF` of 1 counts as 1.
 
 The dissertation prints no constants for the impedance-matching observer (§5.6.4); the shapes
 of Fig. 5.37 (peaks of R of 1.2 and 1.45 near 1 Hz for 50 % and 100 % matching) depend on them.
-With the first-order torque low pass of the chain the peak sits above 3 Hz whatever its time
-constant; two cascaded first-order stages of 0.5 s put it at 0.7 Hz with those heights.
+With the chain's first-order torque low pass and Table 5.2's delays, R > 1 begins above 1.5 Hz
+whatever the low pass's time constant (5 ms to 5 s, high pass 1 s): the observer's lag reaches
+90° only where the top drive's inertia takes over from the speed loop. Peaks near 1 Hz need a
+steeper low pass (two first-order stages of about 0.45 s give 1.21 and 1.48 at 0.77 Hz).
 """
 
 from __future__ import annotations
