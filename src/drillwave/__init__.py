@@ -40,6 +40,7 @@ from drillwave.analysis.attenuation import attenuation, recorder
 from drillwave.analysis.bounce import bounce
 from drillwave.analysis.check import check
 from drillwave.analysis.controllers import controllers
+from drillwave.analysis.mobility import mobility
 from drillwave.analysis.modes import modes
 from drillwave.analysis.simulate import compare_controllers, simulate
 from drillwave.analysis.spectra import formation_spectra, spectra
@@ -79,6 +80,7 @@ __all__ = [
     "embedded_case_names",
     "formation_spectra",
     "load_case",
+    "mobility",
     "modes",
     "recorder",
     "report",

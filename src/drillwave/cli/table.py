@@ -31,6 +31,7 @@ from drillwave import (
     demo,
     demo_cases,
     formation_spectra,
+    mobility,
     modes,
     recorder,
     report,
@@ -875,6 +876,61 @@ VERBS: tuple[Verb, ...] = (
                 parameter="fmax_hz",
                 parse=parse.quantity("frequency"),
                 help="highest frequency [Hz, or with a unit] (default 50 Hz)",
+            ),
+        ),
+    ),
+    Verb(
+        "mobility",
+        mobility,
+        "drillstring mobility |w/T| at the bit against frequency and bit depth, with the top "
+        "drive's Z_td at the surface (Fig. 5.27-5.35)",
+        CASE,
+        (
+            Option(
+                "--bit-depths",
+                parameter="bit_depths_m",
+                parse=parse.lengths,
+                help="bit depths, comma-separated (case length unit, or '2500 m'); default 81 "
+                "from 20 %% of the operating depth to it",
+            ),
+            Option(
+                "--fmin",
+                parameter="fmin_hz",
+                parse=parse.quantity("frequency"),
+                help="lowest frequency [Hz, or with a unit] (default 0.02 Hz)",
+            ),
+            Option(
+                "--fmax",
+                parameter="fmax_hz",
+                parse=parse.quantity("frequency"),
+                help="highest frequency [Hz, or with a unit] (default 5 Hz)",
+            ),
+            Option(
+                "--df",
+                parameter="df_hz",
+                parse=parse.quantity("frequency"),
+                help="a linear grid of this step [Hz, or with a unit] (default: 2000 "
+                "frequencies spaced geometrically)",
+            ),
+            Option(
+                "--controller",
+                parameter="controller",
+                help="a controllers entry of the case whose Z_td holds the top (default: its "
+                "first)",
+            ),
+            Option(
+                "--top",
+                parameter="top",
+                choices=("top_drive", "fixed", "free"),
+                help="the top drive with --controller (default), a fixed top (ideal speed "
+                "control) or a free top",
+            ),
+            Option(
+                "--coulomb-regime",
+                parameter="coulomb_regime",
+                choices=("reversing", "from_operation"),
+                help="regime of the wall friction's Coulomb equivalent (default: the case's "
+                "damping.coulomb_regime)",
             ),
         ),
     ),
