@@ -367,6 +367,25 @@ def damping_assumptions(
 __all__ = ["DAMPING_SOURCE_NAMES", "DampingAssumptions", "damping_assumptions"]
 
 
+def damping_sources_text(sources) -> str:
+    """``"damping: constant + mud + Coulomb"`` (``"rig"`` reads ``rig damping``), or
+    ``"no damping"`` for an empty tuple; for titles and summaries.
+
+    Parameters
+    ----------
+    sources : sequence of str
+        :func:`damping_sources` names.
+
+    Returns
+    -------
+    str
+    """
+    if not sources:
+        return "no damping"
+    shown = ["rig damping" if name == "rig" else name for name in sources]
+    return "damping: " + " + ".join(shown)
+
+
 class BoundariesAndDamping:
     """``assumptions_text()`` of a result with ``top``, ``bit``, ``damping_sources`` and
     (optionally) ``damping_assumptions``: the spectra, attenuation and recorder results."""
@@ -387,8 +406,6 @@ class BoundariesAndDamping:
         -------
         str
         """
-        from drillwave.analysis.modes import damping_sources_text
-
         shown = self.display_units(units)
         parts = []
         if self.top is not None and self.bit is not None:

@@ -35,10 +35,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.analysis.assumptions import (  # noqa: F401 - DAMPING_SOURCE_NAMES re-exported
+from drillwave.analysis.assumptions import (  # noqa: F401 - DAMPING_SOURCE_NAMES, damping_sources_text re-exported
     DAMPING_SOURCE_NAMES,
     DampingAssumptions,
     damping_assumptions,
+    damping_sources_text,
 )
 from drillwave.errors import InputError, whole_number_argument
 from drillwave.model import StringModel, as_model
@@ -160,25 +161,6 @@ def merge_damping_sources(*groups) -> tuple[str, ...]:
     seen = dict.fromkeys(name for group in groups for name in group)
     known = [name for name in DAMPING_SOURCE_NAMES if name in seen]
     return tuple(known + [name for name in seen if name not in DAMPING_SOURCE_NAMES])
-
-
-def damping_sources_text(sources) -> str:
-    """``"damping: constant + mud + Coulomb"`` (``"rig"`` reads ``rig damping``), or
-    ``"no damping"`` for an empty tuple; for titles and summaries.
-
-    Parameters
-    ----------
-    sources : sequence of str
-        :func:`damping_sources` names.
-
-    Returns
-    -------
-    str
-    """
-    if not sources:
-        return "no damping"
-    shown = ["rig damping" if name == "rig" else name for name in sources]
-    return "damping: " + " + ".join(shown)
 
 
 def undamped_text(motion: str, consequence: str, where: str = "", *, fields=None) -> str:
