@@ -287,7 +287,9 @@ def test_peaks_sit_on_the_damped_natural_frequencies_where_the_damping_is_light(
     # frequency f_n √(1 - ζ²), ζ from each peak's half-power width. Light damping: the
     # vertical well (no wall contact), modes with ζ < 0.05. There a mode's mobility peak lies
     # within 1 % of it: viscous damping moves a mobility peak by nothing and the damped
-    # frequency by ζ²/2 < 0.13 %, hysteretic damping by ~η²; the 0.28 % steps of the grid are
+    # frequency by ζ²/2 < 0.13 %, hysteretic damping by ~η²; the tails of the neighbouring
+    # modes add a shift of order ζ times the peak's width over the mode spacing (measured at
+    # most 0.5 %, 15 modes with ζ = 0.013-0.041); the 0.28 % steps of the grid are
     # interpolated by the peak parabola. Top: fixed (an ideal speed control, the same top in
     # both); the stiff PI's peaks are within 1 % of the same frequencies too, its dynamic
     # stiffness being at least 30 times the string's ωZ over the band (checked), so that it

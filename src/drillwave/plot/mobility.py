@@ -6,7 +6,8 @@ Fig. 5.31–5.35.
   (top) and linear (bottom) axes on the right (``kind="depths"``), or the rows stacked into a
   frequency × bit depth map beside the well path (``kind="spectrogram"``);
 - :func:`plot_wells` draws several results (one per well) at one bit depth, as Fig. 5.27–5.30
-  compare the four wells of §5.7.2.
+  compare the four wells of §5.7.2; :func:`plot_spectrograms` their spectrograms side by side
+  on one colour scale.
 """
 
 from __future__ import annotations
@@ -237,4 +238,61 @@ def plot_wells(results, bit_depth_m: float, ax=None, units: str | None = None):
     return fig
 
 
-__all__ = ["DEFAULT_FRACTIONS", "KINDS", "plot_mobility", "plot_wells"]
+def plot_spectrograms(results, units: str | None = None):
+    """The spectrograms of several wells side by side on one colour scale (Fig. 5.31–5.35):
+    the well path above, the frequency × bit depth map below, one column per well.
+
+    Parameters
+    ----------
+    results : sequence of drillwave.analysis.mobility.MobilityResult
+        One map per well, each of two or more bit depths.
+    units : {'si', 'oilfield'}, optional
+        Unit system; default the first result's.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Raises
+    ------
+    InputError
+        No results, or a result of a single bit depth (``results``).
+    """
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm
+
+    results = list(results)
+    if not results or any(r.bit_depth_m.size < 2 for r in results):
+        raise InputError(
+            "give one or more mobility results of two or more bit depths", parameter="results"
+        )
+    units = results[0].display_units(units)
+    lu = unit_names(units)["length"]
+    scale, unit = results[0].mobility_scale(units), results[0].mobility_unit(units)
+    values = [r.mobility * scale for r in results]
+    norm = LogNorm(vmin=min(v.min() for v in values), vmax=max(v.max() for v in values))
+    fig, axes = plt.subplots(
+        2,
+        len(results),
+        figsize=(3.6 * len(results) + 1.0, 8.0),
+        gridspec_kw={"height_ratios": (1.0, 2.4)},
+        constrained_layout=True,
+        squeeze=False,
+    )
+    for k, (r, v) in enumerate(zip(results, values, strict=True)):
+        ax_well, ax_map = axes[0, k], axes[1, k]
+        _well_panel(ax_well, [r.well_path], [""], [r.bit_depth_m[[0, -1]]], units)
+        ax_well.set_title(r.case_title or "well", fontsize="medium")
+        depth = to_display(r.bit_depth_m, "length", lu)
+        mesh = ax_map.pcolormesh(
+            r.frequency_hz, depth, v, norm=norm, shading="nearest", cmap="viridis"
+        )
+        depth_downwards(ax_map)
+        ax_map.set_xlabel("frequency [Hz]")
+        ax_map.set_ylabel(axis_label("bit depth", lu) if k == 0 else "")
+    fig.colorbar(mesh, ax=axes[1, :].tolist(), label=f"|ω/τ| at the bit [{unit}]")
+    fig.suptitle("drillstring mobility stacked over bit depth (spectrograms)")
+    return fig
+
+
+__all__ = ["DEFAULT_FRACTIONS", "KINDS", "plot_mobility", "plot_spectrograms", "plot_wells"]
