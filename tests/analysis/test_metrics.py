@@ -15,6 +15,7 @@ def test_index_of_a_full_stick_slip_cycle_is_one():
     w = 60 * metrics.RPM * (1 + np.sin(2 * np.pi * 0.5 * T))
     assert metrics.stick_slip_index(w) == pytest.approx(1.0, abs=1e-3)  # sampled extremes
     assert metrics.stick_slip_index(np.full(10, 3.0)) == 0.0
+    assert metrics.stick_slip_index(np.zeros(10)) == np.inf  # stuck throughout: the worst
 
 
 def test_stuck_fraction_counts_samples_below_one_rpm():

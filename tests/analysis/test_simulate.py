@@ -176,3 +176,24 @@ def test_an_unstable_loop_is_a_warning_not_a_crash(stickslip):
     assert r.warnings and "blew up" in r.warnings[0]
     assert np.all(np.isfinite(r.bit_rad_s)) and np.all(np.isfinite(r.vfd_torque_nm))
     assert r.time_s[-1] < 30.0
+
+
+def test_a_loop_held_by_the_torque_limit_warns(stickslip):
+    """100 % matching with the library's 30 ms torque low pass oscillates near 8 Hz against the
+    40 kN·m limit on this lightly damped string (docs/models/control.md): the run says so."""
+    case = stickslip.replace(
+        controllers={
+            "m": {
+                "kind": "impedance_matching",
+                "kp": 38000,
+                "ki": 100000,
+                "fraction": 1.0,
+                "low_pass": "30 ms",
+                "high_pass": "5 s",
+            }
+        }
+    )
+    r = simulate(case, controller="m", duration_s=60.0, bit="off")
+    assert any("at the VFD's limit" in w for w in r.warnings)
+    quiet = simulate(stickslip, controller="tuned", duration_s=30.0)
+    assert not any("limit" in w for w in quiet.warnings)

@@ -114,15 +114,13 @@ def stick_slip_index(bit_speed_rad_s) -> float:
     Returns
     -------
     float
-        The index; ``inf`` when the mean speed is zero or negative while the speed varies, 0 for a
-        constant speed.
+        The index; ``inf`` when the mean speed is zero or negative (a bit stuck for the whole
+        window included), 0 for a constant positive speed.
     """
     speed = _series(bit_speed_rad_s, "bit_speed_rad_s")
     spread = float(np.max(speed) - np.min(speed))
     mean = float(np.mean(speed))
-    if spread == 0.0:
-        return 0.0
-    if mean <= 0.0:
+    if mean <= 0.0:  # stuck throughout, or turning backwards on average: the worst case
         return float("inf")
     return spread / (2.0 * mean)
 

@@ -417,6 +417,12 @@ DEFAULT_DURATION_S = 60.0
 COMPARE_DURATION_S = 120.0
 """Run length of :func:`compare` when none is given [s] (Shor 2016 §5.6.5)."""
 
+AT_LIMIT_WARNING = 0.01
+"""Share of the metrics window with the motor torque at its limit above which a run warns."""
+
+LIMIT_SHARE_OF_LIMIT = 0.999
+"""A motor torque within 0.1 % of the limit counts as at the limit."""
+
 BIT_CHOICES = ("on", "off")
 SETPOINT_CHOICES = ("step", "ramp")
 
@@ -511,7 +517,10 @@ def _setup(case, controller, bit, wob, cell_length_m, damping_frequency_hz, dura
     warnings: list[str] = []
     bit_end = _bit_law(case, on_bottom, wob_n, warnings)
     if spec.kind != "speed":
-        check_delays(case.top_drive, duration_s)
+        try:
+            check_delays(case.top_drive, duration_s)
+        except InputError as exc:
+            raise exc.located(file=case.source) from None
     model = build_model(run_case, motion="torsional")
     # bit_rock.bha_inertia is at the bit, on or off bottom
     line = time_line(model, cell_length_m, damping_frequency_hz=damping_frequency_hz)
@@ -559,6 +568,18 @@ def _run(setup, target, duration, setpoint, probe_md_m, window_s, output_rate_hz
     sampled_setpoint = np.interp(run.time_s, times, speeds)
     # An unstable run stops early: the default window is the last quarter of what it computed.
     metrics = stick_slip_metrics(run.time_s, run.bit_speed_rad_s, motor, window_s)
+    warnings = [*setup.warnings, *run.warnings]
+    limit = None if setup.chain is None else setup.chain.torque_limit_quill_nm
+    if motor is not None and np.isfinite(limit) and run.stable:
+        start, end = metrics.window_s
+        inside = (run.time_s >= start - 1e-12) & (run.time_s <= end + 1e-12)
+        share = float(np.mean(np.abs(motor[inside]) >= LIMIT_SHARE_OF_LIMIT * limit))
+        if share > AT_LIMIT_WARNING:
+            warnings.append(
+                f"the motor torque is at the VFD's limit for {100 * share:.0f} % of the metrics "
+                "window: the loop saturates (an oscillation held by the limit, not by the "
+                "controller); its metrics describe the limit"
+            )
     probes = tuple(
         ProbeSeries(
             md_m=float(md), speed_rad_s=run.probe_speed_rad_s[i], torque_nm=run.probe_torque_nm[i]
@@ -588,7 +609,7 @@ def _run(setup, target, duration, setpoint, probe_md_m, window_s, output_rate_hz
         stable=bool(run.stable),
         case_units=case.units,
         case_label=case.name,
-        warnings=(*setup.warnings, *run.warnings),
+        warnings=tuple(warnings),
     )
 
 
