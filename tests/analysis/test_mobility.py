@@ -246,6 +246,11 @@ def test_concentrated_inertias_at_the_nodes():
     z = end_dynamic_stiffness(line, f, motion="torsional", top=Fixed(), damping_per_length=0.02)
     got = bit_mobility(line, f, top=Fixed(), damping_per_length=0.02)
     assert np.allclose(got, 2j * np.pi * f / z, rtol=1e-10, atol=0)
+    # damping given per frequency (one row for every element), as the engine broadcasts it
+    per_f = 0.01 + 0.01 * f / f[-1]
+    z = end_dynamic_stiffness(line, f, motion="torsional", top=Free(), damping_per_length=per_f)
+    got = bit_mobility(line, f, top=Free(), damping_per_length=per_f)
+    assert np.allclose(got, 2j * np.pi * f / z, rtol=1e-10, atol=0)
 
 
 def test_a_passive_string_has_a_positive_real_mobility(maps):

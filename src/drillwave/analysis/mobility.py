@@ -269,10 +269,10 @@ def bit_mobility(line, frequency_hz, *, top: Attachment, damping_per_length=0.0)
     ``z_bit`` the dynamic stiffness of the string hanging from ``top``, with the concentrated
     inertias at every node including the bit's. The line is first merged
     (:func:`merge_uniform_elements`); a line of beam elements is then swept from the top to
-    the bit by :func:`_sweep_to_bit` (the bounded element matrices of
-    :mod:`drillwave.frequency.elements`, ``e^{-γL}`` times eq. 5.39, with the propagation
-    constant of :func:`~drillwave.frequency.elements.propagation_constant`), a line with
-    springs by :func:`drillwave.frequency.solve.end_dynamic_stiffness`. Both are the stable
+    the bit by the compiled ``_sweep_to_bit`` (the bounded element matrices of
+    :mod:`drillwave.frequency.elements`, ``e^{-γL}`` times eq. 5.39, its propagation constant
+    formed per element and frequency in the same loop), a line with springs by
+    :func:`drillwave.frequency.solve.end_dynamic_stiffness`. Both are the stable
     downward sweep; the first skips the engine's general set-up (nodal sources, both sweeps).
     Its real part is ≥ 0 for a passive string and top.
 
@@ -291,17 +291,18 @@ def bit_mobility(line, frequency_hz, *, top: Attachment, damping_per_length=0.0)
     -------
     ndarray, complex, shape (nf,)
     """
-    from drillwave.frequency.elements import (
-        as_line_parameters,
-        check_frequency,
-        damping_array,
-        propagation_constant,
-    )
-    from drillwave.frequency.solve import end_dynamic_stiffness
+    from drillwave.frequency.elements import as_line_parameters, check_frequency, damping_array
 
     f = check_frequency(frequency_hz)
     p = as_line_parameters(line, "torsional")
-    damping_array(damping_per_length, p.n_elements, f.size)  # the engine's validation
+    # the engine's validation and broadcast: a scalar, one value per element or (n, nf)
+    return _line_mobility(p, f, top, damping_array(damping_per_length, p.n_elements, f.size))
+
+
+def _line_mobility(p, f, top, damping_per_length) -> np.ndarray:
+    """:func:`bit_mobility` of a checked line, frequencies and damping (n, nf)."""
+    from drillwave.frequency.solve import end_dynamic_stiffness
+
     merged, damping = merge_uniform_elements(p, damping_per_length)
     omega = 2.0 * np.pi * f
     if np.any(merged.is_spring):
@@ -309,14 +310,14 @@ def bit_mobility(line, frequency_hz, *, top: Attachment, damping_per_length=0.0)
             merged, f, motion="torsional", top=top, damping_per_length=damping
         )
         return 1j * omega / z
-    gamma, zc = propagation_constant(merged, omega, damping)
-    e2 = np.exp(-2.0 * gamma * merged.length_m[:, None])
     u0, q0 = top.state_direction(omega, np.ones_like(omega), "top")
-    load = -(omega[None, :] ** 2) * merged.node_mass[:, None] + 0j
     u, q = _sweep_to_bit(
-        np.ascontiguousarray(e2),
-        np.ascontiguousarray(zc),
-        np.ascontiguousarray(load),
+        np.ascontiguousarray(merged.length_m),
+        np.ascontiguousarray(merged.stiffness * (1.0 + 1j * merged.loss_factor)),
+        np.ascontiguousarray(merged.inertia_per_length),
+        np.ascontiguousarray(np.broadcast_to(damping, (merged.n_elements, f.size))),
+        np.ascontiguousarray(merged.node_mass),
+        omega,
         np.asarray(u0, dtype=complex),
         np.asarray(q0, dtype=complex),
     )
@@ -333,21 +334,30 @@ def bit_mobility(line, frequency_hz, *, top: Attachment, damping_per_length=0.0)
 
 
 @numba.njit(cache=True)
-def _sweep_to_bit(e2, zc, load, u0, q0):  # pragma: no cover - compiled
+def _sweep_to_bit(length, kstar, inertia, damping, node_mass, omega, u0, q0):  # pragma: no cover
     """The state ``(U, F)`` just below each node from the top down, returned at the bit.
 
-    Per element (rows of ``e2`` and ``zc``) and frequency (columns), the transfer matrix of
-    Shor (2016) eq. 5.39 times ``e^{-γL}``: ``[[c, s/zc], [zc s, c]]`` with ``c = (1 + e2)/2``,
-    ``s = (1 − e2)/2``, ``e2 = e^{-2γL}`` (bounded for any length), then the node's load
-    ``F += K_L U``; the state is renormalised after each element (only its direction counts:
-    ``z_bit = F/U``).
+    Per element and frequency: the propagation constant ``γ = √((iωc − ω²ρJ)/k*)`` with
+    ``Re γ ≥ 0`` and ``zc = k* γ`` (Shor 2016 eq. 5.40–5.41; as
+    :func:`drillwave.frequency.elements.propagation_constant`), the transfer matrix of eq. 5.39
+    times ``e^{-γL}``, ``[[c, s/zc], [zc s, c]]`` with ``c = (1 + e^{-2γL})/2``,
+    ``s = (1 − e^{-2γL})/2`` (bounded for any length), then the node's load ``F += −ω² J U``;
+    the state is renormalised after each element (only its direction counts: ``z_bit = F/U``).
 
     Parameters
     ----------
-    e2, zc : ndarray, complex, shape (m, nf)
-        ``e^{-2γL}`` and ``k* γ`` [N·m] of each element.
-    load : ndarray, complex, shape (m+1, nf)
-        Lumped dynamic stiffness ``−ω² J`` of each node [N·m/rad].
+    length : ndarray, shape (m,)
+        Element lengths [m].
+    kstar : ndarray, complex, shape (m,)
+        ``G J (1 + iη)`` [N·m²].
+    inertia : ndarray, shape (m,)
+        ``ρ J`` [kg·m²/m].
+    damping : ndarray, shape (m, nf)
+        Viscous damping per length [N·m·s/m].
+    node_mass : ndarray, shape (m+1,)
+        Concentrated inertia at each node [kg·m²].
+    omega : ndarray, shape (nf,)
+        [rad/s].
     u0, q0 : ndarray, complex, shape (nf,)
         The top attachment's state direction ``(U, F)`` (``F = K U``).
 
@@ -356,25 +366,38 @@ def _sweep_to_bit(e2, zc, load, u0, q0):  # pragma: no cover - compiled
     u, q : ndarray, complex, shape (nf,)
         The state direction at the bit.
     """
-    m, nf = e2.shape
+    m = length.size
+    nf = omega.size
     u = np.empty(nf, dtype=np.complex128)
     q = np.empty(nf, dtype=np.complex128)
     for k in range(nf):
         u[k] = u0[k]
-        q[k] = q0[k] + load[0, k] * u0[k]
+        q[k] = q0[k] - omega[k] ** 2 * node_mass[0] * u0[k]
     for e in range(m):
+        ks = kstar[e]
+        root = 1.0 / np.sqrt(ks)  # γ = ±√(iωc − ω²ρJ) / √k*, the sign fixed below
+        two_l = 2.0 * length[e]
+        rho = inertia[e]
+        mass = node_mass[e + 1]
         for k in range(nf):
-            z = zc[e, k]
-            c = 0.5 * (1.0 + e2[e, k])
-            s = 0.5 * (1.0 - e2[e, k])
-            u2 = c * u[k] + s * q[k] / z
-            q2 = c * q[k] + z * s * u[k] + load[e + 1, k] * u2
-            scale = max(
+            w = omega[k]
+            g = np.sqrt(complex(-w * w * rho, w * damping[e, k])) * root
+            if g.real < 0.0 or (g.real == 0.0 and g.imag < 0.0):
+                g = -g
+            z = ks * g
+            inv = 1.0 / z
+            e2 = np.exp(-two_l * g)
+            c = 0.5 * (1.0 + e2)
+            s = 0.5 * (1.0 - e2)
+            u2 = c * u[k] + s * inv * q[k]
+            q2 = c * q[k] + z * s * u[k] - w * w * mass * u2
+            # any positive scale keeps the direction; this one keeps U and F/zc of order 1
+            scale = 1.0 / max(
                 abs(u2.real) + abs(u2.imag),
-                (abs(q2.real) + abs(q2.imag)) / (abs(z.real) + abs(z.imag)),
+                (abs(q2.real) + abs(q2.imag)) * (abs(inv.real) + abs(inv.imag)),
             )
-            u[k] = u2 / scale
-            q[k] = q2 / scale
+            u[k] = u2 * scale
+            q[k] = q2 * scale
     return u, q
 
 
@@ -450,8 +473,8 @@ def _row(model, f: np.ndarray, top_attachment: Attachment):
     """|Y| at one depth with the model's damping, what damped it and whether nothing did."""
     from drillwave.analysis.modes import damping_sources, undamped
 
-    parts = model.damping_breakdown(f)
-    y = np.abs(bit_mobility(model.line, f, top=top_attachment, damping_per_length=parts.total))
+    parts = model.damping_breakdown(f)  # (n, nf), finite and >= 0 by construction
+    y = np.abs(_line_mobility(model.line, f, top_attachment, parts.total))
     # What damps: every source is zero at all frequencies or at none, except the
     # from_operation Coulomb part, which grows with frequency from zero below its onset, so
     # the highest frequency tells (and costs one column instead of the map's).
