@@ -136,6 +136,53 @@ CALLS = {
         False,
         lambda r, j, f: (_column(f, "acceleration_g"), j["acceleration_g"]),
     ),
+    "simulate": (
+        lambda: dw.simulate("stickslip", duration_s=2.0),
+        True,
+        lambda r, j, f: (f["bit_rpm"].to_numpy(), j["bit_rpm"]),
+    ),
+    "compare_controllers": (
+        lambda: dw.compare_controllers("stickslip", controllers=["stiff", "tuned"], duration_s=2),
+        True,
+        lambda r, j, f: (
+            f["stuck_fraction"].to_numpy(),
+            [j["controllers"][n]["stuck_fraction"] for n in ("stiff", "tuned")],
+        ),
+    ),
+    "stick_slip_map": (
+        lambda: dw.stick_slip_map(
+            dw.load_case("stickslip").replace(bit_rock={"reference_wob": "20 klbf"}),
+            [60 * np.pi / 30, 100 * np.pi / 30],
+            [20 * 4448.2216152605],
+            duration_s=4.0,
+        ),
+        False,
+        lambda r, j, f: (f["stuck_fraction"].to_numpy(), j["stuck_fraction"][0]),
+    ),
+    "controllers": (
+        lambda: dw.controllers("stickslip", controllers=["stiff", "matching-50"], n=40),
+        False,
+        lambda r, j, f: (
+            f["reflectivity"].to_numpy()[40:],
+            j["reflectivity"]["matching-50"],
+        ),
+    ),
+    "mobility": (
+        lambda: dw.mobility("stickslip", bit_depths_m=[1000.0, 1500.0]),
+        True,
+        lambda r, j, f: (
+            f["mobility_rad_per_nm_s"].to_numpy()[: len(j["frequency_hz"])],
+            j["mobility_rad_per_nm_s"][0],
+        ),
+    ),
+    "controller_assessment": (
+        lambda: dw.controller_assessment("stickslip", "tuned", bit_depths_m=[1000.0, 1500.0]),
+        True,
+        lambda r, j, f: (
+            f["mode_frequency_hz"].to_numpy()[:3],
+            j["mode_frequency_hz"][0],
+        ),
+    ),
 }
 
 
