@@ -617,7 +617,8 @@ class ImpedanceMatchingControl(_Model):
     set point lowered by fraction · z0 · HP(s) · LP(s) · T_pipe, z0 = 1/(J_p√(ρG)) the top
     pipe's mobility. ``high_pass`` and ``low_pass`` are the filters' time constants; the
     dissertation does not print them: the defaults (5 s, 30 ms) are explained in
-    docs/models/control.md."""
+    docs/models/control.md. ``low_pass_order: 2`` makes LP(s) = 1/(1 + s·low_pass)², two
+    first-order stages in series."""
 
     kind: Literal["impedance_matching"]
     kp: ProportionalGain = Field(ge=0, description="Proportional gain [N·m·s/rad]")
@@ -629,6 +630,18 @@ class ImpedanceMatchingControl(_Model):
     low_pass: Duration = Field(
         default=0.03, ge=0, description="Time constant of the torque low pass [s]"
     )
+    low_pass_order: Literal[1, 2] = Field(
+        default=1,
+        description="Order of the torque low pass [-]: 1, or 2 (two low_pass stages in series)",
+    )
+
+    @pydantic.field_validator("low_pass_order", mode="before")
+    @classmethod
+    def _order_is_a_whole_number(cls, value: Any) -> Any:
+        """Refuse what pydantic would coerce to 1 or 2 (true, 2.0): the order is 1 or 2."""
+        if isinstance(value, bool) or not isinstance(value, int):
+            raise ValueError(f"{value!r} is not allowed: the order is 1 or 2")
+        return value
 
 
 class SoftSpeedControl(_Model):

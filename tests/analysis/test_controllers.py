@@ -374,3 +374,37 @@ def test_a_first_order_observer_injects_only_above_1_5_hz(stickslip, low_pass):
     out = dw.controllers(case, controllers=["m50", "m100"], n=3000)
     for i in range(2):
         assert out.frequency_hz[out.reflectivity[i] > 1.0 + 1e-9].min() > 1.5
+
+
+@pytest.mark.parametrize("low_pass", [0.45, 0.5])
+def test_a_second_order_observer_gives_the_published_shapes(stickslip, low_pass):
+    """Shor (2016) §5.7.3.2, Fig. 5.37 with ``low_pass_order: 2`` (two first-order stages of
+    0.45–0.5 s; high pass 1 s, Table 5.2's top drive): 50 % and 100 % matching peak above 1
+    near 1 Hz, 100 % higher (the dissertation: 1.2 and 1.45; measured 1.206 / 1.476 at 0.77 /
+    0.78 Hz for 0.45 s, 1.192 / 1.443 at 0.71 / 0.72 Hz for 0.5 s: bounds 1.1–1.3 and
+    1.35–1.6, peaks within 0.6–1.0 Hz); 10 % and 25 % stay near 1 above 0.5 Hz (measured
+    R ≥ 0.983, max 1.09: bounds 0.95 and 1.1) with |S| below 2 (measured 1.18 and 1.26–1.43),
+    50 % and 100 % above 2 (2.55–5.82). The stickslip case keeps its first-order 1 s low pass
+    (docs/models/control.md, "Calibration of the stickslip case": with this one the time-domain
+    string's lightly damped modes near 0.7 Hz grow). The same time constant in one stage has
+    no R > 1 below 1.5 Hz."""
+    spec = {"kind": "impedance_matching", "kp": 38000, "ki": 100000, "high_pass": 1.0}
+    order2 = {**spec, "low_pass": low_pass, "low_pass_order": 2}
+    case = stickslip.replace(
+        controllers={f"m{p}": {**order2, "fraction": p / 100} for p in (10, 25, 50, 100)}
+    )
+    out = dw.controllers(case, n=3000)
+    peak = {p: out.figures(f"m{p}").peak_reflectivity for p in (10, 25, 50, 100)}
+    assert 1.1 < peak[50] < 1.3 and 1.35 < peak[100] < 1.6
+    for p in (50, 100):
+        assert 0.6 < out.figures(f"m{p}").peak_reflectivity_hz < 1.0
+        assert out.figures(f"m{p}").peak_sensitivity > 2.0
+    for p in (10, 25):
+        r, _ = _band(out, f"m{p}", 0.5, 50.0)
+        assert r.min() > 0.95 and r.max() < 1.1
+        assert out.figures(f"m{p}").peak_sensitivity < 2.0
+    # the same time constant as one stage: no R > 1 below 1.5 Hz (as the test above)
+    one = {**spec, "low_pass": low_pass, "fraction": 1.0}
+    first = dw.controllers(stickslip.replace(controllers={"m100": one}), controllers=["m100"])
+    r, _ = _band(first, "m100", 0.01, 1.5)
+    assert r.max() <= 1.0 + 1e-9

@@ -232,3 +232,33 @@ def test_reflectivity_orders_the_controllers_as_section_5_6_5(case):
     }
     assert peak["matching-10"] <= 1.01 and peak["matching-25"] <= 1.01
     assert 1.0 < peak["matching-50"] < peak["matching-100"]
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_a_second_order_observer_is_not_adopted_in_the_time_domain(case, label):
+    """Why the case keeps the first-order 1 s torque low pass although ``low_pass_order: 2``
+    with 0.45 s gives Fig. 5.37's shapes (R peaks 1.21 and 1.48 at 0.77 Hz; the frequency
+    test in tests/analysis/test_controllers.py): its R > 1 extends over the string's second
+    mode (R 1.12 and 1.27 at 1.3 Hz), whose damping ratio in the time domain is 0.0019
+    (docs/models/control.md, "Damping"), so 50 % matching grows a 1.3 Hz oscillation that
+    sticks the bit again (stuck fraction over the last 30 s measured 0.21 at both cell
+    lengths; bound > 0.1, the stiff PI's criterion) and 100 % drives the VFD torque to Table
+    5.2's 40 kN·m limit (measured 40 kN·m at both; bound within 1 kN·m of it)."""
+    spec = {"kind": "impedance_matching", "kp": 38000, "ki": 100000, "high_pass": 1.0}
+    order2 = {**spec, "low_pass": 0.45, "low_pass_order": 2}
+    trial = case.replace(
+        controllers={f"order2-{p}": {**order2, "fraction": p / 100} for p in (50, 100)}
+    )
+    runs = {
+        p: simulate(
+            trial,
+            controller=f"order2-{p}",
+            bit="on",
+            duration_s=DURATION_S,
+            cell_length_m=CELLS[label],
+        )
+        for p in (50, 100)
+    }
+    assert _stuck(runs[50], *LAST_30_S) > 0.1
+    limit = case.top_drive.vfd.torque_limit
+    assert np.abs(runs[100].vfd_torque_nm).max() > limit - 1000.0

@@ -19,6 +19,10 @@ def _with(**sections):
     return case_from_mapping(data, source="t.yaml")
 
 
+_MATCHING = {"kind": "impedance_matching", "kp": 1, "ki": 1, "fraction": 0.5}
+"""A minimal impedance-matching entry."""
+
+
 def _error(**sections) -> InputError:
     with pytest.raises(InputError) as err:
         _with(**sections)
@@ -105,6 +109,21 @@ def test_cutoff_frequencies_become_rad_per_s():
             "controllers.x.fraction",
             "<= 1",
         ),
+        (
+            {"controllers": {"x": {**_MATCHING, "low_pass_order": 3}}},
+            "controllers.x.low_pass_order",
+            "1 or 2",
+        ),
+        (
+            {"controllers": {"x": {**_MATCHING, "low_pass_order": True}}},
+            "controllers.x.low_pass_order",
+            "1 or 2",
+        ),
+        (
+            {"controllers": {"x": {**_MATCHING, "low_pass_order": "2"}}},
+            "controllers.x.low_pass_order",
+            "1 or 2",
+        ),
         ({"controllers": {"x": {"kind": "pi2", "cf": 1}}}, "controllers.x.a1", "missing"),
         ({"controllers": {}}, "controllers", "at least 1"),
         ({"bit_rock": {"a": 100, "b": 30, "c": 4000}}, "bit_rock.cutoff_speed", "missing"),
@@ -130,6 +149,17 @@ def test_every_section_error_names_the_field(sections, where, words):
     assert error.file == "t.yaml"
     assert error.where == where
     assert words in error.message
+
+
+def test_the_torque_low_pass_order_is_1_unless_written_2():
+    """low_pass_order (Fig. 5.14's torque low pass as one or two first-order stages): 1 when
+    absent (the behaviour before the field existed), 2 when written; the other entries refuse
+    it (it is impedance_matching's only)."""
+    case = _with(controllers={"a": _MATCHING, "b": {**_MATCHING, "low_pass_order": 2}})
+    assert case.controllers["a"].low_pass_order == 1
+    assert case.controllers["b"].low_pass_order == 2
+    error = _error(controllers={"x": {"kind": "pi", "kp": 1, "ki": 1, "low_pass_order": 2}})
+    assert error.where == "controllers.x.low_pass_order"
 
 
 def test_replace_keeps_the_sections():

@@ -12,7 +12,11 @@ import pytest
 
 from drillwave.case import load_case
 from drillwave.control.chain import (
+    N_PARAMS,
+    N_STATE,
     P_DELAY,
+    P_TLP,
+    P_TLP2,
     R_SENSOR_SPEED,
     S_X1,
     ChainArrays,
@@ -27,7 +31,8 @@ from drillwave.errors import InputError
 @pytest.fixture(scope="module")
 def linear_case():
     """The stickslip case (Table 5.2 top drive) without the torque limit, with one
-    controller of each kind (a PID with kd, soft_speed with half its inertia compensated)."""
+    controller of each kind (a PID with kd, soft_speed with half its inertia compensated, and
+    impedance matching with the second-order torque low pass too)."""
     case = load_case("stickslip")
     vfd = case.top_drive.vfd.model_copy(update={"torque_limit": None})
     return case.replace(
@@ -40,6 +45,15 @@ def linear_case():
                 "kp": 38000,
                 "ki": 100000,
                 "fraction": 0.5,
+            },
+            "matching2": {
+                "kind": "impedance_matching",
+                "kp": 38000,
+                "ki": 100000,
+                "fraction": 1.0,
+                "high_pass": 1.0,
+                "low_pass": 0.45,
+                "low_pass_order": 2,
             },
             "soft": {"kind": "soft_speed", "inertia_compensation": 0.5},
             "zt": {"kind": "z_torque"},
@@ -80,6 +94,8 @@ def _open_loop(case, name, which, f, dt, duration):
         ("pi2", 1),
         ("matching", 1),
         ("matching", 2),
+        ("matching2", 1),
+        ("matching2", 2),
         ("soft", 0),
         ("soft", 1),
     ],
@@ -91,9 +107,10 @@ def test_linear_chain_is_the_product_of_the_block_responses(linear_case, name, w
     (built from the blocks' closed-form responses, not from the chain's code). Tolerance: the
     FOH steps are exact for piecewise-linear signals; a cascade of them on a smooth signal is
     off by O((ωΔt)²) (measured 1e-6 to 6e-4 here), so (ωΔt)² + 1e-5; the PID's derivative and
-    soft_speed's acceleration are backward differences, first order: ωΔt."""
+    soft_speed's acceleration are backward differences, first order: ωΔt. ``matching2``'s
+    torque path is HP·LP² (low_pass_order 2): its second 0.45 s stage must be in the chain."""
     dt = 1e-3
-    duration = 120.0 if name == "matching" else 20.0  # the 5 s torque high pass settles
+    duration = 120.0 if name.startswith("matching") else 20.0  # the torque high pass settles
     measured = _open_loop(linear_case, name, which, f, dt, duration)
     controller = Controller.from_case(linear_case, name)
     expected = [p for p in controller.responses(2j * np.pi * f)]
@@ -216,6 +233,20 @@ def test_pack_chain_layout_and_fresh_copy():
     again = chain.fresh()
     assert not np.any(again.state) and not np.any(again.buffers)
     assert np.any(chain.state)
+
+
+def test_low_pass_order_two_packs_a_second_stage_of_the_same_filter(linear_case):
+    """low_pass_order 2 (Shor 2016 Fig. 5.14's LP as two first-order stages): the second
+    stage's coefficients are those of the first (a = exp(−Δt/0.45 s)); order 1 leaves it a
+    pass-through (0, 1, 0), so its chain is the order-1 chain of before."""
+    z0 = pipe_mobility(linear_case)
+    two = pack_chain(linear_case.top_drive, linear_case.controllers["matching2"], 1e-3, z0)
+    one = pack_chain(linear_case.top_drive, linear_case.controllers["matching"], 1e-3, z0)
+    assert linear_case.controllers["matching"].low_pass_order == 1
+    assert np.array_equal(two.params[P_TLP2 : P_TLP2 + 3], two.params[P_TLP : P_TLP + 3])
+    assert two.params[P_TLP2] == pytest.approx(math.exp(-1e-3 / 0.45), rel=1e-12)
+    assert tuple(one.params[P_TLP2 : P_TLP2 + 3]) == (0.0, 1.0, 0.0)
+    assert two.state.size == N_STATE and two.params.size == N_PARAMS
 
 
 def test_chain_step_refuses_another_step():

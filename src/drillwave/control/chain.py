@@ -24,7 +24,8 @@ The controller kinds (``controllers:`` entries of a case):
 - ``pi2``: C(s) of eq. 5.23;
 - ``impedance_matching``: the PI on the set point lowered by fraction·z0·HP·LP·T_pipe
   (Fig. 5.14; z0 = 1/(J_p√(ρG)) the top pipe's mobility); the measured torque passes the
-  sensor delay;
+  sensor delay; with ``low_pass_order: 2`` LP is two first-order stages of ``low_pass`` in
+  series (the second at ``P_TLP2``/``S_TLP2_*``; with order 1 it passes everything);
 - ``soft_speed``: NORCE Simulator4nDOF's tuned PI, kp = kp_factor·Z, ki = (2π f)²·I_TD(1 − c),
   plus c·I_TD times the measured acceleration;
 - ``z_torque``: impedance matching on the torque estimated as LP(T_motor) − I·LP(dω/dt)
@@ -91,7 +92,8 @@ P_ACCEL_TORQUE = 30  # soft_speed: c·I_TD; z_torque: correction·I_TD [kg·m²]
 P_LIMIT = 31  # torque limit at the quill [N·m] (inf: none)
 P_DELAY = 32  # per delay row: whole steps, fraction (2 values per row)
 N_ROWS = 5
-N_PARAMS = P_DELAY + 2 * N_ROWS
+P_TLP2 = P_DELAY + 2 * N_ROWS  # second torque low pass a, b0, b1 (low_pass_order 2; else none)
+N_PARAMS = P_TLP2 + 3
 
 # --- buffer rows ----------------------------------------------------------------------------
 R_SENSOR_SPEED = 0
@@ -118,7 +120,8 @@ S_POSITION = 21  # ring-buffer position
 S_STEPS = 22  # steps taken
 S_MENC_Y, S_MENC_U = 23, 24  # z_torque: motor torque through the encoder low pass
 S_MSPD_Y, S_MSPD_U = 25, 26  # ... and the additional speed low pass
-N_STATE = 27
+S_TLP2_Y, S_TLP2_U = 27, 28  # impedance_matching: the second torque low pass (order 2)
+N_STATE = 29
 
 
 @dataclass(frozen=True)
@@ -295,10 +298,13 @@ def pack_chain(
     params[P_ZENC : P_ZENC + 3] = passthrough
     params[P_ACC : P_ACC + 3] = passthrough
     params[P_TQF : P_TQF + 3] = passthrough
+    params[P_TLP2 : P_TLP2 + 3] = passthrough
     if kind in ("impedance_matching", "z_torque"):
         high_pass = HighPass.from_time_constant(controller.high_pass)
         params[P_HP : P_HP + 3] = first_order_coefficients(high_pass.cutoff_rad_s, dt)
         params[P_TLP : P_TLP + 3] = _lowpass_tau(controller.low_pass, dt)
+    if kind == "impedance_matching" and controller.low_pass_order == 2:
+        params[P_TLP2 : P_TLP2 + 3] = _lowpass_tau(controller.low_pass, dt)
     if kind == "z_torque":
         params[P_ZENC : P_ZENC + 3] = _lowpass_tau(controller.encoder_filter, dt)
         params[P_ACC : P_ACC + 3] = _lowpass_tau(controller.acceleration_filter, dt)
@@ -408,6 +414,7 @@ def chain_step(params, state, buffers, setpoint_rad_s, quill_speed_rad_s, pipe_t
         torque = _delay(params, buffers, R_SENSOR_TORQUE, position, pipe_torque_nm)
         low = _filter(params, state, P_HP, S_HP_Y, torque)
         filtered = _filter(params, state, P_TLP, S_TLP_Y, torque - low)
+        filtered = _filter(params, state, P_TLP2, S_TLP2_Y, filtered)
         error -= params[P_MATCH] * filtered
     elif kind == KIND_Z_TORQUE:
         w_z = _filter(params, state, P_ZENC, S_ZENC_Y, w_meas)

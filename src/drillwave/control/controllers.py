@@ -22,8 +22,8 @@ free top, 0 for a matched one (Z_td = −z0). Per kind:
 
 - ``pi``, ``pi2``: ``P_sp = A C``, ``P_ω = A C M``, ``P_T = 0``;
 - ``impedance_matching``: as the PI, and ``P_T = A C · fraction·z0 · HP · LP · D`` (D the sensor
-  delay; eq. 5.36 prints the torque path without C, which is not dimensionally consistent:
-  the filtered torque becomes a speed set point and passes C);
+  delay; LP squared for ``low_pass_order: 2``; eq. 5.36 prints the torque path without C, which
+  is not dimensionally consistent: the filtered torque becomes a speed set point and passes C);
 - ``soft_speed``: ``P_ω = A (C − c I s) M`` (the acceleration feed of the measured speed);
 - ``z_torque``: the estimate ``T̂ = M (F_T T_m − c I F_a s ω)`` closes a loop around
   ``A C``: ``Q = 1 + A C G H L F_T M``, ``P_sp = A C/Q``, ``P_ω = A C M (E − G H L c I F_a s)/Q``
@@ -228,6 +228,8 @@ class Controller:
         c = self.spec
         hp = HighPass.from_time_constant(c.high_pass).response(s)
         lp = LowPass.from_time_constant(c.low_pass).response(s)
+        if getattr(c, "low_pass_order", 1) == 2:  # impedance_matching: two stages in series
+            lp = lp * lp
         return hp * lp
 
     def responses(self, s) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -35,7 +35,10 @@ controllers:                        # section 5.6; the first is simulate's defau
   # Low pass 1 s: the 100 % top's reflectivity stays at most 1.07 (3.5 Hz); 30 ms gives 2.07 at
   # 9.5 Hz, which the time-domain string cannot absorb (its loss factors become viscous damping
   # at the first mode: modes 2-10 keep damping ratios of 0.0002-0.002) and the VFD torque
-  # saturates. See docs/models/control.md, "Calibration of the stickslip case".
+  # saturates. low_pass_order 2 with 0.45 s gives Fig. 5.37's peaks (1.21 / 1.48 at 0.77 Hz)
+  # but its R > 1 covers the 1.3 Hz second mode (damping ratio 0.0019 here): 50 % sticks again
+  # and 100 % hits the torque limit, so it is not used. See docs/models/control.md,
+  # "Calibration of the stickslip case".
   matching-10: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.10, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16a, 5.22
   matching-25: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.25, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16b
   matching-50: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.50, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.15a, 5.23
