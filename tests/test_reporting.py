@@ -45,8 +45,8 @@ def test_a_case_with_controllers_reports_a_run_and_their_comparison(tmp_path):
 
     written = dw.report("stickslip", tmp_path / "ss")
     names = [a["name"] for a in written.analyses]
-    assert "simulate" in names and "controllers" in names
-    assert (tmp_path / "ss" / "controllers.png").exists()
+    assert {"simulate", "controller-comparison", "controllers", "mobility"} <= set(names)
+    assert (tmp_path / "ss" / "controller-comparison.png").exists()
     index = (tmp_path / "ss" / "index.html").read_text()
     assert "stick-slip index" in index and "matching-50" in index
     other = dw.report("vibounce", tmp_path / "vb")

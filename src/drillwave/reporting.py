@@ -156,13 +156,27 @@ def _simulate(case: Case):
     return simulate(case)
 
 
-def _controllers(case: Case):
+def _controller_comparison(case: Case):
     from drillwave.analysis.simulate import compare_controllers
 
     _needs_controllers(case)
     if len(case.controllers) < 2:
         raise NotApplicable("the case has one controller: nothing to compare")
     return compare_controllers(case)
+
+
+def _controllers(case: Case):
+    from drillwave.analysis.controllers import controllers
+
+    _needs_controllers(case)
+    return controllers(case)
+
+
+def _mobility(case: Case):
+    from drillwave.analysis.mobility import mobility
+
+    _needs_controllers(case)
+    return mobility(case)
 
 
 ANALYSES: tuple[Analysis, ...] = (
@@ -195,9 +209,19 @@ ANALYSES: tuple[Analysis, ...] = (
         _simulate,
     ),
     Analysis(
-        "controllers",
+        "controller-comparison",
         "Controllers compared over 120 s: stick-slip metrics (Shor 2016 §5.6.5)",
+        _controller_comparison,
+    ),
+    Analysis(
+        "controllers",
+        "Top-drive reflectivity and sensitivity of each controller (Fig. 5.36-5.37)",
         _controllers,
+    ),
+    Analysis(
+        "mobility",
+        "Drillstring mobility seen from the bit against frequency and depth (Fig. 5.27-5.30)",
+        _mobility,
     ),
 )
 """The analyses a report runs, in order."""
