@@ -40,6 +40,7 @@ from drillwave.analysis.attenuation import attenuation, recorder
 from drillwave.analysis.bounce import bounce
 from drillwave.analysis.check import check
 from drillwave.analysis.controllers import controllers
+from drillwave.analysis.envelope import stick_slip_envelope
 from drillwave.analysis.mobility import mobility
 from drillwave.analysis.modes import modes
 from drillwave.analysis.simulate import compare_controllers, simulate
@@ -86,6 +87,7 @@ __all__ = [
     "report",
     "simulate",
     "spectra",
+    "stick_slip_envelope",
     "stick_slip_map",
     "survey",
     "top_drive_inertia",
