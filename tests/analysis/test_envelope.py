@@ -225,3 +225,78 @@ def test_bad_grid_and_closed_loop_misuse(case):
     with pytest.raises(InputError) as info:
         ClosedLoop.from_lumped(_chain([1.0, 1.0], [1.0], [0.0], top_fixed=False))
     assert info.value.parameter == "top_impedance"
+
+
+@pytest.mark.parametrize("controller", ["tuned-off-bottom", "matching-25", "second-order"])
+def test_continuation_finds_the_roots_a_fresh_search_finds(case, controller):
+    """Self-consistency of the root search: the growth rate on a grid (roots followed along RPM)
+    equals a fresh search at each point alone, and a brute-force search (Newton from a 31 × 81
+    lattice of seeds over −1 ≤ Re s ≤ 0.5, 0 ≤ Im s ≤ 8 1/s, the band of the stick-slip modes)
+    finds no root growing faster. These controllers bring a slow mode of the PI next to the
+    first string mode (two roots near 1.3 rad/s), where a continuation can lose one. Tolerance
+    1e-9 1/s: both converge Newton to 1e-10 of |s|."""
+    rpms = np.array([10.0, 14.0, 30.0, 90.0]) * RPM
+    wobs = np.array([20.0, 40.0]) * KLBF
+    grid = predict_stick_slip(case, rpms, wobs, controller=controller)
+    for i, wob in enumerate(wobs):
+        for j, rpm in enumerate(rpms):
+            alone = predict_stick_slip(case, [rpm], [wob], controller=controller)
+            assert grid.growth_rate_1_s[i, j] == pytest.approx(
+                alone.growth_rate_1_s[0, 0], abs=1e-9
+            )
+    from drillwave.analysis.envelope import top_impedance
+    from drillwave.time.characteristics import first_mode_hz
+
+    model = build_model(
+        case.replace(operation={"wob": "40 klbf"}), motion="torsional", top="free", bit="free"
+    )
+    chain = lumped_model(
+        model,
+        40,
+        bit_inertia=100.0,
+        damping_frequency_hz=first_mode_hz(build_model(case, motion="torsional")),
+    )
+    loop = ClosedLoop.from_lumped(chain, top_impedance(case, controller))
+    d = grid.bit_damping_n_m_s[1, 0]
+    re, im = np.meshgrid(np.linspace(-1.0, 0.5, 31), np.linspace(0.05, 8.0, 81))
+    with np.errstate(all="ignore"):
+        roots, ok = loop._polish((re + 1j * im).ravel(), d)
+    assert roots[ok].real.max() <= grid.growth_rate_1_s[1, 0] + 1e-9
+
+
+@pytest.mark.parametrize("controller", ["stiff", "tuned", "second-order"])
+def test_prediction_matches_python_control_closed_loop_poles(case, controller):
+    """python-control: the same chain with the quill inertia on its top lump, closed by the
+    controller's P_ω(s) (its delays by 2nd-order Padé, ``Controller.to_tf``) at the top and the
+    static bit damper d at the bit (``control.feedback``); the largest real part of its poles
+    below 5 Hz against the prediction's. The Padé phase error below 8 rad/s on the 2 ms sensor
+    delay is ~(ωτ)⁵/7200 < 1e-12 (higher orders give the same poles until the companion form of
+    a 6th-order Padé, coefficients over 17 decades, spoils the eigenvalues); tolerance 1e-6 1/s
+    over the eigenvalue round-off of the 80-state loop."""
+    control = pytest.importorskip("control")
+    from drillwave.control.controllers import Controller
+    from drillwave.time.characteristics import first_mode_hz
+
+    chosen = Controller.from_case(case, controller)
+    model = build_model(case, motion="torsional", top="free", bit="free")
+    damping_hz = first_mode_hz(build_model(case, motion="torsional"))
+    chain = lumped_model(
+        model,
+        40,
+        top_inertia=case.top_drive.quill_inertia_kg_m2,
+        bit_inertia=100.0,
+        damping_frequency_hz=damping_hz,
+    )
+    a, b, c, d = chain.state_space(
+        inputs=["top_torque", "bit_torque"], outputs=["top_speed", "bit_speed"]
+    )
+    plant = control.ss(a, b, c, d)
+    top = control.ss(chosen.to_tf(2))
+    rpm = 12.0 * RPM
+    law = BitLaw.from_case(case, case.operation.wob)
+    bit_d = float(bit_damping(law, rpm))
+    loop = control.feedback(plant, control.append(top, control.ss([], [], [], [[bit_d]])))
+    poles = loop.poles()
+    poles = poles[np.abs(poles.imag) <= 2 * np.pi * 5.0]
+    predicted = predict_stick_slip(case, [rpm], [case.operation.wob], controller=controller)
+    assert predicted.growth_rate_1_s[0, 0] == pytest.approx(poles.real.max(), abs=1e-6)

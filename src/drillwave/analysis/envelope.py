@@ -35,10 +35,11 @@ which the bit can destabilise when ``kp`` is small), while the roots that matter
 ones that cross the imaginary axis, where the controller's phase moves them. The frozen form
 serves as the seed: at probe frequencies up to ``max_frequency_hz`` the top drive is replaced by
 its tangent ``Y(s_p) + Y'(s_p)(s − s_p)`` (a complex damper and inertia on the top lump), the
-eigenvalues near each probe are kept, and every seed is polished by Newton's method on the
-exact equation. Along RPM (``d`` rises with Ω) the roots are followed by continuation, seeded
-afresh whenever two roots merge. With the top held (``speed``) the equation is linear and the
-eigenvalues are the roots. A point is predicted to stick-slip where a root below
+eigenvalues near each probe are kept; sign changes of the (real) equation along the real
+axis add the real roots of the controller's own dynamics; every seed is polished by Newton's
+method on the exact equation. Along RPM (``d`` rises with Ω) the roots are followed by
+continuation, seeded afresh whenever a root is lost. With the top held (``speed``) the equation
+is linear and the eigenvalues are the roots. A point is predicted to stick-slip where a root below
 ``max_frequency_hz`` has a positive real part (a growing mode).
 
 What the prediction cannot see
@@ -77,8 +78,15 @@ PROBES = 24
 LOWEST_PROBE_HZ = 0.005
 """Lowest probe frequency of the seeding [Hz]."""
 
+REAL_AXIS_POINTS = 400
+"""Points per half of the real axis scanned for sign changes (log-spaced from 1e-5 1/s)."""
+
 NEWTON_STEPS = 60
 """Most Newton steps per root."""
+
+ROOT_RESIDUAL = 1e-6
+"""Largest ``|det(I + H G)|`` of a converged root [-] (the function is 1 far from the roots and
+infinite at the string's open-loop poles, where Newton's step also vanishes)."""
 
 
 # ------------------------------------------------------------------------------------------
@@ -233,7 +241,8 @@ class ClosedLoop:
         return scipy.linalg.eigvals(a)
 
     def _polish(self, seeds, damping) -> tuple[np.ndarray, np.ndarray]:
-        """Newton's method on :meth:`characteristic` from each seed: ``(roots, converged)``."""
+        """Newton's method on :meth:`characteristic` from each seed: ``(roots, converged)``
+        (converged: a step below 1e-10 of ``|s|`` and a residual below :data:`ROOT_RESIDUAL`)."""
         s = np.asarray(seeds, dtype=complex).copy()
         done = np.zeros(s.shape, dtype=bool)
         for _ in range(NEWTON_STEPS):
@@ -252,7 +261,9 @@ class ClosedLoop:
             done |= (np.abs(step) < 1e-10 * scale) & ~big
             if np.all(done):
                 break
-        return s, done
+        # Newton also settles on a pole of H (f/f' → 0 there too): a root has f ≈ 0
+        residual = np.abs(self.characteristic(s, damping))
+        return s, done & (residual < ROOT_RESIDUAL)
 
     def roots(self, damping, max_frequency_hz: float, seeds=None) -> np.ndarray:
         """The closed loop's roots up to ``max_frequency_hz`` (upper half plane) [1/s].
@@ -269,18 +280,28 @@ class ClosedLoop:
         Returns
         -------
         ndarray of complex
-            Distinct converged roots with ``Im s ≥ 0``.
+            Distinct converged roots with ``Im s ≥ 0`` and ``|s| ≤ 1.5 · 2π max_frequency_hz``.
         """
+        return self._roots(damping, max_frequency_hz, seeds)[0]
+
+    def _roots(self, damping, max_frequency_hz: float, seeds=None):
+        """``(roots, lost)``: :meth:`roots`, and whether a seed failed to converge or two
+        merged (a continuation step that needs fresh seeds)."""
+        lost = False
         if self.top_held:  # no top impedance: the eigenvalues are the roots
             roots = self._frozen_roots(0.0, damping)
         else:
             if seeds is None:
                 seeds = self._seeds(damping, max_frequency_hz)
             roots, ok = self._polish(seeds, damping)
+            lost = not np.all(ok)
             roots = roots[ok]
         roots = np.where(roots.imag < 0, roots.conj(), roots)
-        roots = roots[np.abs(roots.imag) <= 2 * np.pi * max_frequency_hz * 1.5]
-        return _distinct(roots)
+        distinct = _distinct(roots)
+        lost = lost or distinct.size < roots.size
+        # followed: the roots within 1.5 max_frequency_hz of the origin (the fast real roots of
+        # the controller's filters and of the dashpots are stable and ill-conditioned here)
+        return distinct[np.abs(distinct) <= 2 * np.pi * max_frequency_hz * 1.5], lost
 
     def _seeds(self, damping, max_frequency_hz: float) -> np.ndarray:
         probes = np.geomspace(LOWEST_PROBE_HZ, max(max_frequency_hz, 2 * LOWEST_PROBE_HZ), PROBES)
@@ -293,7 +314,23 @@ class ClosedLoop:
             low = 0.0 if k == 0 else f / ratio
             high = np.inf if k == probes.size - 1 else f * ratio
             seeds.append(lam[(fr >= low) & (fr < high)])
+        seeds.append(self._real_seeds(damping, max_frequency_hz))
         return np.concatenate(seeds)
+
+    def _real_seeds(self, damping, max_frequency_hz: float) -> np.ndarray:
+        """Sign changes of the (real) characteristic function along both halves of the real
+        axis: the real roots a controller's own dynamics bring (a PI2's slow pole), which the
+        tangent form at the probes does not produce."""
+        radius = 2 * np.pi * max_frequency_hz * 1.5
+        magnitude = np.geomspace(1e-5, radius, REAL_AXIS_POINTS)
+        points = np.concatenate([-magnitude[::-1], magnitude])
+        with np.errstate(all="ignore"):
+            values = self.characteristic(points.astype(complex), damping).real
+        finite = np.isfinite(values)
+        change = (np.sign(values[:-1]) != np.sign(values[1:])) & finite[:-1] & finite[1:]
+        change &= np.sign(points[:-1]) == np.sign(points[1:])
+        k = np.flatnonzero(change)
+        return (0.5 * (points[k] + points[k + 1])).astype(complex)
 
     def growth(self, dampings, max_frequency_hz: float) -> tuple[np.ndarray, np.ndarray]:
         """Largest real part of the roots and the frequency of that root, per bit damping.
@@ -313,29 +350,35 @@ class ClosedLoop:
         growth_rate_1_s, frequency_hz : ndarray
             Shaped like ``dampings``: max Re s [1/s] and Im s/2π of that root [Hz].
         """
+        growth, frequency, _ = self._growth(dampings, max_frequency_hz)
+        return growth, frequency
+
+    def _growth(self, dampings, max_frequency_hz: float, seeds=None):
+        """:meth:`growth` from ``seeds`` at the smallest damping (fresh seeds when None or
+        when they lose a root), and the roots there (seeds for a neighbouring grid row)."""
         dampings = np.asarray(dampings, dtype=float)
         flat = dampings.ravel()
         growth, frequency = np.empty(flat.size), np.empty(flat.size)
-        previous = None
+        previous, first = seeds, None
         for k in np.argsort(flat, kind="stable"):
-            roots = None
-            if previous is not None:
-                roots = self.roots(flat[k], max_frequency_hz, seeds=previous)
-                if roots.size < previous.size:
-                    roots = None
-            if roots is None:
-                roots = self.roots(flat[k], max_frequency_hz)
+            roots, lost = None, True
+            if previous is not None and previous.size:
+                roots, lost = self._roots(flat[k], max_frequency_hz, seeds=previous)
+                lost = lost or roots.size < previous.size
+            if lost:
+                roots, _ = self._roots(flat[k], max_frequency_hz)
             if roots.size == 0:
                 raise InputError(
                     "no root of the closed loop converged below max_frequency_hz; raise it",
                     parameter="max_frequency_hz",
                 )
             previous = roots
+            first = roots if first is None else first
             kept = roots[roots.imag <= 2 * np.pi * max_frequency_hz]
             kept = roots if kept.size == 0 else kept
             j = int(np.argmax(kept.real))
             growth[k], frequency[k] = kept[j].real, kept[j].imag / (2 * np.pi)
-        return growth.reshape(dampings.shape), frequency.reshape(dampings.shape)
+        return growth.reshape(dampings.shape), frequency.reshape(dampings.shape), first
 
 
 def _distinct(roots: np.ndarray) -> np.ndarray:
