@@ -30,7 +30,6 @@ them refuses a case without a ``friction`` section.
 from __future__ import annotations
 
 import math
-import re
 from importlib import resources
 from os import PathLike
 from pathlib import Path
@@ -38,10 +37,89 @@ from typing import Annotated, Any, Literal
 
 import pydantic
 import yaml
-from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationInfo
+from pydantic import BaseModel, Field, ValidationInfo
 
+from drillwave.case.control import (  # noqa: F401 - re-exported
+    _SETPOINT_FIELDS,
+    CONTROLLER_KINDS,
+    SETPOINT_KINDS,
+    BitRock,
+    ControllerSpec,
+    ImpedanceMatchingControl,
+    PI2Control,
+    PIControl,
+    Setpoint,
+    SoftSpeedControl,
+    SpeedControl,
+    TopDrive,
+    TopDriveFriction,
+    Vfd,
+    ZTorqueControl,
+    _controller_tag,
+)
+from drillwave.case.messages import (  # noqa: F401 - re-exported
+    _MISSING,
+    _PYDANTIC_LOC_PARTS,
+    _annotation_kind,
+    _field_kind,
+    _format_loc,
+    _in_case_units,
+    _message,
+    _validation_problems,
+    _written_at,
+)
+from drillwave.case.quantities import (  # noqa: F401 - re-exported
+    _NUMBER_AND_UNIT,
+    _SI,
+    AngularFrequency,
+    AngularVelocity,
+    Area,
+    Damping,
+    Density,
+    DerivativeGain,
+    Diameter,
+    Dimensionless,
+    Duration,
+    FlowRate,
+    Force,
+    Frequency,
+    Inertia,
+    IntegralGain,
+    Length,
+    Mass,
+    MassPerLength,
+    Modulus,
+    Pressure,
+    ProportionalGain,
+    RevPerVolume,
+    Stiffness,
+    StribeckA,
+    StribeckB,
+    StribeckC,
+    Torque,
+    TorsionalStiffness,
+    Viscosity,
+    Wob,
+    _angular_frequency,
+    _check_id,
+    _fmt,
+    _Model,
+    _quantity,
+    _si_gain,
+)
+from drillwave.case.yaml_reader import (  # noqa: F401 - re-exported
+    _NUMBER_THEN_UNIT_COMMENT,
+    _UNIT_COMMENT,
+    _comment_hint,
+    _comment_message,
+    _CommentedFloat,
+    _CommentedInt,
+    _CommentedNumber,
+    _numbers_before_comments,
+    _UniqueKeyLoader,
+)
 from drillwave.errors import MAX_PROBLEMS, InputError, InputErrors, problems_of  # noqa: F401
-from drillwave.units import DEFAULT_UNITS, from_si, to_si
+from drillwave.units import DEFAULT_UNITS, to_si
 
 
 def _combined(problems: list[InputError]) -> InputError:
@@ -69,72 +147,6 @@ COMPONENT_KINDS = (
     "bit",
 )
 """Component kinds a ``string`` entry may have."""
-
-
-class _SI(float):
-    """A value already in SI (a field of a validated case that :meth:`Case.replace` keeps):
-    the quantity validators take it as it is, whatever the unit system."""
-
-
-def _quantity(kind: str):
-    """A pydantic before-validator converting a case quantity of ``kind`` to SI."""
-
-    def convert(value: Any, info: ValidationInfo) -> float:
-        if isinstance(value, _SI):
-            return float(value)
-        system = (info.context or {}).get("units", "si")
-        try:
-            return to_si(value, kind, system)
-        except InputError as exc:
-            raise ValueError(exc.message) from None
-
-    convert.quantity_kind = kind  # what _field_kind reads to word errors in the case's units
-    return BeforeValidator(convert)
-
-
-Length = Annotated[float, _quantity("length")]
-Diameter = Annotated[float, _quantity("diameter")]
-Force = Annotated[float, _quantity("force")]
-Wob = Annotated[float, _quantity("wob")]
-Torque = Annotated[float, _quantity("torque")]
-Density = Annotated[float, _quantity("density")]
-MassPerLength = Annotated[float, _quantity("mass_per_length")]
-Mass = Annotated[float, _quantity("mass")]
-Modulus = Annotated[float, _quantity("modulus")]
-Pressure = Annotated[float, _quantity("pressure")]
-Stiffness = Annotated[float, _quantity("stiffness")]
-TorsionalStiffness = Annotated[float, _quantity("torsional_stiffness")]
-Damping = Annotated[float, _quantity("damping")]
-AngularVelocity = Annotated[float, _quantity("angular_velocity")]
-Frequency = Annotated[float, _quantity("frequency")]
-FlowRate = Annotated[float, _quantity("flow_rate")]
-Viscosity = Annotated[float, _quantity("viscosity")]
-Area = Annotated[float, _quantity("area")]
-Inertia = Annotated[float, _quantity("inertia")]
-RevPerVolume = Annotated[float, _quantity("revolutions_per_volume")]
-Dimensionless = Annotated[float, _quantity("dimensionless")]
-
-
-class _Model(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", populate_by_name=True)
-
-
-def _fmt(value_si: float, kind: str, info_units: str) -> str:
-    """A value for an error message, in the case's unit system."""
-    unit = DEFAULT_UNITS[info_units][kind]
-    return f"{from_si(value_si, kind if kind != 'diameter' else 'length', unit):.4g} {unit}"
-
-
-def _check_id(value: float, info: ValidationInfo) -> float:
-    """ID must be smaller than the OD validated before it."""
-    od = info.data.get("od")
-    if od is not None and value >= od:
-        units = (info.context or {}).get("units", "si")
-        raise ValueError(
-            f"id ({_fmt(value, 'diameter', units)}) must be smaller than od "
-            f"({_fmt(od, 'diameter', units)})"
-        )
-    return value
 
 
 class Material(_Model):
@@ -458,362 +470,6 @@ class AotSpec(_Model):
     force_model: Literal["pair", "external"] | None = None
 
 
-# ---------------------------------------------------------------------------------------------
-# Time domain and control: top drive, controllers, bit-rock law, set point (Shor 2016 §5.2-5.6)
-
-
-Duration = Annotated[float, _quantity("time")]
-
-
-def _angular_frequency():
-    """A before-validator: a frequency (bare numbers in Hz, or any rate with its unit) as an
-    angular frequency [rad/s]: 200 Hz is 2π·200 rad/s (a cycle is 2π rad)."""
-
-    def convert(value: Any, info: ValidationInfo) -> float:
-        if isinstance(value, _SI):
-            return float(value)
-        system = (info.context or {}).get("units", "si")
-        try:
-            return 2.0 * math.pi * to_si(value, "frequency", system)
-        except InputError as exc:
-            raise ValueError(exc.message) from None
-
-    return BeforeValidator(convert)
-
-
-_NUMBER_AND_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*(.*?)\s*$")
-
-
-def _si_gain(unit: str):
-    """A before-validator for a control gain or bit-law coefficient: a bare number is SI
-    (``unit``) whatever the case's unit system; a string carries its own unit."""
-
-    def convert(value: Any) -> float:
-        from drillwave.units import convert as convert_units
-
-        if isinstance(value, bool):
-            raise ValueError(f"expected a number (in {unit}) or a quantity with unit")
-        if isinstance(value, int | float):
-            if not math.isfinite(value):
-                raise ValueError(f"value {value!r} is not finite")
-            return float(value)
-        if isinstance(value, str):
-            match = _NUMBER_AND_UNIT.match(value)
-            if match is None:
-                raise ValueError(f"'{value}' is not a number with a unit (in {unit})")
-            number, written = match.groups()
-            if not written:
-                return float(number)
-            try:
-                return convert_units(float(number), written, unit)
-            except InputError as exc:
-                raise ValueError(f"{exc.message} (expected a unit of {unit})") from None
-        raise ValueError(f"expected a number (in {unit}) or a quantity with unit, got {value!r}")
-
-    return BeforeValidator(convert)
-
-
-ProportionalGain = Annotated[float, _si_gain("N.m.s/rad")]
-IntegralGain = Annotated[float, _si_gain("N.m/rad")]
-DerivativeGain = Annotated[float, _si_gain("N.m.s^2/rad")]
-StribeckA = Annotated[float, _si_gain("N.m.rad/s")]
-StribeckB = Annotated[float, _si_gain("N.m.s/rad")]
-StribeckC = Annotated[float, _si_gain("N.m")]
-AngularFrequency = Annotated[float, _angular_frequency()]
-
-
-class Vfd(_Model):
-    """Variable frequency drive (Shor 2016 eq. 5.9, low pass 1/(1 + s/ω_c) times exp(−s t_vfd)).
-
-    Without ``cutoff`` the VFD passes the torque through; without ``torque_limit`` it has no
-    limit. The limit is on the motor side (a gear ratio multiplies it at the quill).
-    """
-
-    cutoff: AngularFrequency | None = Field(
-        default=None, gt=0, description="Cutoff [rad/s] (written in Hz: 200 Hz is 2π·200 rad/s)"
-    )
-    delay: Duration = Field(default=0.0, ge=0, description="Pure delay t_vfd [s]")
-    torque_limit: Torque | None = Field(
-        default=None, gt=0, description="Motor torque limit [N·m] (motor side)"
-    )
-
-
-class TopDriveFriction(_Model):
-    """Friction of the top drive itself, at the quill: ``torque`` (Coulomb, sign of speed)
-    and ``viscous`` [N·m·s/rad, SI unless written with a unit]."""
-
-    torque: Torque = Field(default=0.0, ge=0, description="Coulomb friction torque [N·m]")
-    viscous: ProportionalGain = Field(default=0.0, ge=0, description="Viscous friction [N·m·s/rad]")
-
-
-class TopDrive(_Model):
-    """The top drive and its drive chain (Shor 2016 Fig. 5.2/5.7, Table 5.2).
-
-    ``inertia`` and ``vfd.torque_limit`` are the motor's (Table 5.2's "top drive motor
-    inertia", 1200 kg·m², printed there as N·m); ``gear_ratio`` is motor speed over quill speed
-    (1: direct drive), so the quill sees the inertia times gear_ratio² and the limit times
-    gear_ratio. ``friction`` is at the quill. Filters are first-order low passes given by their
-    time constant τ (cutoff 1/τ rad/s); a time constant or delay of 0 means none.
-    """
-
-    inertia: Inertia = Field(gt=0, description="Motor (rotor + gearbox input) inertia [kg·m²]")
-    vfd: Vfd = Vfd()
-    encoder_filter: Duration = Field(
-        default=0.0, ge=0, description="Time constant of the encoder low pass [s]"
-    )
-    speed_filter: Duration = Field(
-        default=0.0, ge=0, description="Time constant of the additional speed low pass [s]"
-    )
-    sensor_delay: Duration = Field(default=0.0, ge=0, description="Sensor delay [s]")
-    controller_delay: Duration = Field(default=0.0, ge=0, description="Controller delay [s]")
-    gear_ratio: Dimensionless = Field(
-        default=1.0, gt=0, description="Motor speed over quill speed [-] (1: direct drive)"
-    )
-    friction: TopDriveFriction = TopDriveFriction()
-
-    @property
-    def quill_inertia_kg_m2(self) -> float:
-        """The top drive's inertia seen at the quill [kg·m²]: inertia × gear_ratio²."""
-        return self.inertia * self.gear_ratio**2
-
-    @property
-    def quill_torque_limit_nm(self) -> float | None:
-        """The torque limit at the quill [N·m] (vfd.torque_limit × gear_ratio), or None."""
-        limit = self.vfd.torque_limit
-        return None if limit is None else limit * self.gear_ratio
-
-
-class SpeedControl(_Model):
-    """``kind: speed``: the top of the string follows the set point exactly (no top drive)."""
-
-    kind: Literal["speed"]
-
-
-class PIControl(_Model):
-    """``kind: pi``: C(s) = kp + ki/s + kd·s (Shor 2016 eq. 5.3) acting on the speed error,
-    gains at the quill (SI unless written with a unit)."""
-
-    kind: Literal["pi"]
-    kp: ProportionalGain = Field(ge=0, description="Proportional gain [N·m·s/rad]")
-    ki: IntegralGain = Field(ge=0, description="Integral gain [N·m/rad]")
-    kd: DerivativeGain = Field(default=0.0, ge=0, description="Derivative gain [N·m·s²/rad]")
-
-
-class PI2Control(_Model):
-    """``kind: pi2``: C(s) = cf·(a1 s + a2)/s·(b1 s + b2)/s (Shor 2016 eq. 5.23): two PI
-    factors in series, zeros at −a2/a1 and −b2/b1 rad/s; cf·a1·b1 is the proportional gain
-    [N·m·s/rad]. Plain numbers (SI)."""
-
-    kind: Literal["pi2"]
-    cf: float = Field(gt=0, allow_inf_nan=False, description="Gain factor c_f")
-    a1: float = Field(ge=0, allow_inf_nan=False, description="First factor, s coefficient")
-    a2: float = Field(ge=0, allow_inf_nan=False, description="First factor, constant")
-    b1: float = Field(ge=0, allow_inf_nan=False, description="Second factor, s coefficient")
-    b2: float = Field(ge=0, allow_inf_nan=False, description="Second factor, constant")
-
-
-class ImpedanceMatchingControl(_Model):
-    """``kind: impedance_matching`` (Shor 2016 §5.6.4, Fig. 5.14): the PI (kp, ki) on a speed
-    set point lowered by fraction · z0 · HP(s) · LP(s) · T_pipe, z0 = 1/(J_p√(ρG)) the top
-    pipe's mobility. ``high_pass`` and ``low_pass`` are the filters' time constants; the
-    dissertation does not print them: the defaults (5 s, 30 ms) are explained in
-    docs/models/control.md. ``low_pass_order: 2`` makes LP(s) = 1/(1 + s·low_pass)², two
-    first-order stages in series."""
-
-    kind: Literal["impedance_matching"]
-    kp: ProportionalGain = Field(ge=0, description="Proportional gain [N·m·s/rad]")
-    ki: IntegralGain = Field(ge=0, description="Integral gain [N·m/rad]")
-    fraction: Dimensionless = Field(ge=0, le=1, description="Matching fraction [-], 0 to 1")
-    high_pass: Duration = Field(
-        default=5.0, gt=0, description="Time constant of the torque high pass [s]"
-    )
-    low_pass: Duration = Field(
-        default=0.03, ge=0, description="Time constant of the torque low pass [s]"
-    )
-    low_pass_order: Literal[1, 2] = Field(
-        default=1,
-        description="Order of the torque low pass [-]: 1, or 2 (two low_pass stages in series)",
-    )
-
-    @pydantic.field_validator("low_pass_order", mode="before")
-    @classmethod
-    def _order_is_a_whole_number(cls, value: Any) -> Any:
-        """Refuse what pydantic would coerce to 1 or 2 (true, 2.0): the order is 1 or 2."""
-        if isinstance(value, bool) or not isinstance(value, int):
-            raise ValueError(f"{value!r} is not allowed: the order is 1 or 2")
-        return value
-
-
-class SoftSpeedControl(_Model):
-    """``kind: soft_speed``: the tuned PI of NORCE Simulator4nDOF (SoftTorque/SoftSpeed
-    style): kp = kp_factor · Z, ki = (2π·frequency)² · I_TD·(1 − inertia_compensation), plus
-    the torque inertia_compensation · I_TD · dω/dt of the measured speed; Z = J_p√(ρG) of the
-    top pipe, I_TD the top drive's inertia at the quill."""
-
-    kind: Literal["soft_speed"]
-    kp_factor: Dimensionless = Field(default=4.0, gt=0, description="kp over Z [-] (4)")
-    frequency: Frequency = Field(default=0.2, gt=0, description="Tuning frequency [Hz] (0.2)")
-    inertia_compensation: Dimensionless = Field(
-        default=0.0, ge=0, lt=1, description="Compensated share of I_TD [-] (0)"
-    )
-
-
-class ZTorqueControl(_Model):
-    """``kind: z_torque``: impedance matching on an estimated pipe torque, as NORCE
-    Simulator4nDOF's ZTorque: T_est = LP(T_motor) − inertia_correction · I_TD · LP(dω/dt),
-    high- and low-passed, times fraction/Z, subtracted from the set point of a PI with
-    kp = kp_factor · Z and ki = ki_factor · I_TD. The source's filter constants (VFD 5 ms,
-    encoder 2 ms, torque high pass 20 s, low pass 5 ms, acceleration 5 ms) are filters
-    exp(−2πΔt/τ), cutoffs of 1/τ Hz: the time constants here default to τ/2π."""
-
-    kind: Literal["z_torque"]
-    kp_factor: Dimensionless = Field(default=50.0, gt=0, description="kp over Z [-] (50)")
-    ki_factor: Annotated[float, _si_gain("1/s^2")] = Field(
-        default=5.0, ge=0, description="ki over I_TD [1/s²] (5)"
-    )
-    fraction: Dimensionless = Field(default=0.25, ge=0, le=1, description="Tuning factor [-]")
-    high_pass: Duration = Field(default=20.0 / (2.0 * math.pi), gt=0, description="[s]")
-    low_pass: Duration = Field(default=0.005 / (2.0 * math.pi), ge=0, description="[s]")
-    torque_filter: Duration = Field(
-        default=0.005 / (2.0 * math.pi), ge=0, description="Motor-torque low pass [s]"
-    )
-    encoder_filter: Duration = Field(
-        default=0.002 / (2.0 * math.pi), ge=0, description="Extra speed low pass [s]"
-    )
-    acceleration_filter: Duration = Field(
-        default=0.005 / (2.0 * math.pi), ge=0, description="Acceleration low pass [s]"
-    )
-    inertia_correction: Dimensionless = Field(
-        default=1.0, ge=0, description="Share of I_TD in the torque estimate [-]"
-    )
-
-
-CONTROLLER_KINDS = ("speed", "pi", "pi2", "impedance_matching", "soft_speed", "z_torque")
-"""Controller kinds a ``controllers`` entry may have."""
-
-
-def _controller_tag(value: Any) -> str | None:
-    """The union tag of a controller entry: ``[kind]`` (bracketed, so that error paths read
-    ``controllers.stiff.kp`` without the tag)."""
-    kind = value.get("kind") if isinstance(value, dict) else getattr(value, "kind", None)
-    return f"[{kind}]" if kind in CONTROLLER_KINDS else None
-
-
-ControllerSpec = Annotated[
-    Annotated[SpeedControl, pydantic.Tag("[speed]")]
-    | Annotated[PIControl, pydantic.Tag("[pi]")]
-    | Annotated[PI2Control, pydantic.Tag("[pi2]")]
-    | Annotated[ImpedanceMatchingControl, pydantic.Tag("[impedance_matching]")]
-    | Annotated[SoftSpeedControl, pydantic.Tag("[soft_speed]")]
-    | Annotated[ZTorqueControl, pydantic.Tag("[z_torque]")],
-    pydantic.Discriminator(
-        _controller_tag,
-        custom_error_type="controller_kind",
-        custom_error_message=f"kind must be one of {', '.join(CONTROLLER_KINDS)}",
-    ),
-]
-"""One ``controllers`` entry, chosen by its ``kind``."""
-
-
-class BitRock(_Model):
-    """Bit–rock torque law (Shor 2016 eq. 5.17, Table 5.3): τ = a/|ω| + b|ω| + c above
-    ``cutoff_speed``; below it the bit is stuck until the torque on it exceeds the law's value
-    at the cutoff. a [N·m·rad/s], b [N·m·s/rad], c [N·m] are SI unless written with a unit.
-    ``reference_wob``: the WOB at which a, b, c hold (the law scales in proportion to the
-    operating WOB); without it the law holds as written at any WOB. ``bha_inertia``: an extra
-    rotary inertia at the bit [kg·m²] (Table 5.1 gives none: the BHA's own inertia comes from
-    its components)."""
-
-    kind: Literal["stribeck"] = "stribeck"
-    a: StribeckA = Field(ge=0, description="a [N·m·rad/s]")
-    b: StribeckB = Field(ge=0, description="b [N·m·s/rad]")
-    c: StribeckC = Field(ge=0, description="c [N·m]")
-    cutoff_speed: AngularVelocity = Field(gt=0, description="Stick threshold [rad/s]")
-    reference_wob: Wob | None = Field(default=None, gt=0, description="WOB of a, b, c [N]")
-    bha_inertia: Inertia | None = Field(default=None, gt=0, description="[kg·m²]")
-
-    def torque_at(self, speed_rad_s: float) -> float:
-        """The law's torque magnitude at a speed [N·m] (eq. 5.17), ``speed_rad_s`` > 0 [rad/s]."""
-        w = abs(speed_rad_s)
-        return self.a / w + self.b * w + self.c
-
-
-SETPOINT_KINDS = ("step", "ramp", "lag", "sine", "noise", "file")
-"""Set-point kinds."""
-
-_SETPOINT_FIELDS = {
-    "step": {"start"},
-    "ramp": {"start", "ramp_time"},
-    "lag": {"start", "time_constant"},
-    "sine": {"start", "ramp_time", "amplitude", "frequency"},
-    "noise": {"start", "ramp_time", "amplitude", "min_period", "max_period", "seed"},
-    "file": {"file", "time_column", "speed_column", "speed_unit", "max_gap"},
-}
-
-
-class Setpoint(_Model):
-    """The speed set point of a simulation, from rest to the operating rpm (the target).
-
-    ``step``: 0 before ``start``, the target after. ``ramp``: linear from 0 at ``start`` to the
-    target at ``start + ramp_time``. ``lag``: target·(1 − exp(−(t − start)/time_constant)).
-    ``sine``: the ramp plus ``amplitude``·sin(2π·frequency·(t − start)) from ``start``.
-    ``noise``: the ramp plus white noise of RMS ``amplitude`` band-limited to periods between
-    ``min_period`` and ``max_period`` (``seed``). ``file``: a CSV of time [s] and speed
-    (``speed_unit``, rpm by default) read from ``file`` (relative to the case file),
-    linearly interpolated; it must cover the run, and a missing value or a time step longer
-    than ``max_gap`` is refused.
-    """
-
-    kind: Literal["step", "ramp", "lag", "sine", "noise", "file"]
-    start: Duration = Field(default=0.0, ge=0, description="Start time [s]")
-    ramp_time: Duration = Field(default=1.0, ge=0, description="Ramp duration [s] (1 s)")
-    time_constant: Duration | None = Field(default=None, gt=0, description="Lag [s]")
-    amplitude: AngularVelocity | None = Field(default=None, ge=0, description="[rad/s]")
-    frequency: Frequency | None = Field(default=None, gt=0, description="Sine frequency [Hz]")
-    min_period: Duration | None = Field(default=None, gt=0, description="Noise band [s]")
-    max_period: Duration | None = Field(default=None, gt=0, description="Noise band [s]")
-    seed: int = Field(default=0, ge=0, description="Noise seed")
-    file: str | None = None
-    time_column: str | int = Field(default=0, description="Time column (name or index)")
-    speed_column: str | int = Field(default=1, description="Speed column (name or index)")
-    speed_unit: str = Field(default="rpm", description="Unit of the speed column")
-    max_gap: Duration = Field(default=1.0, gt=0, description="Longest time step allowed [s]")
-
-    @pydantic.model_validator(mode="after")
-    def _fields_of_kind(self) -> Setpoint:
-        needs = {
-            "lag": ("time_constant",),
-            "sine": ("amplitude", "frequency"),
-            "noise": ("amplitude", "min_period", "max_period"),
-            "file": ("file",),
-        }.get(self.kind, ())
-        missing = [name for name in needs if getattr(self, name) is None]
-        if missing:
-            raise ValueError(f"a {self.kind} set point needs {' and '.join(missing)}")
-        if self.kind == "noise" and self.min_period >= self.max_period:
-            raise ValueError(
-                f"min_period ({self.min_period:g} s) must be shorter than max_period "
-                f"({self.max_period:g} s)"
-            )
-        allowed = _SETPOINT_FIELDS[self.kind]
-        extra = sorted(
-            name
-            for name, field in type(self).model_fields.items()
-            if name not in allowed and name != "kind" and getattr(self, name) != field.default
-        )
-        if extra:
-            raise ValueError(
-                f"{', '.join(extra)} does not apply to a {self.kind} set point (it takes "
-                f"{', '.join(sorted(allowed))})"
-            )
-        if self.kind == "file":
-            try:
-                to_si(f"1 {self.speed_unit}", "angular_velocity")
-            except InputError as exc:
-                raise ValueError(f"speed_unit: {exc.message}") from None
-        return self
-
-
 class Case(_Model):
     """A validated case. Quantities are SI floats; see the module docstring for the file format."""
 
@@ -1024,144 +680,6 @@ def as_case(case: Case | str | Path) -> Case:
 # Loading
 
 
-_PYDANTIC_LOC_PARTS = frozenset({"float", "int", "str", "bool", "none", "list", "dict"})
-
-
-def _format_loc(loc: tuple) -> str:
-    """A pydantic error location as a field path: ``('string', 2, 'id')`` → ``string[2].id``."""
-    path = ""
-    for part in loc:
-        if isinstance(part, int):
-            path += f"[{part}]"
-        elif "[" in str(part) or str(part) in _PYDANTIC_LOC_PARTS:
-            continue  # pydantic's own markers for union members and validators
-        else:
-            path += f".{part}" if path else str(part)
-    return path
-
-
-def _annotation_kind(annotation: Any) -> tuple[str | None, Any]:
-    """The quantity kind of a field's annotation (its :func:`_quantity` validator), and the
-    model or element type to look into for the next part of a location."""
-    import typing
-
-    kind, inner = None, None
-    stack = [annotation]
-    while stack:
-        item = stack.pop()
-        func = getattr(item, "func", None)
-        if kind is None and getattr(func, "quantity_kind", None):
-            kind = func.quantity_kind
-        if isinstance(item, type) and issubclass(item, BaseModel):
-            inner = item
-        stack.extend(typing.get_args(item))
-        stack.extend(getattr(item, "__metadata__", ()))
-    return kind, inner
-
-
-def _field_kind(loc: tuple) -> str | None:
-    """The quantity kind of the case field at a pydantic location (``('string', 2, 'length')``
-    → ``length``); None where the field is not a quantity or cannot be told."""
-    model: Any = Case
-    kind = None
-    for part in loc:
-        if isinstance(part, int) or "[" in str(part) or str(part) in _PYDANTIC_LOC_PARTS:
-            continue
-        fields = getattr(model, "model_fields", None)
-        if not fields or part not in fields:
-            return None
-        kind, model = _annotation_kind(fields[part].annotation)
-        for meta in fields[part].metadata:  # Annotated metadata that pydantic moved here
-            found, _ = _annotation_kind(meta)
-            kind = kind or found
-    return kind
-
-
-def _written_at(data: Any, loc: tuple) -> Any:
-    """The value at a pydantic location in the mapping as written (``_MISSING`` if none)."""
-    value = data
-    for part in loc:
-        if isinstance(part, str) and ("[" in part or part in _PYDANTIC_LOC_PARTS):
-            continue
-        try:
-            value = value[part]
-        except (KeyError, IndexError, TypeError):
-            return _MISSING
-    return value
-
-
-_MISSING = object()
-
-
-def _in_case_units(value: float, kind: str, units: str) -> str:
-    """An SI value in the case's unit for ``kind``: ``-10 ft``, ``8.5 in``."""
-    unit = DEFAULT_UNITS[units].get(kind)
-    if unit is None:
-        return f"{value:.6g}"
-    shown = float(from_si(float(value), kind, unit)) + 0.0  # + 0.0: no "-0"
-    return f"{shown:.6g}" + ("" if unit == "1" else f" {unit}")
-
-
-def _message(err: dict, data: Any = None, units: str = "si") -> str:
-    """The text of one pydantic error; bounds and values in the case's units (``must be >= 0
-    ft, got -10``: the value as written, the bound in the unit a bare number means)."""
-    kind = err.get("type", "")
-    msg = str(err.get("msg", ""))
-    if msg.startswith("Value error, "):
-        msg = msg[len("Value error, ") :]
-    if kind == "missing":
-        return "required field is missing"
-    if kind == "extra_forbidden":
-        return "unknown field (check the spelling; see the user guide for allowed fields)"
-    if kind == "too_short":
-        return f"needs at least {(err.get('ctx') or {}).get('min_length', 1)} value(s)"
-    if kind == "literal_error":
-        return f"'{err.get('input')}' is not allowed: {msg.lower()}"
-    ops = {
-        "greater_than": ("gt", ">"),
-        "greater_than_equal": ("ge", ">="),
-        "less_than": ("lt", "<"),
-        "less_than_equal": ("le", "<="),
-    }
-    if kind in ops:
-        key, op = ops[kind]
-        limit = (err.get("ctx") or {}).get(key)
-        given = err.get("input")
-        quantity = _field_kind(tuple(err.get("loc", ())))
-        written = _MISSING if data is None else _written_at(data, tuple(err.get("loc", ())))
-        if quantity is not None and isinstance(limit, int | float) and not isinstance(limit, bool):
-            bound = _in_case_units(limit, quantity, units)
-            if isinstance(written, _SI) or written is _MISSING:  # SI already: say it in units
-                shown = (
-                    _in_case_units(given, quantity, units)
-                    if isinstance(given, float)
-                    else repr(given)
-                )
-            else:
-                shown = f"{written:g}" if isinstance(written, int | float) else repr(written)
-            return f"must be {op} {bound}, got {shown}"
-        # A zero or whole-number limit (counts such as lobes) needs no unit; others are SI.
-        unit = "" if limit == 0 or isinstance(limit, int) else " (in SI units)"
-        shown = f"{given:.6g}" if isinstance(given, float) else repr(given)
-        return f"must be {op} {limit}{unit}, got {shown}"
-    return msg
-
-
-def _validation_problems(
-    exc: pydantic.ValidationError, source: str, data: Any = None, units: str = "si"
-) -> list[InputError]:
-    """Every error pydantic found, as InputErrors naming the field (duplicates dropped), their
-    bounds and values in the case's units (``data``: the mapping as written)."""
-    problems: list[InputError] = []
-    seen: set[tuple[str, str]] = set()
-    for err in exc.errors():
-        where, message = _format_loc(err["loc"]), _message(err, data, units)
-        if (where, message) not in seen:
-            seen.add((where, message))
-            problems.append(InputError(message, file=source, where=where or None))
-    return problems
-
-
 def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None = None) -> Case:
     """Validate a parsed case mapping into a :class:`Case`.
 
@@ -1210,7 +728,7 @@ def _validated(data: Any, *, source: str) -> Case:
         case = Case.model_validate(data, context={"units": units})
     except pydantic.ValidationError as exc:
         flagged = {where for where, _ in commented}
-        found = _validation_problems(exc, source, data, units)
+        found = _validation_problems(exc, source, data, units, Case)
         problems += [p for p in found if p.where not in flagged]
         problems += _path_problems(_well_alone(data, units), units, source)
         raise _combined(problems) from None
@@ -1382,108 +900,6 @@ def _load_file(path: Path, *, source: str) -> Case:
     if data is None:
         raise InputError("the file is empty", file=source)
     return case_from_mapping(data, source=source, base_dir=str(path.parent.resolve()))
-
-
-_UNIT_COMMENT = re.compile(r"[ \t]+(#/[^\s,\]}]*)")
-"""A comment right after a number that reads as the pound sign of a unit: `` #/ft``."""
-_NUMBER_THEN_UNIT_COMMENT = re.compile(
-    r"(?:^|[\s:,\[{-])([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)[ \t]+(#/[^\s,\]}]*)"
-)
-
-
-class _CommentedNumber:
-    """Mixin of a YAML number that a ``#/...`` comment follows on its line (the unit lost)."""
-
-    comment: str = ""
-    text: str = ""
-
-
-class _CommentedFloat(_CommentedNumber, float):
-    pass
-
-
-class _CommentedInt(_CommentedNumber, int):
-    pass
-
-
-def _comment_message(number: _CommentedNumber) -> str:
-    written = f"{number.text} {number.comment}"
-    return (
-        f"'{written}': `#` starts a YAML comment, so this was read as the bare number "
-        f"{number.text} and '{number.comment}' was lost; write '{number.text} "
-        f'lb{number.comment[1:]}\' (or quote it: "{written}")'
-    )
-
-
-def _numbers_before_comments(data: Any, where: str = ""):
-    """(field path, number) for every number of the loaded data that the loader marked as
-    followed by a ``#/...`` comment (:class:`_CommentedNumber`)."""
-    if isinstance(data, _CommentedNumber):
-        yield where, data
-    elif isinstance(data, dict):
-        for key, value in data.items():
-            yield from _numbers_before_comments(value, f"{where}.{key}" if where else str(key))
-    elif isinstance(data, list):
-        for i, value in enumerate(data):
-            yield from _numbers_before_comments(value, f"{where}[{i}]")
-
-
-def _comment_hint(text: str, line: int | None) -> str:
-    """For broken YAML: the last line up to the error's that has a number followed by a
-    ``#/...`` comment, which hid the rest of that line."""
-    lines = text.splitlines()
-    last = len(lines) - 1 if line is None else min(line, len(lines) - 1)
-    for number in range(last, -1, -1):
-        if lines[number].lstrip().startswith("#"):
-            continue  # a comment line: nothing of it is read
-        match = _NUMBER_THEN_UNIT_COMMENT.search(lines[number])
-        if match:
-            value, comment = match.groups()
-            return (
-                f" (line {number + 1}: `#` starts a YAML comment, so '{value} {comment}' lost "
-                f"its unit and the rest of the line; write '{value} lb{comment[1:]}')"
-            )
-    return ""
-
-
-class _UniqueKeyLoader(yaml.SafeLoader):
-    """PyYAML's safe loader, refusing a key given twice in one mapping (YAML says keys are
-    unique; PyYAML would silently keep the last), and marking a plain number that a ``#/...``
-    comment follows on its line (:class:`_CommentedNumber`)."""
-
-    def _commented(self, node, value):
-        mark = node.end_mark
-        buffer = getattr(mark, "buffer", None)
-        if node.style is not None or buffer is None or isinstance(value, bool):
-            return value
-        end = buffer.find("\n", mark.pointer)
-        match = _UNIT_COMMENT.match(buffer[mark.pointer : end if end >= 0 else None])
-        if match is None:
-            return value
-        marked = (_CommentedInt if isinstance(value, int) else _CommentedFloat)(value)
-        marked.comment, marked.text = match.group(1), node.value
-        return marked
-
-    def construct_yaml_int(self, node):
-        return self._commented(node, super().construct_yaml_int(node))
-
-    def construct_yaml_float(self, node):
-        return self._commented(node, super().construct_yaml_float(node))
-
-    def construct_mapping(self, node, deep=False):
-        seen = set()
-        for key_node, _ in node.value:
-            key = self.construct_object(key_node, deep=deep)
-            if key in seen:
-                raise yaml.constructor.ConstructorError(
-                    None, None, f"key '{key}' is given twice", key_node.start_mark
-                )
-            seen.add(key)
-        return super().construct_mapping(node, deep=deep)
-
-
-_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:int", _UniqueKeyLoader.construct_yaml_int)
-_UniqueKeyLoader.add_constructor("tag:yaml.org,2002:float", _UniqueKeyLoader.construct_yaml_float)
 
 
 def resolve_path(case: Case, relative: str) -> Path:
