@@ -28,10 +28,12 @@ arguments are SI numbers (``bit_depths_m=[2500.0, 3000.0]``); a bad argument rai
 
 Verbs: :func:`survey` (a survey file), :func:`check`, :func:`torque_drag`, :func:`modes`,
 :func:`bounce`, :func:`spectra`, :func:`aot`, :func:`attenuation`, :func:`recorder`,
-:func:`simulate`, :func:`report`, :func:`demo`; and :func:`compare_controllers` (``simulate
---compare``), :func:`stick_slip_map`, :func:`broomstick`, :func:`formation_spectra`,
-:func:`aot_response`, :func:`aot_benefit` (in the report). Note that ``drillwave.report`` is
-the function; the report module's other contents import with ``from drillwave.reporting import``.
+:func:`simulate`, :func:`controllers`, :func:`mobility`, :func:`report`, :func:`demo`; and
+:func:`compare_controllers` (``simulate --compare``), :func:`stick_slip_map`,
+:func:`stick_slip_envelope`, :func:`top_drive_inertia`, :func:`controller_assessment`,
+:func:`broomstick`, :func:`formation_spectra`, :func:`aot_response`, :func:`aot_benefit` (in the
+report). Note that ``drillwave.report`` is the function; the report module's other contents
+import with ``from drillwave.reporting import``.
 """
 
 from drillwave.analysis.aot import aot, aot_benefit, aot_response
