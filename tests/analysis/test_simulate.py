@@ -153,9 +153,9 @@ def test_a_delay_longer_than_the_run_is_refused(stickslip):
     [
         ({"duration_s": -1.0}, "duration_s"),
         ({"bit": "maybe"}, "bit"),
-        ({"rpm": 0.0}, "rpm"),
+        ({"speed_rad_s": 0.0}, "speed_rad_s"),
         ({"setpoint": "jump"}, "setpoint"),
-        ({"wob": -5.0}, "wob"),
+        ({"wob_n": -5.0}, "wob_n"),
     ],
 )
 def test_bad_arguments_name_their_parameter(stickslip, kwargs, parameter):

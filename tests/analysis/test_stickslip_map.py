@@ -27,7 +27,7 @@ def small_map(case):
 
 def test_each_point_is_the_run_simulate_gives(case, small_map):
     """Agreement with the single-run path (same line, chain and bit law at that WOB)."""
-    run = simulate(case, bit="on", rpm=120 * RPM, wob=30 * KLBF, duration_s=8)
+    run = simulate(case, bit="on", speed_rad_s=120 * RPM, wob_n=30 * KLBF, duration_s=8)
     assert small_map.stick_slip_index[1, 1] == pytest.approx(run.metrics.stick_slip_index)
     assert small_map.stuck_fraction[1, 1] == pytest.approx(run.metrics.stuck_fraction)
 

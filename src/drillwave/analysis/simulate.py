@@ -452,7 +452,7 @@ def _bit_law(case, on_bottom: bool, wob_n: float, warnings: list):
     if wob_n <= 0:
         raise InputError(
             "the bit is on bottom but the WOB is 0; give a WOB or use bit 'off'",
-            parameter="wob",
+            parameter="wob_n",
         )
     return law.at_wob(wob_n, reference)
 
@@ -509,7 +509,7 @@ def _setup(case, controller, bit, wob, cell_length_m, damping_frequency_hz, dura
     if bit not in BIT_CHOICES:
         raise InputError(f"bit '{bit}' is not one of {', '.join(BIT_CHOICES)}", parameter="bit")
     on_bottom = bit == "on"
-    wob_n = case.operation.wob if wob is None else number_argument(wob, "wob", minimum=0.0)
+    wob_n = case.operation.wob if wob is None else number_argument(wob, "wob_n", minimum=0.0)
     if wob is not None and wob_n != case.operation.wob:
         run_case = case.replace(operation={"wob": f"{wob_n!r} N"})
     else:
@@ -618,8 +618,8 @@ def simulate(
     controller: str | None = None,
     duration_s: float = DEFAULT_DURATION_S,
     bit: str | None = None,
-    rpm: float | None = None,
-    wob: float | None = None,
+    speed_rad_s: float | None = None,
+    wob_n: float | None = None,
     setpoint=None,
     probe_md_m=(),
     window_s: tuple[float, float] | None = None,
@@ -649,9 +649,9 @@ def simulate(
     bit : {'on', 'off'}, optional
         On the rock (the case's ``bit_rock``) or a free end; default ``on`` when the case has a
         ``bit_rock`` section, else ``off``.
-    rpm : float, optional
-        The set point's final speed [rad/s]; default the case's ``operation.rpm``.
-    wob : float, optional
+    speed_rad_s : float, optional
+        The set point's final surface speed [rad/s]; default the case's ``operation.rpm``.
+    wob_n : float, optional
         Weight on bit [N]; default the case's ``operation.wob``. The bit law scales with it in
         proportion to ``bit_rock.reference_wob`` (default the case's WOB).
     setpoint : {'step', 'ramp'} or drillwave.case.Setpoint, optional
@@ -687,13 +687,17 @@ def simulate(
 
     case = as_case(case)
     duration = number_argument(duration_s, "duration_s", above=0.0)
-    target = case.operation.rpm if rpm is None else number_argument(rpm, "rpm", above=0.0)
+    if speed_rad_s is None:
+        target = case.operation.rpm
+    else:
+        target = number_argument(speed_rad_s, "speed_rad_s", above=0.0)
     if not target > 0:
         raise InputError(
-            f"case '{case.name}' has no operation.rpm; give rpm (the set point's final speed)",
-            parameter="rpm",
+            f"case '{case.name}' has no operation.rpm; give speed_rad_s (the set point's final "
+            "surface speed)",
+            parameter="speed_rad_s",
         )
-    setup = _setup(case, controller, bit, wob, cell_length_m, damping_frequency_hz, duration)
+    setup = _setup(case, controller, bit, wob_n, cell_length_m, damping_frequency_hz, duration)
     result = _run(setup, target, duration, setpoint, probe_md_m, window_s, output_rate_hz)
     if csv_path is not None:
         result.to_csv(csv_path)
@@ -705,8 +709,8 @@ def compare_controllers(
     controllers=None,
     duration_s: float = COMPARE_DURATION_S,
     bit: str | None = None,
-    rpm: float | None = None,
-    wob: float | None = None,
+    speed_rad_s: float | None = None,
+    wob_n: float | None = None,
     setpoint=None,
     window_s: tuple[float, float] | None = None,
     cell_length_m: float | None = None,
@@ -724,10 +728,10 @@ def compare_controllers(
         Run length [s] (default 120 s).
     bit : {'on', 'off'}, optional
         As :func:`simulate`.
-    rpm : float, optional
-        Set point's final speed [rad/s]; default the case's.
-    wob : float, optional
-        Weight on bit [N]; default the case's.
+    speed_rad_s : float, optional
+        Set point's final surface speed [rad/s]; default the case's ``operation.rpm``.
+    wob_n : float, optional
+        Weight on bit [N]; default the case's ``operation.wob``.
     setpoint : {'step', 'ramp'} or drillwave.case.Setpoint, optional
         As :func:`simulate`.
     window_s : tuple of float, optional
@@ -758,8 +762,8 @@ def compare_controllers(
             controller=name,
             duration_s=duration_s,
             bit=bit,
-            rpm=rpm,
-            wob=wob,
+            speed_rad_s=speed_rad_s,
+            wob_n=wob_n,
             setpoint=setpoint,
             window_s=window_s,
             cell_length_m=cell_length_m,

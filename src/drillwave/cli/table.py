@@ -799,13 +799,13 @@ VERBS: tuple[Verb, ...] = (
             ),
             Option(
                 "--rpm",
-                parameter="rpm",
+                parameter="speed_rad_s",
                 parse=parse.quantity("angular_velocity"),
                 help="final set-point speed [rpm, or with a unit] (default: operation.rpm)",
             ),
             Option(
                 "--wob",
-                parameter="wob",
+                parameter="wob_n",
                 parse=parse.quantity("wob"),
                 help="weight on bit [case's WOB unit, or with a unit] (default: operation.wob)",
             ),
