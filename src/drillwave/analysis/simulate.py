@@ -690,7 +690,12 @@ def simulate(
     if speed_rad_s is None:
         target = case.operation.rpm
     else:
-        target = number_argument(speed_rad_s, "speed_rad_s", above=0.0)
+        target = number_argument(speed_rad_s, "speed_rad_s")
+        if not target > 0:
+            raise InputError(
+                f"the set point's final speed must be above 0 rpm, got {target / RPM:g} rpm",
+                parameter="speed_rad_s",
+            )
     if not target > 0:
         raise InputError(
             f"case '{case.name}' has no operation.rpm; give speed_rad_s (the set point's final "
