@@ -149,11 +149,20 @@ def _needs_controllers(case: Case) -> None:
         raise NotApplicable("the case has no controllers section")
 
 
+def _applies(run, case: Case):
+    """``run(case)``, or NotApplicable with the reason when the case's controller setup cannot
+    run it (a ``pi`` controller without ``top_drive``, ``operation.rpm`` 0 ...)."""
+    _needs_controllers(case)
+    try:
+        return run(case)
+    except InputError as exc:
+        raise NotApplicable(str(exc)) from None
+
+
 def _simulate(case: Case):
     from drillwave.analysis.simulate import simulate
 
-    _needs_controllers(case)
-    return simulate(case)
+    return _applies(simulate, case)
 
 
 def _controller_comparison(case: Case):
@@ -162,21 +171,19 @@ def _controller_comparison(case: Case):
     _needs_controllers(case)
     if len(case.controllers) < 2:
         raise NotApplicable("the case has one controller: nothing to compare")
-    return compare_controllers(case)
+    return _applies(compare_controllers, case)
 
 
 def _controllers(case: Case):
     from drillwave.analysis.controllers import controllers
 
-    _needs_controllers(case)
-    return controllers(case)
+    return _applies(controllers, case)
 
 
 def _mobility(case: Case):
     from drillwave.analysis.mobility import mobility
 
-    _needs_controllers(case)
-    return mobility(case)
+    return _applies(mobility, case)
 
 
 ANALYSES: tuple[Analysis, ...] = (

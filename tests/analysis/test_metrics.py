@@ -74,7 +74,7 @@ def test_metrics_gathered_over_a_window():
 def test_bad_windows_are_refused(window):
     with pytest.raises(InputError) as info:
         metrics.window_mask(T, window)
-    assert info.value.parameter == "window"
+    assert info.value.parameter == "window_s"
 
 
 def test_uneven_or_non_finite_series_are_refused():

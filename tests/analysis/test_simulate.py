@@ -197,3 +197,22 @@ def test_a_loop_held_by_the_torque_limit_warns(stickslip):
     assert any("at the VFD's limit" in w for w in r.warnings)
     quiet = simulate(stickslip, controller="tuned", duration_s=30.0)
     assert not any("limit" in w for w in quiet.warnings)
+
+
+def test_probe_and_comparison_arguments_are_checked(stickslip):
+    """A number is one probe; a probe off the string, an empty or unknown controller list are
+    InputErrors naming the argument."""
+    one = simulate(stickslip, probe_md_m=100.0, duration_s=1.0, bit="off")
+    assert len(one.probes) == 1
+    for kwargs, parameter in (
+        ({"probe_md_m": [-3.0]}, "probe_md_m"),
+        ({"probe_md_m": [1e9]}, "probe_md_m"),
+        ({"probe_md_m": "deep"}, "probe_md_m"),
+    ):
+        with pytest.raises(InputError) as info:
+            simulate(stickslip, duration_s=1.0, **kwargs)
+        assert info.value.parameter == parameter
+    for names in ([], ["nope"]):
+        with pytest.raises(InputError) as info:
+            compare_controllers(stickslip, controllers=names, duration_s=1.0)
+        assert info.value.parameter == "controllers"

@@ -62,3 +62,16 @@ def test_bad_grids_are_refused(case, rpms, wobs, parameter):
     with pytest.raises(InputError) as info:
         stick_slip_map(case, rpms, wobs, duration_s=1)
     assert info.value.parameter == parameter
+
+
+def test_a_map_whose_wob_cannot_change_the_bit_is_refused():
+    """stickslip as shipped has no reference_wob and no WOB: the law would not scale."""
+    with pytest.raises(InputError) as info:
+        stick_slip_map("stickslip", [6.0], [1e4], duration_s=1)
+    assert info.value.parameter == "wob_values_n" and "reference_wob" in str(info.value)
+
+
+def test_workers_must_be_a_whole_number(case):
+    with pytest.raises(InputError) as info:
+        stick_slip_map(case, [6.0], [1e4], duration_s=1, workers=1.5)
+    assert info.value.parameter == "workers"

@@ -84,21 +84,23 @@ def window_mask(time_s, window_s: tuple[float, float] | None = None) -> np.ndarr
             start = float(start)
         except (TypeError, ValueError):
             raise InputError(
-                f"window must be (start, end) in seconds, got {window_s!r}", parameter="window"
+                f"the window must be (start, end) in seconds, got {window_s!r}",
+                parameter="window_s",
             ) from None
         if not (np.isfinite(start) and np.isfinite(end)) or end <= start:
             raise InputError(
-                f"window must have start < end, got ({start:g}, {end:g}) s", parameter="window"
+                f"the window must have start < end, got ({start:g}, {end:g}) s",
+                parameter="window_s",
             )
         if start < t0 - 1e-9 or end > t1 + 1e-9:
             raise InputError(
-                f"window ({start:g}, {end:g}) s is outside the run ({t0:g} to {t1:g} s)",
-                parameter="window",
+                f"the window ({start:g}, {end:g}) s is outside the run ({t0:g} to {t1:g} s)",
+                parameter="window_s",
             )
     mask = (time_s >= start - 1e-12) & (time_s <= end + 1e-12)
     if np.count_nonzero(mask) < 2:
         raise InputError(
-            f"window ({start:g}, {end:g}) s holds fewer than 2 samples", parameter="window"
+            f"the window ({start:g}, {end:g}) s holds fewer than 2 samples", parameter="window_s"
         )
     return mask
 

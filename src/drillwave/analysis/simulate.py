@@ -457,6 +457,31 @@ def _bit_law(case, on_bottom: bool, wob_n: float, warnings: list):
     return law.at_wob(wob_n, reference)
 
 
+def _probe_depths(probe_md_m, case) -> tuple[float, ...]:
+    """The probe depths as floats (a number, or a sequence of numbers) [m]."""
+    try:
+        depths = np.atleast_1d(np.asarray(probe_md_m, dtype=float))
+    except (TypeError, ValueError):
+        raise InputError(
+            f"probe_md_m must be measured depths in metres, got {probe_md_m!r}",
+            parameter="probe_md_m",
+        ) from None
+    if depths.ndim != 1 or not np.all(np.isfinite(depths)):
+        raise InputError("probe_md_m must be finite measured depths", parameter="probe_md_m")
+    return tuple(float(d) for d in depths)
+
+
+def _check_probes(depths, bit_depth_m: float, units: str) -> None:
+    """Every probe on the string, between the surface and the bit."""
+    for d in depths:
+        if d < 0 or d > bit_depth_m + 1e-9:
+            raise InputError(
+                f"probe at {length_text(d, units)} is off the string: probes go from "
+                f"0 to the bit at {length_text(bit_depth_m, units)}",
+                parameter="probe_md_m",
+            )
+
+
 def _setpoint_spec(case, setpoint):
     """The set point section: the case's, or one of kind ``setpoint`` (step or ramp)."""
     from drillwave.case import Setpoint
@@ -698,12 +723,14 @@ def simulate(
             )
     if not target > 0:
         raise InputError(
-            f"case '{case.name}' has no operation.rpm; give speed_rad_s (the set point's final "
-            "surface speed)",
+            f"case '{case.name}' has operation.rpm 0: set it in the case or give the set "
+            "point's final speed",
             parameter="speed_rad_s",
         )
+    probes_m = _probe_depths(probe_md_m, case)
     setup = _setup(case, controller, bit, wob_n, cell_length_m, damping_frequency_hz, duration)
-    result = _run(setup, target, duration, setpoint, probe_md_m, window_s, output_rate_hz)
+    _check_probes(probes_m, setup.bit_depth_m, case.units)
+    result = _run(setup, target, duration, setpoint, probes_m, window_s, output_rate_hz)
     if csv_path is not None:
         result.to_csv(csv_path)
     return result
@@ -758,8 +785,20 @@ def compare_controllers(
         names = [c.strip() for c in controllers.split(",") if c.strip()]
     else:
         names = list(controllers)
+    if not case.controllers:
+        controller_spec(case, None)  # raises: no controllers section
     if not names:
-        controller_spec(case, None)  # raises: no controllers
+        raise InputError(
+            f"controllers must name at least one of {', '.join(case.controllers)}",
+            parameter="controllers",
+        )
+    unknown = [n for n in names if n not in case.controllers]
+    if unknown:
+        raise InputError(
+            f"no controller {', '.join(repr(n) for n in unknown)} in case '{case.name}'; its "
+            f"controllers are {', '.join(case.controllers)}",
+            parameter="controllers",
+        )
     runs = {}
     for name in names:
         runs[name] = simulate(

@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.analysis.metrics import RPM
-from drillwave.errors import InputError, number_argument
+from drillwave.errors import InputError, number_argument, whole_number_argument
 from drillwave.results import Result, heading, long_frame
 
 SEVERE_INDEX = 0.5
@@ -109,8 +109,8 @@ class StickSlipMapResult(Result):
         """Per WOB, the lowest surface speed from which every faster point of the grid stays
         below :data:`SEVERE_INDEX` [rad/s], or None when none does."""
         out = []
-        for w, row in zip(self.wob_n, self.stick_slip_index, strict=True):
-            ok = row < SEVERE_INDEX
+        for w, row, stable in zip(self.wob_n, self.stick_slip_index, self.stable, strict=True):
+            ok = (row < SEVERE_INDEX) & stable  # a run that blew up is not mild
             start = None
             for k in range(row.size - 1, -1, -1):
                 if not ok[k]:
@@ -235,7 +235,14 @@ def stick_slip_map(
             parameter="rpm_values_rad_s",
         )
     count = (os.cpu_count() or 1) if workers is None else workers
-    count = int(number_argument(count, "workers", minimum=1))
+    count = whole_number_argument(count, "workers", minimum=1)
+    rock = case.bit_rock
+    if rock is not None and rock.reference_wob is None and not case.operation.wob > 0:
+        raise InputError(
+            f"case '{case.name}' gives the bit law no WOB to scale from: set "
+            "bit_rock.reference_wob (or operation.wob) so the map's WOB axis changes the bit",
+            parameter="wob_values_n",
+        )
     duration = number_argument(duration_s, "duration_s", above=0.0)
     # The damping frequency depends on the string only; the line and the chain on the WOB
     # (torque and drag, the bit law): built once per WOB, on this thread (Python work).
@@ -275,7 +282,7 @@ def stick_slip_map(
         stuck_fraction=stuck,
         dominant_frequency_hz=freq,
         stable=stable,
-        duration_s=float(runs[0][1].time_s[-1]),
+        duration_s=float(duration),
         case_units=case.units,
         case_label=case.name,
         warnings=tuple(warnings[:10]),
