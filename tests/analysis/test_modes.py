@@ -217,3 +217,12 @@ def test_concentrated_mass_from_the_case_is_a_tip_mass():
         result = modes(case, motion=motion, top="fixed", bit="free", count=3)
         got = np.asarray(result.to_json()["frequencies_hz"])
         np.testing.assert_allclose(got, expected, rtol=1e-6)
+
+
+def test_a_string_of_several_loss_factors_states_their_range():
+    """stickslip's components have η = 0.01, 0.02 and 0.1 (Shor 2016 Table 5.1): the damping
+    line gives the range, not the largest alone."""
+    import drillwave as dw
+
+    text = dw.modes("stickslip", motion="torsional", count=2).summary()
+    assert "loss factor 0.01-0.1" in text

@@ -74,6 +74,10 @@ class DampingAssumptions:
         an undamped motion.
     loss_factor : float or None
         Largest hysteretic loss factor η of the line [-]; None when there is none.
+    loss_factor_min : float or None
+        Smallest loss factor of the line's elements [-] (a string of several materials has a
+        range, ``loss factor 0.01-0.1``); None when it equals :attr:`loss_factor` or there is
+        none.
     constant_per_length : float or None
         Constant viscous level of the motion [N·s/m²] or [N·m·s/m]; None when none (or when
         the analysis compares several levels and names them itself).
@@ -98,6 +102,7 @@ class DampingAssumptions:
     sources: tuple[str, ...] = ()
     loss_factor: float | None = None
     constant_per_length: float | None = None
+    loss_factor_min: float | None = None
     coulomb_regime: str | None = None
     rotation_speed_rad_s: float | None = 0.0
     displacement_amplitude_m: float | None = None
@@ -222,7 +227,11 @@ class DampingAssumptions:
         shown = []
         for name in self.sources:
             if name == "loss factor" and self.loss_factor is not None:
-                shown.append(f"loss factor {self.loss_factor:g}")
+                low = self.loss_factor_min
+                if low is not None and low < self.loss_factor:
+                    shown.append(f"loss factor {low:g}-{self.loss_factor:g}")
+                else:
+                    shown.append(f"loss factor {self.loss_factor:g}")
             elif name == "constant" and constant and self.constant_per_length is not None:
                 kind = _CONSTANT_KIND[self.motion]
                 unit = DEFAULT_UNITS[units][kind]  # the unit a case file writes it in
@@ -246,6 +255,7 @@ class DampingAssumptions:
             "motion": self.motion,
             "sources": list(self.sources),
             "loss_factor": self.loss_factor,
+            "loss_factor_min": self.loss_factor_min,
             "constant_per_length": self.constant_per_length,
             "coulomb_regime": self.coulomb_regime,
             "rotation_speed_rad_s": self.rotation_speed_rad_s,
@@ -277,6 +287,7 @@ class DampingAssumptions:
                 out,
                 sources=_union(out.sources, other.sources),
                 loss_factor=_larger(out.loss_factor, other.loss_factor),
+                loss_factor_min=_smaller(out.loss_factor_min, other.loss_factor_min),
                 coulomb_regime=out.coulomb_regime or other.coulomb_regime,
                 angle_range_rad=(
                     (min(r[0] for r in ranges), max(r[1] for r in ranges)) if ranges else None
@@ -295,6 +306,20 @@ def _union(*groups) -> tuple[str, ...]:
 def _larger(a: float | None, b: float | None) -> float | None:
     values = [v for v in (a, b) if v is not None]
     return max(values) if values else None
+
+
+def _smaller(a: float | None, b: float | None) -> float | None:
+    values = [v for v in (a, b) if v is not None]
+    return min(values) if values else None
+
+
+def _beam_minimum(eta: np.ndarray, line) -> float | None:
+    """The smallest loss factor of the line's pipe elements (springs have none), when it is
+    below the largest; else None."""
+    beams = eta[np.asarray(line.impedance, dtype=float) > 0.0]
+    if beams.size == 0 or not np.any(beams > 0.0) or beams.min() >= beams.max():
+        return None
+    return float(beams.min())
 
 
 def damping_assumptions(
@@ -351,6 +376,7 @@ def damping_assumptions(
         motion=motion,
         sources=sources,
         loss_factor=float(eta.max()) if eta.size and np.any(eta > 0.0) else None,
+        loss_factor_min=_beam_minimum(eta, model.line),
         constant_per_length=float(level) if constant and "constant" in sources else None,
         coulomb_regime=damping.coulomb_regime if coulomb else None,
         rotation_speed_rad_s=rotation,
