@@ -266,6 +266,34 @@ class BitExcitation(BoundariesAndDamping):
         why = zero_at_sensor(self.quantity, at, self.top, self.bit, self.motion)
         return None if why is None else why[0]
 
+    def sensor_label(self, units: str | None = None) -> str:
+        """Where the sensor is, its length in a unit system (:func:`sensor_text`).
+
+        Parameters
+        ----------
+        units : {'si', 'oilfield'}, optional
+            None for the case's.
+
+        Returns
+        -------
+        str
+            ``bit``, ``surface``, ``MD 7000 ft``, ``100 ft above the bit`` ...
+        """
+        return sensor_text(
+            self.sensor, self.sensor_mode, self.sensor_position_m, self.display_units(units)
+        )
+
+    def _with_attrs(self, frame):
+        """``frame`` with the quantity, units and sensor in its ``attrs`` (both results'
+        DataFrames)."""
+        frame.attrs.update(
+            quantity=self.quantity,
+            unit=self.unit,
+            magnitude_unit=self.magnitude_unit,
+            sensor=self.sensor,
+        )
+        return frame
+
 
 @dataclass(frozen=True, eq=False)
 class SpectraResult(BitExcitation, Result):
@@ -404,30 +432,7 @@ class SpectraResult(BitExcitation, Result):
             {"bit_depth_m": self.bit_depth_m, "frequency_hz": self.frequency_hz},
             {"magnitude": self.magnitude, "sensor_md_m": self.sensor_md_m},
         )
-        frame.attrs.update(
-            quantity=self.quantity,
-            unit=self.unit,
-            magnitude_unit=self.magnitude_unit,
-            sensor=self.sensor,
-        )
-        return frame
-
-    def sensor_label(self, units: str | None = None) -> str:
-        """Where the sensor is, its length in a unit system (:func:`sensor_text`).
-
-        Parameters
-        ----------
-        units : {'si', 'oilfield'}, optional
-            None for the case's.
-
-        Returns
-        -------
-        str
-            ``bit``, ``surface``, ``MD 7000 ft``, ``100 ft above the bit`` ...
-        """
-        return sensor_text(
-            self.sensor, self.sensor_mode, self.sensor_position_m, self.display_units(units)
-        )
+        return self._with_attrs(frame)
 
     def summary(self, units: str | None = None) -> str:
         """The findings of ``drillwave spectra``: the size of the map, what it shows where and
@@ -635,29 +640,7 @@ class FormationSpectraResult(BitExcitation, Result):
             for name, values in self.magnitude.items()
         ]
         frame = pd.concat(frames, ignore_index=True)
-        frame.attrs.update(
-            quantity=self.quantity,
-            unit=self.unit,
-            magnitude_unit=self.magnitude_unit,
-            sensor=self.sensor,
-        )
-        return frame
-
-    def sensor_label(self, units: str | None = None) -> str:
-        """Where the sensor is, its length in a unit system (:func:`sensor_text`).
-
-        Parameters
-        ----------
-        units : {'si', 'oilfield'}, optional
-            None for the case's.
-
-        Returns
-        -------
-        str
-        """
-        return sensor_text(
-            self.sensor, self.sensor_mode, self.sensor_position_m, self.display_units(units)
-        )
+        return self._with_attrs(frame)
 
     def summary(self, units: str | None = None) -> str:
         """The findings of ``drillwave spectra --formations``: what is shown where and per
