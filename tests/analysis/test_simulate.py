@@ -216,3 +216,11 @@ def test_probe_and_comparison_arguments_are_checked(stickslip):
         with pytest.raises(InputError) as info:
             compare_controllers(stickslip, controllers=names, duration_s=1.0)
         assert info.value.parameter == "controllers"
+
+
+def test_a_run_too_long_to_hold_is_refused(stickslip):
+    """1e7 s at a 0.96 ms control step is 1e10 steps (the set point alone 80 GB): refused
+    before any allocation, naming duration_s."""
+    with pytest.raises(InputError) as info:
+        simulate(stickslip, duration_s=1e7)
+    assert info.value.parameter == "duration_s" and "control steps" in str(info.value)

@@ -417,6 +417,9 @@ DEFAULT_DURATION_S = 60.0
 COMPARE_DURATION_S = 120.0
 """Run length of :func:`compare` when none is given [s] (Shor 2016 §5.6.5)."""
 
+MAX_CONTROL_STEPS = 20_000_000
+"""Most control steps one run takes (the set point is held per step: 160 MB at this count)."""
+
 AT_LIMIT_WARNING = 0.01
 """Share of the metrics window with the motor torque at its limit above which a run warns."""
 
@@ -469,6 +472,19 @@ def _probe_depths(probe_md_m, case) -> tuple[float, ...]:
     if depths.ndim != 1 or not np.all(np.isfinite(depths)):
         raise InputError("probe_md_m must be finite measured depths", parameter="probe_md_m")
     return tuple(float(d) for d in depths)
+
+
+def _check_steps(duration_s: float, chain_dt_s: float) -> None:
+    """A run short enough to hold in memory: at most :data:`MAX_CONTROL_STEPS` steps."""
+    steps = duration_s / chain_dt_s
+    if steps > MAX_CONTROL_STEPS:
+        longest = MAX_CONTROL_STEPS * chain_dt_s
+        raise InputError(
+            f"a {duration_s:g} s run is {steps:.3g} control steps of {chain_dt_s * 1e3:.3g} ms; "
+            f"at most {MAX_CONTROL_STEPS:.0e} ({longest:.0f} s): run it in parts or with "
+            "longer cells",
+            parameter="duration_s",
+        )
 
 
 def _check_probes(depths, bit_depth_m: float, units: str) -> None:
@@ -730,6 +746,7 @@ def simulate(
     probes_m = _probe_depths(probe_md_m, case)
     setup = _setup(case, controller, bit, wob_n, cell_length_m, damping_frequency_hz, duration)
     _check_probes(probes_m, setup.bit_depth_m, case.units)
+    _check_steps(duration, setup.chain_dt_s)
     result = _run(setup, target, duration, setpoint, probes_m, window_s, output_rate_hz)
     if csv_path is not None:
         result.to_csv(csv_path)

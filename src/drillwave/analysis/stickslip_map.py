@@ -221,7 +221,7 @@ def stick_slip_map(
     -------
     StickSlipMapResult
     """
-    from drillwave.analysis.simulate import _run, _setup
+    from drillwave.analysis.simulate import _check_steps, _run, _setup
     from drillwave.case import as_case
     from drillwave.model import build_model
     from drillwave.time.characteristics import first_mode_hz
@@ -248,6 +248,7 @@ def stick_slip_map(
     # (torque and drag, the bit law): built once per WOB, on this thread (Python work).
     damping_hz = first_mode_hz(build_model(case, motion="torsional"))
     setups = [_setup(case, controller, "on", w, cell_length_m, damping_hz, duration) for w in wobs]
+    _check_steps(duration, setups[0].chain_dt_s)
     points = [(i, j) for i in range(wobs.size) for j in range(rpms.size)]
 
     def one(point):
