@@ -258,7 +258,7 @@ LAYERS: list[tuple[str, ...]] = [
     ("string",),
     ("mechanics",),
     ("attachments", "model"),
-    ("frequency", "time", "control"),
+    ("frequency", "time", "control", "imaging"),  # imaging: signals, and solvers for synthetic data
     ("analysis",),
     ("plot",),  # a leaf view: may import anything below it
     ("reporting",),
