@@ -90,6 +90,19 @@ _BOMS = (
 def decode_text(data: bytes, *, what: str, file: str) -> str:
     """Text of a file's bytes: UTF-8, or UTF-8/16/32 with a byte-order mark.
 
+    Parameters
+    ----------
+    data : bytes
+        The file's contents.
+    what : str
+        What the file is, for messages.
+    file : str
+        How errors name the file.
+
+    Returns
+    -------
+    str
+
     Raises
     ------
     InputError
@@ -109,7 +122,23 @@ def decode_text(data: bytes, *, what: str, file: str) -> str:
 def read_text(
     path: str | os.PathLike, *, what: str, file: str | None = None, max_bytes: int | None = None
 ) -> str:
-    """The text of a regular file (:func:`read_bytes`, then :func:`decode_text`)."""
+    """The text of a regular file (:func:`read_bytes`, then :func:`decode_text`).
+
+    Parameters
+    ----------
+    path : str or path-like
+        The file.
+    what : str
+        What the file is, for messages.
+    file : str, optional
+        How errors name the file (default: ``path`` as given).
+    max_bytes : int, optional
+        Size limit [bytes]; default :data:`MAX_FILE_BYTES`.
+
+    Returns
+    -------
+    str
+    """
     name = str(path) if file is None else file
     data = read_bytes(path, what=what, file=name, max_bytes=max_bytes)
     return decode_text(data, what=what, file=name)
