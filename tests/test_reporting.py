@@ -45,9 +45,41 @@ def test_a_case_with_controllers_reports_a_run_and_their_comparison(tmp_path):
 
     written = dw.report("stickslip", tmp_path / "ss")
     names = [a["name"] for a in written.analyses]
-    assert {"simulate", "controller-comparison", "controllers", "mobility"} <= set(names)
-    assert (tmp_path / "ss" / "controller-comparison.png").exists()
+    assert {
+        "simulate",
+        "controller-comparison",
+        "controllers",
+        "mobility",
+        "mobility-spectrogram",
+        "controller-assessment",
+        "top-drive-inertia",
+    } <= set(names)
+    for name in ("controller-comparison", "mobility-spectrogram", "top-drive-inertia"):
+        assert (tmp_path / "ss" / f"{name}.png").exists()
+    # stickslip's bit law has no WOB to scale from (Table 5.3 gives none): no envelope over
+    # WOB, and the report says why instead of drawing one bit five times
+    assert "no WOB to scale from" in written.skipped["stick-slip-envelope"]
     index = (tmp_path / "ss" / "index.html").read_text()
     assert "stick-slip index" in index and "matching-50" in index
     other = dw.report("vibounce", tmp_path / "vb")
     assert other.skipped["simulate"] == "the case has no controllers section"
+
+
+def test_the_envelope_joins_a_report_when_the_bit_law_scales_with_wob(monkeypatch):
+    """With bit_rock.reference_wob the report maps stick-slip over its RPM x WOB grid for every
+    controller: 20-120 rpm and 0.5-2x the reference WOB."""
+    import pytest
+
+    from drillwave import reporting
+
+    case = dw.load_case("stickslip").replace(
+        bit_rock={"reference_wob": "20 klbf"}, operation={"wob": "20 klbf"}
+    )
+    monkeypatch.setattr(reporting, "ENVELOPE_DURATION_S", 5.0)  # a smoke run, not a result
+    analysis = next(a for a in reporting.ANALYSES if a.name == "stick-slip-envelope")
+    data = analysis.run(case).to_json()
+    assert data["rpm"] == pytest.approx(reporting.ENVELOPE_RPM, rel=1e-12)
+    klbf = 4448.2216152605  # N
+    wob = [k * 20 * klbf for k in reporting.ENVELOPE_WOB_SCALE]
+    assert data["wob_n"] == pytest.approx(wob, rel=1e-9)
+    assert [c["controller"] for c in data["controllers"]] == list(case.controllers)

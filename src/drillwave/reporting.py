@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import html
 import json
+import math
 import sys
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -43,11 +44,14 @@ class Analysis:
         Heading in ``index.html``.
     run : callable
         ``run(case) -> Result``.
+    plot_kind : str, optional
+        The ``kind`` its figure is drawn as (``result.plot(kind=...)``); None: the default.
     """
 
     name: str
     title: str
     run: Callable[[Case], object]
+    plot_kind: str | None = None
 
 
 class NotApplicable(Exception):
@@ -186,6 +190,54 @@ def _mobility(case: Case):
     return _applies(mobility, case)
 
 
+def _assessment(case: Case):
+    from drillwave.analysis.assessment import controller_assessment
+
+    return _applies(controller_assessment, case)
+
+
+def _top_drive_inertia(case: Case):
+    from drillwave.analysis.top_drive_inertia import top_drive_inertia
+
+    _needs_controllers(case)
+    if case.top_drive is None:
+        raise NotApplicable("the case has no top_drive: no inertia to assess")
+    return _applies(top_drive_inertia, case)
+
+
+ENVELOPE_RPM = (20.0, 40.0, 60.0, 90.0, 120.0)
+"""Surface speeds of the report's stick-slip envelope [rpm]."""
+
+ENVELOPE_WOB_SCALE = (0.5, 0.75, 1.0, 1.5, 2.0)
+"""Its weights on bit, as multiples of the bit law's reference WOB [-]."""
+
+ENVELOPE_DURATION_S = 40.0
+"""Length of each of its time-domain runs [s]: long enough for the stiff PI's stick-slip to
+settle on stickslip (its cycle is about 4 s), short enough for a report."""
+
+
+def _envelope(case: Case):
+    from drillwave.analysis.envelope import stick_slip_envelope
+
+    _needs_controllers(case)
+    rock = case.bit_rock
+    if rock is None:
+        raise NotApplicable("the case has no bit_rock: no stick-slip to map")
+    reference = rock.reference_wob if rock.reference_wob is not None else case.operation.wob
+    if not reference > 0:
+        raise NotApplicable(
+            "the case gives the bit law no WOB to scale from (bit_rock.reference_wob or "
+            "operation.wob): an envelope over WOB would repeat one bit"
+        )
+    rpm = [v * 2.0 * math.pi / 60.0 for v in ENVELOPE_RPM]
+    wob = [k * float(reference) for k in ENVELOPE_WOB_SCALE]
+
+    def run(c):
+        return stick_slip_envelope(c, rpm, wob, duration_s=ENVELOPE_DURATION_S)
+
+    return _applies(run, case)
+
+
 ANALYSES: tuple[Analysis, ...] = (
     Analysis("survey", "Well path: plan view, vertical section, dogleg severity", _survey),
     Analysis("torque-drag", "Soft-string torque and drag", _torque_drag),
@@ -229,6 +281,29 @@ ANALYSES: tuple[Analysis, ...] = (
         "mobility",
         "Drillstring mobility seen from the bit against frequency and depth (Fig. 5.27-5.30)",
         _mobility,
+    ),
+    Analysis(
+        "mobility-spectrogram",
+        "Drillstring mobility as a spectrogram over bit depth (Fig. 5.31-5.35)",
+        _mobility,
+        plot_kind="spectrogram",
+    ),
+    Analysis(
+        "controller-assessment",
+        "The first controller's reflectivity at each torsional mode along depth, and a PI "
+        "retuned at every depth (Shor 2016 §5.7.3)",
+        _assessment,
+    ),
+    Analysis(
+        "top-drive-inertia",
+        "Reflection and transmission of the top drive's inertia alone (Fig. 6.3-6.4)",
+        _top_drive_inertia,
+    ),
+    Analysis(
+        "stick-slip-envelope",
+        "Stick-slip severity over surface RPM x WOB per controller, time domain against the "
+        "frequency-domain prediction",
+        _envelope,
     ),
 )
 """The analyses a report runs, in order."""
@@ -448,7 +523,10 @@ def report(
             skipped[analysis.name] = str(why)
             continue
         (folder / f"{analysis.name}.json").write_text(json.dumps(jsonable(result.to_json())))
-        fig = result.plot(units=units)
+        if analysis.plot_kind is None:
+            fig = result.plot(units=units)
+        else:
+            fig = result.plot(units=units, kind=analysis.plot_kind)
         fig.savefig(folder / f"{analysis.name}.png", dpi=110, bbox_inches="tight")
         plt.close(fig)
         done.append(
