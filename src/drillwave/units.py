@@ -368,7 +368,11 @@ def _split(value: str) -> tuple[Fraction | float, str]:
     if _BROKEN_FRACTION.match(unit):
         raise InputError(f"'{value}' is not a number with a unit: {_FRACTION_FORMS}")
     number = float(text)
-    if not math.isfinite(number) or number == 0 or len(text) > _LONGEST_EXACT:
+    if number == 0 and re.search(r"[1-9]", text.lower().split("e")[0]):
+        raise InputError(f"'{excerpt(value)}' is too small: its number underflows to 0")
+    if not math.isfinite(number):
+        raise InputError(f"'{excerpt(value)}' is too large: its number is not finite")
+    if number == 0 or len(text) > _LONGEST_EXACT:
         return number, unit
     if not 1e-300 < abs(number) < 1e300:  # keep exact powers of ten small
         return number, unit
@@ -645,6 +649,120 @@ def _is_angular(unit: pint.Unit) -> bool:
     return "radian" in ureg.get_root_units(unit)[1]._units
 
 
+def _angle_power(unit: pint.Unit) -> int:
+    """How many times a unit counts an angle: 1 for rad, deg, rev/min, deg/100ft; -1 for
+    N·m/rad; 0 for m, %, ft/ft. pint takes the radian as dimensionless, so this is read from
+    the unit's root units, not its dimension."""
+    return int(ureg.get_root_units(unit)[1]._units.get("radian", 0))
+
+
+def _is_rate(unit: pint.Unit) -> bool:
+    return dict(unit.dimensionality) == {"[time]": -1}
+
+
+def _angles_differ(source: pint.Unit, target: pint.Unit) -> bool:
+    """True when ``source`` cannot stand for ``target`` because one counts angles and the
+    other does not: ``20 deg`` is no friction factor, ``90 %`` or ``45 ft/ft`` no angle,
+    ``3 1/100ft`` no dogleg. Allowed: the same angle count; rates, where a cycle is a turn
+    (:func:`_cycle_factor`: Hz and rpm); and a unit without the radian of a per-radian target
+    (``N·m`` for a torsional stiffness in N·m/rad: the radian is implied)."""
+    have, want = _angle_power(source), _angle_power(target)
+    if have == want or (_is_rate(source) and _is_rate(target)):
+        return False
+    return not (want < 0 and have == 0)
+
+
+def _angle_mismatch(unit_name: str, source: pint.Unit, target: pint.Unit, what: str) -> str:
+    """The message of :func:`_angles_differ`: what the unit is and what is expected."""
+    if _angle_power(target) == 0 and not _is_dimensionless(target):
+        return f"'{excerpt(unit_name)}' counts an angle, but {what} does not ({target:~})"
+    if _angle_power(target) == 0:
+        return (
+            f"'{excerpt(unit_name)}' counts an angle, but {what} is not an angle (write a plain "
+            "number, or a ratio such as %)"
+        )
+    if _angle_power(target) == 1 and not _angle_power(source):
+        expected = "an angle unit (deg, rad)" if _is_dimensionless(target) else f"{target:~}"
+        return f"'{excerpt(unit_name)}' is not an angle unit; {what} takes {expected}"
+    return f"'{excerpt(unit_name)}' does not count angles as {what} does ({target:~})"
+
+
+def _kind_words(kind: str) -> str:
+    """A quantity kind as a message names it: ``an angle``, ``a dimensionless number``,
+    ``a mass per length``."""
+    words = {"dimensionless": "dimensionless number", "wob": "weight on bit"}.get(
+        kind, kind.replace("_", " ")
+    )
+    return ("an " if words[0] in "aeiou" else "a ") + words
+
+
+def _is_dimensionless(unit: pint.Unit) -> bool:
+    return not dict(unit.dimensionality)
+
+
+def angle_factor(unit_text: str) -> float:
+    """Degrees per one ``unit_text`` of an angle (``deg`` 1, ``rad`` 57.3, ``rev`` 360).
+
+    For a reader of angle columns (survey headers ``Inc[deg]``): a unit that is not an angle
+    (``%``, ``ft/ft``, ``1``, which pint takes for radians since the radian is dimensionless)
+    is refused.
+
+    Parameters
+    ----------
+    unit_text : str
+        The unit name as written.
+
+    Returns
+    -------
+    float
+        The number of degrees in one unit [deg].
+
+    Raises
+    ------
+    InputError
+        An unknown unit, or one that is not an angle.
+    """
+    return convert(1.0, unit_text, "deg")
+
+
+_EXCERPT = 40
+"""Longest piece of a user's text shown in a message (then ``...``)."""
+
+
+def excerpt(value: object) -> str:
+    """A value for an error message: a float with at most 6 significant digits (``inf``,
+    ``1e+300``, never ``np.float64(inf)``), a whole number of at most 15 digits as written
+    (longer ones by their leading digits and length), a text cut to 40 characters.
+
+    Parameters
+    ----------
+    value : object
+        What the user wrote or what it became.
+
+    Returns
+    -------
+    str
+    """
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, int):
+        number = int(value)
+        if number.bit_length() <= 50:
+            return str(number)
+        digits = int(number.bit_length() * 0.30103) + 1
+        return f"{'-' if number < 0 else ''}a whole number of about {digits} digits"
+    if isinstance(value, float) or hasattr(value, "dtype"):
+        try:
+            return f"{float(value):.6g}"
+        except (TypeError, ValueError):
+            pass
+    text = _LONG_DIGITS.sub(lambda m: f"{m.group()[:6]}...({len(m.group())} digits)", str(value))
+    return text if len(text) <= _EXCERPT else text[: _EXCERPT - 3] + "..."
+
+
+_LONG_DIGITS = re.compile(r"\d{16,}")
+
+
 def _cycle_factor(source: pint.Unit, target: pint.Unit) -> float:
     """What pint's conversion between two rates must be multiplied by so that a cycle is a turn
     (2π rad): 1 Hz is 1 rev/s = 2π rad/s, never 1 rad/s. 1 where both or neither count angles,
@@ -693,7 +811,12 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
     try:
         factor = _exact_factor(source, target)
     except pint.errors.DimensionalityError as exc:
-        raise InputError(f"cannot convert '{from_unit}' to '{to_unit}'") from exc
+        raise InputError(f"cannot convert '{excerpt(from_unit)}' to '{excerpt(to_unit)}'") from exc
+    if _angles_differ(source, target):
+        raise InputError(
+            f"cannot convert '{excerpt(from_unit)}' to '{excerpt(to_unit)}': "
+            + _angle_mismatch(from_unit, source, target, f"'{excerpt(to_unit)}'")
+        )
     cycles = _cycle_factor(source, target)
     if isinstance(value, bool) or not isinstance(value, int | float):
         return float(Q_(value, source).to(target).magnitude) * cycles
@@ -702,7 +825,7 @@ def convert(value: float, from_unit: str, to_unit: str) -> float:
     return _times(_exact_number(value), factor)
 
 
-def to_si(value: object, kind: str, system: str = "si") -> float:
+def to_si(value: object, kind: str, system: str = "si", *, finite: bool = True) -> float:
     """Convert a case-file quantity to the SI unit of its kind.
 
     Parameters
@@ -716,6 +839,9 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
         The quantity kind: ``length``, ``diameter``, ``force``, ``density``, ``torque`` ...
     system : {'oilfield', 'si'}
         The case's unit system, for bare numbers.
+    finite : bool
+        Refuse a value that overflows in SI (``"1e300 GPa"``); False returns it as ±inf for
+        a caller that words the refusal itself (the physical ranges of a case).
 
     Returns
     -------
@@ -732,35 +858,54 @@ def to_si(value: object, kind: str, system: str = "si") -> float:
     if system not in DEFAULT_UNITS:
         raise InputError(f"unit system '{system}' is not one of oilfield, si")
     if isinstance(value, bool):
-        raise InputError(f"expected a number or a quantity with unit, got {value!r}")
+        raise InputError(f"expected a number or a quantity with unit, got {excerpt(value)}")
     number: Fraction | float
     if isinstance(value, int | float):
-        if not math.isfinite(value):
-            raise InputError(f"value {value!r} is not finite")
+        if isinstance(value, float) and not math.isfinite(value):
+            raise InputError(f"value {excerpt(value)} is not finite")
         number, unit_name = _exact_number(value), DEFAULT_UNITS[system][kind]
     elif isinstance(value, str):
         number, unit_name = _split(value)
         unit_name = unit_name or DEFAULT_UNITS[system][kind]
     else:
-        raise InputError(f"expected a number or a quantity with unit, got {value!r}")
-    if not math.isfinite(number):
-        raise InputError(f"value {value!r} is not finite")
+        raise InputError(f"expected a number or a quantity with unit, got {excerpt(value)!r}")
+    if isinstance(number, float) and not math.isfinite(number):
+        raise InputError(f"value {excerpt(value)!r} is not finite")
     unit = unit_of(unit_name)
     target = _si_unit(kind)
+    what = _kind_words(kind)
+    written = f"'{excerpt(value)}'" if isinstance(value, str) else f"{excerpt(value)} {unit_name}"
     # pint takes the radian as dimensionless, so it would read 1 Hz as 1 rad/s and 1 rev/s as
     # 2π Hz. A cycle is 2π rad: any rate that counts angles (rpm, rev/s, deg/s, rad/s) and any
     # that counts cycles (Hz, cps, 1/s) convert into each other through 2π.
     cycles = _cycle_factor(unit, target)
     if cycles != 1.0:
-        return float(Q_(float(number), unit).to(target).magnitude) * cycles
-    try:
-        factor = _exact_factor(unit, target)
-    except pint.errors.DimensionalityError:
+        si = float(Q_(float(number), unit).to(target).magnitude) * cycles
+    else:
+        try:
+            factor = _exact_factor(unit, target)
+        except pint.errors.DimensionalityError:
+            expected = (
+                "a plain number or a ratio such as %"
+                if kind == "dimensionless"
+                else (f"something convertible to {target:~}")
+            )
+            raise InputError(
+                f"unit '{excerpt(unit_name)}' of {written} is not a "
+                f"{kind.replace('_', ' ')} unit (expected {expected})"
+            ) from None
+        # The radian is dimensionless to pint: an angle and a plain number are told apart by
+        # how many times the unit counts an angle (Shor's friction factor is no 20 deg).
+        if _angles_differ(unit, target):
+            raise InputError(f"{written}: " + _angle_mismatch(unit_name, unit, target, what))
+        si = _times(number, factor)
+    if finite and not math.isfinite(si):
         raise InputError(
-            f"unit '{unit_name}' of {value!r} is not a {kind.replace('_', ' ')} unit"
-            f" (expected something convertible to {target:~})"
-        ) from None
-    return _times(number, factor)
+            f"{written} is too large: it overflows in SI ({_si_unit(kind):~})"
+            if kind != "dimensionless"
+            else f"{written} is too large: it overflows"
+        )
+    return si
 
 
 def from_si(value, kind: str, unit_name: str):

@@ -71,6 +71,7 @@ from drillwave.case.messages import (  # noqa: F401 - re-exported
 from drillwave.case.quantities import (  # noqa: F401 - re-exported
     _NUMBER_AND_UNIT,
     _SI,
+    PHYSICAL_RANGES,
     AngularFrequency,
     AngularVelocity,
     Area,
@@ -89,6 +90,7 @@ from drillwave.case.quantities import (  # noqa: F401 - re-exported
     Mass,
     MassPerLength,
     Modulus,
+    PlainNumber,
     Pressure,
     ProportionalGain,
     RevPerVolume,
@@ -99,6 +101,7 @@ from drillwave.case.quantities import (  # noqa: F401 - re-exported
     Torque,
     TorsionalStiffness,
     Viscosity,
+    WholeNumber,
     Wob,
     _angular_frequency,
     _check_id,
@@ -106,6 +109,7 @@ from drillwave.case.quantities import (  # noqa: F401 - re-exported
     _Model,
     _quantity,
     _si_gain,
+    check_physical_range,
 )
 from drillwave.case.yaml_reader import (  # noqa: F401 - re-exported
     _NUMBER_THEN_UNIT_COMMENT,
@@ -239,7 +243,9 @@ class Component(_Model):
         gt=0,
         description="Concentrated rotary inertia at the component's lower end [kg·m²]",
     )
-    lobes: int | None = Field(default=None, ge=1, description="Bit lobes (3 for a tricone)")
+    lobes: WholeNumber | None = Field(
+        default=None, ge=1, le=100, description="Bit lobes (3 for a tricone), 1 to 100"
+    )
     rev_per_gal: RevPerVolume | None = Field(
         default=None, gt=0, description="Motor speed per flow [rad/m³] (input in rev/gal)"
     )
@@ -300,7 +306,7 @@ class Well(_Model):
 
     survey: str | None = None
     depth_unit: Literal["m", "ft"] | None = None
-    stations: list[list[float]] | None = None
+    stations: list[list[PlainNumber]] | None = None
     plan: dict[str, Any] | None = None
     hole_diameter: Diameter = Field(gt=0)
     casing_shoe_md: Length = Field(default=0.0, ge=0, description="MD of the casing shoe [m]")
@@ -376,7 +382,7 @@ class Rig(_Model):
     """Surface equipment on the hoisting line (Shor 2016 Table 4.2, eq. 4.17)."""
 
     surface_mass: Mass = Field(gt=0, description="Mass of the surface equipment [kg]")
-    lines: int = Field(gt=0, description="Number of lines strung")
+    lines: WholeNumber = Field(gt=0, le=100, description="Number of lines strung, 1 to 100")
     line_diameter: Diameter = Field(gt=0, description="Drill line diameter [m]")
     line_length: Length | None = Field(
         default=None,
@@ -778,7 +784,7 @@ def plan_in_si(plan: dict, units: str, source: str = "<case>") -> dict:
             out[key] = value
             continue
         try:
-            si = to_si(value, kind, units)
+            si = check_physical_range(to_si(value, kind, units, finite=False), kind, units, value)
         except InputError as exc:
             raise InputError(exc.message, file=source, where=f"well.plan.{key}") from None
         if kind == "length":
@@ -814,6 +820,13 @@ def planned_path(well: Well, units: str, source: str = "<case>"):
     if well.stations is not None:
         rows = [list(map(float, row)) for row in well.stations]
         factor = to_si(1.0, "length", units)
+        for i, row in enumerate(rows):
+            try:
+                check_physical_range(row[0] * factor, "length", units, row[0])
+            except InputError as exc:
+                raise InputError(
+                    f"MD {exc.message}", file=source, where=f"well.stations[{i}]"
+                ) from None
         return survey_from_stations(
             [r[0] * factor for r in rows],
             [r[1] for r in rows],

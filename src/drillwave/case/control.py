@@ -18,11 +18,13 @@ from drillwave.case.quantities import (
     Frequency,
     Inertia,
     IntegralGain,
+    PlainNumber,
     ProportionalGain,
     StribeckA,
     StribeckB,
     StribeckC,
     Torque,
+    WholeNumber,
     Wob,
     _Model,
     _si_gain,
@@ -114,11 +116,11 @@ class PI2Control(_Model):
     [N·m·s/rad]. Plain numbers (SI)."""
 
     kind: Literal["pi2"]
-    cf: float = Field(gt=0, allow_inf_nan=False, description="Gain factor c_f")
-    a1: float = Field(ge=0, allow_inf_nan=False, description="First factor, s coefficient")
-    a2: float = Field(ge=0, allow_inf_nan=False, description="First factor, constant")
-    b1: float = Field(ge=0, allow_inf_nan=False, description="Second factor, s coefficient")
-    b2: float = Field(ge=0, allow_inf_nan=False, description="Second factor, constant")
+    cf: PlainNumber = Field(gt=0, allow_inf_nan=False, description="Gain factor c_f")
+    a1: PlainNumber = Field(ge=0, allow_inf_nan=False, description="First factor, s coefficient")
+    a2: PlainNumber = Field(ge=0, allow_inf_nan=False, description="First factor, constant")
+    b1: PlainNumber = Field(ge=0, allow_inf_nan=False, description="Second factor, s coefficient")
+    b2: PlainNumber = Field(ge=0, allow_inf_nan=False, description="Second factor, constant")
 
 
 class ImpedanceMatchingControl(_Model):
@@ -281,10 +283,10 @@ class Setpoint(_Model):
     frequency: Frequency | None = Field(default=None, gt=0, description="Sine frequency [Hz]")
     min_period: Duration | None = Field(default=None, gt=0, description="Noise band [s]")
     max_period: Duration | None = Field(default=None, gt=0, description="Noise band [s]")
-    seed: int = Field(default=0, ge=0, description="Noise seed")
+    seed: WholeNumber = Field(default=0, ge=0, le=2**63 - 1, description="Noise seed")
     file: str | None = None
-    time_column: str | int = Field(default=0, description="Time column (name or index)")
-    speed_column: str | int = Field(default=1, description="Speed column (name or index)")
+    time_column: str | WholeNumber = Field(default=0, description="Time column (name or index)")
+    speed_column: str | WholeNumber = Field(default=1, description="Speed column (name or index)")
     speed_unit: str = Field(default="rpm", description="Unit of the speed column")
     max_gap: Duration = Field(default=1.0, gt=0, description="Longest time step allowed [s]")
 

@@ -11,7 +11,7 @@ from pydantic import BaseModel
 
 from drillwave.case.quantities import _SI
 from drillwave.errors import InputError
-from drillwave.units import DEFAULT_UNITS, from_si
+from drillwave.units import DEFAULT_UNITS, excerpt, from_si
 
 _PYDANTIC_LOC_PARTS = frozenset({"float", "int", "str", "bool", "none", "list", "dict"})
 
@@ -105,7 +105,16 @@ def _message(err: dict, data: Any = None, units: str = "si", model: Any = None) 
     if kind == "too_short":
         return f"needs at least {(err.get('ctx') or {}).get('min_length', 1)} value(s)"
     if kind == "literal_error":
-        return f"'{err.get('input')}' is not allowed: {msg.lower()}"
+        return f"'{excerpt(err.get('input'))}' is not allowed: {msg.lower()}"
+    if kind in ("model_type", "dict_type", "model_attributes_type"):
+        return f"expected a mapping of fields (name: value), got {_written(err.get('input'))}"
+    if kind == "list_type":
+        return f"expected a list ([a, b, ...]), got {_written(err.get('input'))}"
+    if kind in ("float_type", "float_parsing", "int_type", "int_parsing", "string_type"):
+        what = {"f": "a number", "i": "a whole number", "s": "a text"}[kind[0]]
+        return f"expected {what}, got {_written(err.get('input'))}"
+    if kind == "finite_number":
+        return f"expected a finite number, got {_written(err.get('input'))}"
     ops = {
         "greater_than": ("gt", ">"),
         "greater_than_equal": ("ge", ">="),
@@ -124,16 +133,27 @@ def _message(err: dict, data: Any = None, units: str = "si", model: Any = None) 
                 shown = (
                     _in_case_units(given, quantity, units)
                     if isinstance(given, float)
-                    else repr(given)
+                    else _written(given)
                 )
             else:
-                shown = f"{written:g}" if isinstance(written, int | float) else repr(written)
+                shown = _written(written)
             return f"must be {op} {bound}, got {shown}"
         # A zero or whole-number limit (counts such as lobes) needs no unit; others are SI.
         unit = "" if limit == 0 or isinstance(limit, int) else " (in SI units)"
-        shown = f"{given:.6g}" if isinstance(given, float) else repr(given)
-        return f"must be {op} {limit}{unit}, got {shown}"
+        return f"must be {op} {excerpt(limit)}{unit}, got {_written(given)}"
     return msg
+
+
+def _written(value: Any) -> str:
+    """A value as a message shows it: numbers with at most 6 significant digits, text quoted
+    and cut short (:func:`drillwave.units.excerpt`), a mapping or list by its kind."""
+    if isinstance(value, dict):
+        return "a mapping"
+    if isinstance(value, list | tuple):
+        return "a list"
+    if isinstance(value, str):
+        return f"'{excerpt(value)}'"
+    return excerpt(value)
 
 
 def _validation_problems(

@@ -1,0 +1,301 @@
+"""Case values that used to pass with the wrong meaning (issue 11): overflow after unit
+conversion, values outside any physical range, angles taken for plain numbers and back, YAML
+booleans taken for counts, and the wording of schema messages.
+
+Source of every expectation: the rule stated in drillwave.case.quantities.PHYSICAL_RANGES and
+drillwave.units.to_si (a value is refused, located at the field the user wrote, with the range
+in the case's units); the exact unit definitions (1 ft = 0.3048 m, 1 psi = 6894.757293168 Pa)
+for the bounds quoted in messages. No tolerances: these are refusals and texts.
+"""
+
+import copy
+import re
+
+import pytest
+
+from drillwave.case import PHYSICAL_RANGES, case_from_mapping, embedded_case_names, load_case
+from drillwave.errors import InputError, problems_of
+
+
+def minimal(**overrides):
+    data = {
+        "units": "oilfield",
+        "well": {"plan": {"type": "vertical", "total_depth": 6000}, "hole_diameter": 8.5},
+        "string": [
+            {"kind": "drill_pipe", "length": 5000, "od": 5, "id": 4.276, "weight": 19.5},
+            {"kind": "collar", "length": 300, "od": 6.5, "id": 2.875},
+            {"kind": "shock_sub", "length": 7, "od": 6.5, "id": 2, "axial_stiffness": 7.5e4},
+            {"kind": "bit", "od": 8.5, "lobes": 3},
+        ],
+        "friction": {"cased": 0.2, "open_hole": 0.3},
+        "fluid": {"density": "10 ppg"},
+        "rig": {"surface_mass": 35000, "lines": 10, "line_diameter": 1.5},
+    }
+    data.update(overrides)
+    return data
+
+
+def _set(data, path, value):
+    cursor = data
+    for part in path[:-1]:
+        cursor = cursor[part]
+    cursor[path[-1]] = value
+    return data
+
+
+def _refused(path, value, **overrides):
+    """The one problem of the minimal case with ``value`` at ``path``."""
+    data = _set(copy.deepcopy(minimal(**overrides)), path, value)
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data, source="case.yaml")
+    problems = problems_of(info.value)
+    assert len(problems) == 1, [str(p) for p in problems]
+    return problems[0]
+
+
+def test_the_minimal_case_loads():
+    # Guard: every refusal below comes from the one value changed, not from the base case.
+    case = case_from_mapping(minimal())
+    assert case.rig.lines == 10 and case.bit.lobes == 3
+
+
+# --- 1. overflow after conversion and physical ranges ---------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "where"),
+    [
+        (("material",), {"youngs_modulus": "1e300 GPa"}, "material.youngs_modulus"),
+        (("string", 2, "axial_stiffness"), "1e307 lbf/in", "string[2].axial_stiffness"),
+        (("operation",), {"wob": "1e308 klbf"}, "operation.wob"),
+    ],
+)
+def test_a_value_that_overflows_in_si_is_refused(path, value, where):
+    # 1e300 GPa is 1e309 Pa: beyond the largest float, it was inf and check accepted it.
+    problem = _refused(path, value)
+    assert problem.where == where
+    assert "too large" in problem.message
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "where", "side", "bounds"),
+    [
+        # 1e-300 Pa and 1e-160 in divided by zero in `modes` (exit 1).
+        (
+            ("material",),
+            {"youngs_modulus": "1e-300 Pa"},
+            "material.youngs_modulus",
+            "small",
+            "14503.8 psi to 1.45038e+08 psi",  # 0.1 GPa to 1000 GPa in psi
+        ),
+        (("string", 0, "od"), "1e-160 in", "string[0].od", "small", "0.0393701 in to 393.701 in"),
+        (("string", 0, "length"), "1e-300 ft", "string[0].length", "small", "3.28084e-06 ft"),
+        (("fluid", "density"), 1e300, "fluid.density", "large", "250.362 ppg"),
+        (("string", 0, "length"), 10**400, "string[0].length", "large", "328084 ft"),
+        (("rig", "surface_mass"), "1" * 300, "rig.surface_mass", "large", "2.20462e+08 lb"),
+    ],
+)
+def test_a_value_outside_its_physical_range_is_refused_in_the_case_units(
+    path, value, where, side, bounds
+):
+    problem = _refused(path, value)
+    assert problem.where == where
+    assert f"too {side}" in problem.message
+    assert bounds in problem.message
+    assert len(problem.message) < 200  # never the 300 digits as written
+
+
+def test_the_ranges_are_stated_in_si_units_of_an_si_case():
+    data = minimal(units="si")
+    data["well"]["hole_diameter"] = 0.2159
+    data["string"] = [{"kind": "drill_pipe", "length": 1000, "od": 0.127, "id": 0.1}]
+    data["string"].append({"kind": "bit", "od": 1e-9})
+    data.pop("rig")
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data)
+    problem = problems_of(info.value)[0]
+    assert problem.where == "string[1].od"
+    assert "0.001 m to 10 m" in problem.message
+
+
+def test_a_tiny_total_depth_says_it_is_below_the_minimum():
+    # It used to say "well.plan.plan: a survey needs at least two stations".
+    problem = _refused(("well", "plan", "total_depth"), "8.5e-97 ft")
+    assert problem.where == "well.plan.total_depth"
+    assert "too small for a length" in problem.message
+    assert "stations" not in problem.message
+
+
+def test_a_number_that_underflows_to_zero_is_refused():
+    # float("1e-400") is 0.0: a length that is not what was written.
+    problem = _refused(("string", 0, "length"), "1e-400 ft")
+    assert "underflows" in problem.message
+
+
+def test_a_station_md_outside_the_range_is_refused():
+    well = {"stations": [[0, 0, 0], [1e300, 0, 0]], "hole_diameter": 8.5}
+    problem = _refused(("well",), well)
+    assert problem.where == "well.stations[1]"
+    assert "too large for a length" in problem.message
+
+
+def test_zero_is_left_to_the_field_rule_and_negatives_to_the_sign_rule():
+    # 0 is a length (casing shoe at surface); a negative diameter gets the field's own rule.
+    case = case_from_mapping(minimal(well={**minimal()["well"], "casing_shoe_md": 0}))
+    assert case.well.casing_shoe_md == 0.0
+    problem = _refused(("well", "hole_diameter"), -1e-200)
+    assert problem.message == "must be > 0 in, got -1e-200"
+
+
+def test_every_kind_has_a_range_and_the_embedded_cases_are_inside_them():
+    from drillwave.units import DEFAULT_UNITS
+
+    assert set(DEFAULT_UNITS["si"]) <= set(PHYSICAL_RANGES) | {"torsional_damping"}
+    for low, high in PHYSICAL_RANGES.values():
+        assert 0 <= low < high
+    for name in embedded_case_names():
+        load_case(name)  # raises if a shipped value were outside its range
+
+
+# --- 2. angles and dimensionless numbers -----------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "where"),
+    [
+        (("friction", "cased"), "20 deg", "friction.cased"),  # was 0.349
+        (("material",), {"loss_factor": "5 deg"}, "material.loss_factor"),  # was 0.087
+    ],
+)
+def test_a_dimensionless_field_takes_no_angle(path, value, where):
+    problem = _refused(path, value)
+    assert problem.where == where
+    assert "counts an angle" in problem.message
+    assert "not an angle" in problem.message
+
+
+def test_a_dimensionless_field_takes_a_ratio_of_equal_units():
+    case = case_from_mapping(minimal(friction={"cased": "20 %", "open_hole": "0.3 ft/ft"}))
+    assert case.friction.cased == pytest.approx(0.2, rel=1e-15)
+    assert case.friction.open_hole == pytest.approx(0.3, rel=1e-15)
+
+
+@pytest.mark.parametrize(
+    ("plan", "key"),
+    [
+        (
+            {
+                "type": "horizontal",
+                "kickoff_md": 3000,
+                "build_length": 900,
+                "lateral_length": 2000,
+                "final_inclination": "90 %",  # was 51.6 deg
+            },
+            "final_inclination",
+        ),
+        ({"type": "vertical", "total_depth": 6000, "azimuth": "45 ft/ft"}, "azimuth"),
+    ],
+)
+def test_an_angle_field_takes_only_angle_units(plan, key):
+    with pytest.raises(InputError) as info:
+        case_from_mapping(minimal(well={"plan": plan, "hole_diameter": 8.5}))
+    problem = problems_of(info.value)[0]
+    assert problem.where == f"well.plan.{key}"
+    assert "is not an angle unit" in problem.message
+
+
+def test_a_bare_angle_is_degrees_and_a_unit_angle_converts():
+    # The documented default (docs/interface.md): bare angles are degrees.
+    plan = {"type": "build_and_hold", "kickoff_md": 1000, "build_rate": 3, "total_depth": 6000}
+    for hold in (30, "30 deg", "0.5235987755982988 rad"):
+        case = case_from_mapping(
+            minimal(well={"plan": {**plan, "hold_inclination": hold}, "hole_diameter": 8.5})
+        )
+        assert case.well.plan["hold_inclination"] == hold  # kept as written, read at use
+
+
+# --- 3. YAML 1.1 booleans and fractions in whole-number fields ------------------------------
+
+
+@pytest.mark.parametrize(
+    ("path", "value", "where", "words"),
+    [
+        (("rig", "lines"), True, "rig.lines", "booleans"),  # `lines: yes` was 1 line
+        (("string", 3, "lobes"), True, "string[3].lobes", "booleans"),  # `lobes: true`
+        (("rig", "lines"), 2.5, "rig.lines", "whole number"),
+        (("rig", "lines"), "10", "rig.lines", "whole number"),
+    ],
+)
+def test_a_whole_number_field_refuses_booleans_and_fractions(path, value, where, words):
+    problem = _refused(path, value)
+    assert problem.where == where
+    assert words in problem.message
+
+
+def test_a_whole_number_written_as_a_float_is_accepted():
+    case = case_from_mapping(_set(minimal(), ("rig", "lines"), 8.0))
+    assert case.rig.lines == 8 and isinstance(case.rig.lines, int)
+
+
+def test_number_fields_refuse_booleans():
+    problem = _refused(("damping",), {"levels": [10, True]})
+    assert problem.where == "damping.levels[1]"
+    well = {"stations": [[0, 0, 0], [1000, True, 0]], "hole_diameter": 8.5}
+    problem = _refused(("well",), well)
+    assert problem.where == "well.stations[1][1]"
+    assert "booleans" in problem.message
+
+
+def test_a_pi2_coefficient_refuses_a_boolean():
+    data = minimal(
+        top_drive={"inertia": 1200},
+        controllers={"c": {"kind": "pi2", "cf": True, "a1": 1, "a2": 1, "b1": 1, "b2": 1}},
+    )
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data)
+    assert problems_of(info.value)[0].where == "controllers.c.cf"
+
+
+def test_a_gain_that_overflows_is_refused():
+    data = minimal(
+        top_drive={"inertia": 1200},
+        controllers={"c": {"kind": "pi", "kp": "1e307 kN.m.s/rad", "ki": 1}},
+    )
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data)
+    problem = problems_of(info.value)[0]
+    assert problem.where == "controllers.c.kp"
+    assert "too large" in problem.message
+
+
+# --- 4. messages -------------------------------------------------------------------------
+
+
+def test_a_wrong_section_type_says_a_mapping_is_expected():
+    problem = _refused(("string", 0), 1)
+    assert problem.where == "string[0]"
+    assert "instance of" not in problem.message
+    assert problem.message == "expected a mapping of fields (name: value), got 1"
+
+
+def test_a_dimensionless_unit_error_names_what_is_expected():
+    problem = _refused(("friction", "cased"), "0.2 ft")
+    assert "convertible to )" not in problem.message
+    assert "a plain number or a ratio such as %" in problem.message
+
+
+@pytest.mark.parametrize(
+    ("path", "value"),
+    [
+        (("fluid", "density"), 1e300),
+        (("fluid", "density"), float("inf")),
+        (("string", 0, "length"), -(10**350)),
+        (("rig", "line_diameter"), "1" * 500 + " in"),
+        (("string", 0, "kind"), "x" * 500),
+    ],
+)
+def test_numbers_in_messages_are_short(path, value):
+    problem = _refused(path, value)
+    assert "np.float64" not in problem.message
+    assert not re.search(r"\d{16,}", problem.message), problem.message
+    assert len(problem.message) < 300
