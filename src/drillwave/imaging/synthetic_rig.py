@@ -249,30 +249,32 @@ def rig(
         chain = pack_chain(the_case.top_drive, spec, chain_dt, line.top_mobility)
     times = line.chain_times(total, chain_dt)
     rng = np.random.default_rng(seed_value)
-    if excitation == "startup":
-        start = 1.0
-        fraction = (
-            (times >= start).astype(float)
-            if ramp == 0
-            else np.clip((times - start) / ramp, 0.0, 1.0)
+    n = int(math.floor(duration * fs + 1e-9)) + 1
+    if excitation == "white_noise":
+        levels = telegraph_speed(
+            n, fs, amplitude_rad_s=amplitude * RPM, period_range_s=periods, rng=rng
         )
-        setpoint = speed * fraction
-        bit = "fixed"
-    else:
-        fraction = np.ones_like(times) if ramp == 0 else np.clip(times / ramp, 0.0, 1.0)
-        setpoint = speed * fraction
-        n_noise = int(math.floor(duration * fs + 1e-9)) + 1
-        if excitation == "white_noise":
-            levels = telegraph_speed(
-                n_noise, fs, amplitude_rad_s=amplitude * RPM, period_range_s=periods, rng=rng
-            )
+    elif excitation == "square":
+        k = np.arange(n)
+        levels = amplitude * RPM * np.where((k / fs) % period < 0.5 * period, 1.0, -1.0)
+    bit = "fixed" if excitation == "startup" else "free"
+    ramp_start = 1.0 if excitation == "startup" else 0.0
+
+    def setpoint_of(t):
+        """The set point at times ``t`` [rad/s]: the ramp, plus the excitation held from each
+        logged sample to the next."""
+        if ramp == 0:
+            fraction = (t >= ramp_start).astype(float)
         else:
-            k = np.arange(n_noise)
-            levels = amplitude * RPM * np.where((k / fs) % period < 0.5 * period, 1.0, -1.0)
-        index = np.floor((times - lead) * fs + 1e-9).astype(int)
-        inside = index >= 0
-        setpoint = setpoint + np.where(inside, levels[np.clip(index, 0, n_noise - 1)], 0.0)
-        bit = "free"
+            fraction = np.clip((t - ramp_start) / ramp, 0.0, 1.0)
+        value = speed * fraction
+        if excitation != "startup":
+            index = np.floor((t - lead) * fs + 1e-9).astype(int)
+            held = levels[np.clip(index, 0, n - 1)]
+            value = value + np.where(index >= 0, held, 0.0)
+        return value
+
+    setpoint = setpoint_of(times)
     run = run_line(
         line,
         total,
@@ -290,7 +292,6 @@ def rig(
             parameter="case",
         )
     first = int(round(lead * fs))
-    n = int(math.floor(duration * fs + 1e-9)) + 1
     sl = slice(first, first + n)
     surface = run.top_speed_rad_s[sl]
     pipe = run.top_torque_nm[sl]
@@ -304,7 +305,7 @@ def rig(
     sections = [s for s in line.sections if s.cells > 0]
     ends = [float(s.md_bottom_m) for s in sections]
     impedance = [float(s.impedance) for s in sections]
-    setpoint_at = np.interp(run.time_s[sl], times, setpoint)
+    setpoint_at = setpoint_of(run.time_s[sl])
     inertia = getattr(the_case.top_drive, "inertia", None) if the_case.top_drive else None
     truth = {
         "features_m": ends,
