@@ -120,3 +120,48 @@ def test_bad_input_names_the_parameter(call, parameter):
     with pytest.raises(InputError) as err:
         call()
     assert err.value.parameter == parameter
+
+
+def test_reflectivity_figure_draws_eq_6_9_and_marks_a_contrast_of_two():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from drillwave.plot.resolution import plot_reflectivity
+
+    fig = plot_reflectivity()
+    assert isinstance(fig, matplotlib.figure.Figure)
+    line = fig.axes[0].lines[0]
+    a, gamma = line.get_xdata(), line.get_ydata()
+    np.testing.assert_allclose(gamma, (a - 1) / (a + 1), rtol=1e-12)
+    dashed = sorted(
+        float(ln.get_xdata()[0]) for ln in fig.axes[0].lines if ln.get_linestyle() == "--"
+    )
+    assert dashed[-2:] == [0.5, 2.0]  # the vertical markers come after the horizontal ones
+    plt.close(fig)
+    with pytest.raises(InputError) as err:
+        plot_reflectivity(contrast_range=(2.0, 10.0))
+    assert err.value.parameter == "contrast_range"
+
+
+def test_resolution_figure_draws_the_limit_in_the_units_asked():
+    matplotlib = pytest.importorskip("matplotlib")
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from drillwave.plot.resolution import plot_resolution
+
+    fig = plot_resolution(units="oilfield")
+    assert isinstance(fig, matplotlib.figure.Figure)
+    lines = fig.axes[0].lines
+    band, limit_ft = lines[2].get_xdata(), lines[2].get_ydata()  # 125 Hz curve
+    expected = np.maximum(2 * 3202.6 / 125.0, 3202.6 / (2 * band)) / 0.3048  # 1 ft = 0.3048 m
+    np.testing.assert_allclose(limit_ft, expected, rtol=1e-12)
+    assert "[ft]" in fig.axes[0].get_ylabel()
+    plt.close(fig)
+    with pytest.raises(InputError) as err:
+        plot_resolution(fs_hz=0.0)
+    assert err.value.parameter == "fs_hz"
+    with pytest.raises(InputError) as err:
+        plot_resolution(mark_bandwidth_hz=100.0)
+    assert err.value.parameter == "mark_bandwidth_hz"
