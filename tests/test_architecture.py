@@ -252,7 +252,7 @@ def test_no_import_cycles():
 # package __init__ (the public API): above every layer it re-exports (analyses, report), below
 # the command line, whose verb table is made of the API's functions.
 LAYERS: list[tuple[str, ...]] = [
-    ("errors", "units", "results"),  # base
+    ("errors", "units", "results", "limits"),  # base
     ("well", "io"),  # know nothing of a case
     ("case",),  # checks a plan or stations through well/ at load
     ("string",),

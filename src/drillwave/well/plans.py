@@ -21,6 +21,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.limits import MAX_MEASURED_DEPTH_M, MAX_STATIONS, check_size
 from drillwave.units import from_si, to_si
 from drillwave.well.survey import Survey, survey_from_stations
 
@@ -68,7 +69,7 @@ def _profile(
     inclination is linear in MD inside each (a circular arc at fixed azimuth).
     """
     bounds = [0.0] + [s[1] for s in sections]
-    k_max = math.ceil(total_depth_m / step_m)
+    k_max = math.ceil(total_depth_m / step_m)  # bounded by _check_size before
     grid = np.arange(0, k_max + 1) * step_m
     grid = grid[grid < total_depth_m]
     md = np.unique(np.concatenate([grid, bounds, [total_depth_m]]))
@@ -104,15 +105,66 @@ def _shown(value_m: float, unit: str) -> str:
     return f"{from_si(value_m, 'length', unit):.6g} {unit}"
 
 
-def vertical_plan(total_depth_m: float, *, step_m: float = 30.0) -> Survey:
+_LABELS = {
+    "kickoff_md_m": "kickoff MD",
+    "build_length_m": "build length",
+    "lateral_length_m": "lateral length",
+    "hold_length_m": "hold length",
+}
+
+MIN_TOTAL_DEPTH_M = 1e-3
+"""Shallowest total depth a plan may have [m] (1 mm): below it the first and last stations
+cannot be told apart."""
+
+
+def _check_size(
+    total_depth_m: float,
+    step_m: float,
+    n_sections: int,
+    length_unit: str,
+    depth_parameter: str = "total_depth_m",
+    label: str | None = None,
+) -> None:
+    """Refuse a plan too deep, too shallow or with too many stations, before any array is made.
+
+    The stations are the multiples of ``step_m`` above the total depth plus the section ends:
+    ``total_depth / step + sections + 1`` (:data:`drillwave.limits.MAX_STATIONS`). The error
+    names ``depth_parameter`` for a depth out of range and ``step_m`` for too many stations.
+    """
+    label = label or _LABELS.get(depth_parameter, "total depth")
+    if total_depth_m > MAX_MEASURED_DEPTH_M:
+        raise InputError(
+            f"{label} {_shown(total_depth_m, length_unit)} is deeper than the "
+            f"{_shown(MAX_MEASURED_DEPTH_M, length_unit)} a plan may reach",
+            where=depth_parameter,
+        )
+    if total_depth_m < MIN_TOTAL_DEPTH_M:
+        raise InputError(
+            f"total depth {_shown(total_depth_m, length_unit)} is too small: a plan needs at "
+            f"least {_shown(MIN_TOTAL_DEPTH_M, length_unit)} between its first and last station",
+            where=depth_parameter,
+        )
+    check_size(
+        total_depth_m / step_m + n_sections + 1,
+        MAX_STATIONS,
+        what=f"stations (total depth {_shown(total_depth_m, length_unit)} every "
+        f"{_shown(step_m, length_unit)})",
+        where="step_m",
+        hint="use a larger step",
+    )
+
+
+def vertical_plan(total_depth_m: float, *, step_m: float = 30.0, length_unit: str = "m") -> Survey:
     """A vertical well to ``total_depth_m``.
 
     Parameters
     ----------
     total_depth_m : float
-        Total measured depth [m], > 0.
+        Total measured depth [m], from 1 mm to :data:`drillwave.limits.MAX_MEASURED_DEPTH_M`.
     step_m : float
-        Station spacing [m], > 0.
+        Station spacing [m], > 0; at most :data:`drillwave.limits.MAX_STATIONS` stations.
+    length_unit : str
+        Unit of the lengths in error messages (``m``, ``ft``); the arguments stay SI.
 
     Returns
     -------
@@ -120,6 +172,7 @@ def vertical_plan(total_depth_m: float, *, step_m: float = 30.0) -> Survey:
     """
     td = _check("total_depth_m", total_depth_m, positive=True)
     step = _check("step_m", step_m, positive=True)
+    _check_size(td, step, 1, length_unit)
     return _profile("vertical", [(0.0, td, 0.0, 0.0)], td, 0.0, step)
 
 
@@ -165,12 +218,15 @@ def build_and_hold_plan(
     step = _check("step_m", step_m, positive=True)
     if hold <= 0 or hold >= 180:
         raise InputError(f"hold_inclination_deg must be in (0, 180), got {hold:g}")
+    if kop > MAX_MEASURED_DEPTH_M:  # the kickoff itself is too deep, whatever TD says
+        _check_size(kop, step, 3, length_unit, "kickoff_md_m")
     eob = kop + _rate_length(hold, rate)
     if td < eob:
         raise InputError(
             f"total_depth_m {_shown(td, length_unit)} ends inside the build, which ends at "
             f"{_shown(eob, length_unit)}; total depth must be at or beyond the end of the build"
         )
+    _check_size(td, step, 3, length_unit)
     sections = [(0.0, kop, 0.0, 0.0), (kop, eob, 0.0, hold), (eob, td, hold, hold)]
     return _profile("build_and_hold", [s for s in sections if s[1] > s[0]], td, azi, step)
 
@@ -183,6 +239,7 @@ def horizontal_plan(
     final_inclination_deg: float = 90.0,
     azimuth_deg: float = 0.0,
     step_m: float = 30.0,
+    length_unit: str = "m",
 ) -> Survey:
     """A horizontal well: vertical to the kickoff, one constant build, then the lateral.
 
@@ -199,11 +256,14 @@ def horizontal_plan(
         Inclination of the lateral [deg], in (0, 180); 90 is horizontal.
     azimuth_deg, step_m : float
         Azimuth of the well plane [deg]; station spacing [m].
+    length_unit : str
+        Unit of the lengths in error messages (``m``, ``ft``); the arguments stay SI.
 
     Returns
     -------
     Survey
-        Total depth ``kickoff + build_length + lateral_length``.
+        Total depth ``kickoff + build_length + lateral_length``, at most
+        :data:`drillwave.limits.MAX_MEASURED_DEPTH_M`.
     """
     kop = _check("kickoff_md_m", kickoff_md_m, nonnegative=True)
     build = _check("build_length_m", build_length_m, positive=True)
@@ -215,6 +275,13 @@ def horizontal_plan(
         raise InputError(f"final_inclination_deg must be in (0, 180), got {final:g}")
     eob = kop + build
     td = eob + lateral
+    longest = max(
+        ("kickoff_md_m", kop),
+        ("build_length_m", build),
+        ("lateral_length_m", lateral),
+        key=lambda item: item[1],
+    )[0]
+    _check_size(td, step, 3, length_unit, longest, "total depth (kickoff + build + lateral)")
     sections = [(0.0, kop, 0.0, 0.0), (kop, eob, 0.0, final), (eob, td, final, final)]
     return _profile("horizontal", [s for s in sections if s[1] > s[0]], td, azi, step)
 
@@ -275,6 +342,9 @@ def s_shaped_plan(
             f"final_inclination_deg ({final:g}) must be smaller than "
             f"hold_inclination_deg ({hold:g}) for the drop"
         )
+    for name, value in (("kickoff_md_m", kop), ("hold_length_m", hold_len)):
+        if value > MAX_MEASURED_DEPTH_M:
+            _check_size(value, step, 5, length_unit, name)
     eob = kop + _rate_length(hold, build_rate)
     sod = eob + hold_len
     eod = sod + _rate_length(hold - final, drop_rate)
@@ -283,6 +353,7 @@ def s_shaped_plan(
             f"total_depth_m {_shown(td, length_unit)} ends before the end of the drop at "
             f"{_shown(eod, length_unit)}; total depth must be at or beyond it"
         )
+    _check_size(td, step, 5, length_unit)
     sections = [
         (0.0, kop, 0.0, 0.0),
         (kop, eob, 0.0, hold),

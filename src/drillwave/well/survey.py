@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.limits import MAX_STATIONS, check_size
 from drillwave.results import Result
 from drillwave.units import from_si
 
@@ -449,7 +450,7 @@ class Survey(Result):
         Parameters
         ----------
         step_m : float
-            Station spacing [m], > 0.
+            Station spacing [m], > 0; at most :data:`drillwave.limits.MAX_STATIONS` stations.
         keep_stations : bool
             Keep the original stations (default True).
 
@@ -461,6 +462,13 @@ class Survey(Result):
         if not (np.isfinite(step_m) and step_m > 0):
             raise InputError(f"resample step must be a positive number of metres, got {step_m!r}")
         md = self.md_m
+        check_size(
+            (md[-1] - md[0]) / step_m + md.size,
+            MAX_STATIONS,
+            what=f"stations (every {step_m:.6g} m over {md[-1] - md[0]:.6g} m)",
+            parameter="step_m",
+            hint="use a larger step",
+        )
         k0 = np.floor(md[0] / step_m) + 1
         k1 = np.ceil(md[-1] / step_m) - 1
         grid = np.arange(k0, k1 + 1) * step_m if k1 >= k0 else np.empty(0)
@@ -770,7 +778,8 @@ def survey_from_stations(
     Raises
     ------
     InputError
-        Naming the station (row) and the rule: fewer than two stations, lengths differ,
+        Naming the station (row) and the rule: fewer than two stations or more than
+        :data:`drillwave.limits.MAX_STATIONS`, lengths differ,
         a value not finite, MD not strictly increasing, inclination outside [0, 180], or two
         consecutive stations pointing in opposite directions (arc undefined).
     """
@@ -803,6 +812,7 @@ def survey_from_stations(
             where=where,
         )
     n = md.shape[0]
+    check_size(n, MAX_STATIONS, what="stations", file=err_file, where=where)
     if station_labels is not None and len(station_labels) != n:
         raise ValueError("station_labels must have one label per station")
     if n < 2:
