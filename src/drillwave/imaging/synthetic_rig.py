@@ -173,7 +173,7 @@ def rig(
     duration_s : float, optional
         Record length [s], > 0, at most 3600 s; default 120 s, or 10 s for ``startup``
         (a stuck bit winds the string up without end: the stickslip case reaches about
-        16 kN·m in 10 s).
+        28 kN·m in 10 s, below its 40 kN·m VFD limit).
     fs_hz : float
         Logging rate [Hz], 100 Hz (as §6.5.3) to 10 kHz.
     seed : int
