@@ -89,7 +89,7 @@ def test_a_value_that_overflows_in_si_is_refused(path, value, where):
             "14503.8 psi to 1.45038e+08 psi",  # 0.1 GPa to 1000 GPa in psi
         ),
         (("string", 0, "od"), "1e-160 in", "string[0].od", "small", "0.0393701 in to 393.701 in"),
-        (("string", 0, "length"), "1e-300 ft", "string[0].length", "small", "3.28084e-06 ft"),
+        (("string", 0, "length"), "1e-300 ft", "string[0].length", "small", "3.28084e-09 ft"),
         (("fluid", "density"), 1e300, "fluid.density", "large", "250.362 ppg"),
         (("string", 0, "length"), 10**400, "string[0].length", "large", "328084 ft"),
         (("rig", "surface_mass"), "1" * 300, "rig.surface_mass", "large", "2.20462e+08 lb"),

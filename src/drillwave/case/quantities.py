@@ -21,10 +21,10 @@ class _SI(float):
 
 
 PHYSICAL_RANGES: dict[str, tuple[float, float]] = {
-    "length": (1e-6, 1e5),
+    "length": (1e-9, 1e5),
     "diameter": (1e-3, 10.0),
     "area": (1e-9, 10.0),
-    "mass": (1e-3, 1e8),
+    "mass": (1e-9, 1e8),
     "mass_per_length": (1e-3, 1e5),
     "density": (0.1, 3e4),
     "modulus": (1e8, 1e12),
@@ -38,7 +38,7 @@ PHYSICAL_RANGES: dict[str, tuple[float, float]] = {
     "torsional_damping": (0.0, 1e12),
     "damping_per_length": (0.0, 1e12),
     "torsional_damping_per_length": (0.0, 1e12),
-    "inertia": (1e-9, 1e12),
+    "inertia": (1e-15, 1e12),
     "time": (1e-9, 1e9),
     "frequency": (1e-6, 1e6),
     "angular_velocity": (1e-6, 1e5),
