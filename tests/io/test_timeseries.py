@@ -1,4 +1,4 @@
-"""Time-series reader (drillwave.io.timeseries): CSV and LAS to an SI Record.
+"""Time-series reader (drillwave.io.timeseries): CSV and LAS to an SI TimeSeries.
 
 Independent sources: the unit factors are checked against hand values from the definitions
 (1 rpm = 2π/60 rad/s; 1 ft·lbf = 0.3048 m × 4.4482216152605 N = 1.3558179483 N·m; 1 ms =
@@ -258,3 +258,13 @@ def test_bad_arguments(tmp_path):
     (tmp_path / "empty.csv").write_text("\n\n")
     with pytest.raises(InputError, match="empty"):
         read_timeseries(tmp_path / "empty.csv")
+
+
+def test_too_few_samples(tmp_path):
+    path = tmp_path / "short.csv"
+    path.write_text("\n".join(f"{k / 100},{k},{k}" for k in range(15)))
+    with pytest.raises(InputError) as info:
+        read_timeseries(path)
+    assert info.value.message == "a record needs at least 16 samples, got 15"
+    path.write_text("\n".join(f"{k / 100},{k},{k}" for k in range(16)))
+    assert read_timeseries(path).fs_hz == pytest.approx(100.0, rel=1e-12)

@@ -1,5 +1,10 @@
 """Time-series readers for imaging: CSV / TSV / TXT and LAS 2.0 logs of an input and an output
-signal, to a :class:`~drillwave.imaging.record.Record` in SI.
+signal, to a :class:`TimeSeries` in SI.
+
+The reader sits in the ``io`` layer, below :mod:`drillwave.imaging`, so it returns its own
+:class:`TimeSeries` (the same fields as :class:`drillwave.imaging.record.Record`, checked as
+strictly, every error naming the file row); :func:`drillwave.analysis.image_inputs.read_record`
+makes the imaging ``Record`` of it.
 
 Text files
 ----------
@@ -42,14 +47,22 @@ import io
 import math
 import re
 from collections.abc import Mapping
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from drillwave.errors import InputError
-from drillwave.imaging.record import UNIFORM_TOLERANCE, Record, record
 from drillwave.io.files import read_text
 from drillwave.units import convert, unit_of, ureg
+
+UNIFORM_TOLERANCE = 1e-3
+"""Largest deviation of a time step from the mean step, relative [-] (as
+:data:`drillwave.imaging.record.UNIFORM_TOLERANCE`); each step is held to half of it about
+the median step, which keeps every step within it of the mean."""
+
+MIN_SAMPLES = 16
+"""Fewest samples of a record (as :func:`drillwave.imaging.record.record`)."""
 
 NULL_VALUE = -999.25
 """The missing-value marker of LAS files and of many rig exports [-]."""
@@ -124,6 +137,41 @@ _SI_TARGETS = (
 _BRACKETED = re.compile(r"^(.*?)\s*(?:\[([^\]]*)\]|\(([^)]*)\))\s*$")
 
 
+@dataclass(frozen=True, eq=False)
+class TimeSeries:
+    """An input and an output read from a file, in SI, uniformly sampled.
+
+    Attributes
+    ----------
+    time_s : numpy.ndarray
+        Sample times [s], uniform (each step within half of :data:`UNIFORM_TOLERANCE` of the
+        median step), increasing, at least :data:`MIN_SAMPLES`.
+    input, output : numpy.ndarray
+        The two signals in SI, finite.
+    input_name, output_name : str
+        The columns' names as the file gives them (their numbers for a file without a
+        header).
+    input_unit, output_unit : str
+        SI unit of each signal (``"rad/s"``, ``"N*m"``; ``""`` when the file gives none).
+    source : str
+        The file.
+    """
+
+    time_s: np.ndarray
+    input: np.ndarray
+    output: np.ndarray
+    input_name: str
+    output_name: str
+    input_unit: str
+    output_unit: str
+    source: str
+
+    @property
+    def fs_hz(self) -> float:
+        """Sampling rate [Hz]."""
+        return (self.time_s.size - 1) / float(self.time_s[-1] - self.time_s[0])
+
+
 def read_timeseries(
     path,
     *,
@@ -132,7 +180,7 @@ def read_timeseries(
     output=None,
     units: Mapping | None = None,
     fs_hz: float | None = None,
-) -> Record:
+) -> TimeSeries:
     """Read an input and an output signal from a CSV or LAS file, in SI.
 
     Parameters
@@ -155,7 +203,7 @@ def read_timeseries(
 
     Returns
     -------
-    Record
+    TimeSeries
         Time [s], input and output in SI, named as the file names them; ``source`` the path.
 
     Raises
@@ -402,7 +450,7 @@ def _unit_text(unit: str, las: bool) -> str:
     return LAS_UNITS.get(unit.strip().upper(), unit) if las else unit
 
 
-def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> Record:  # noqa: A002
+def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> TimeSeries:  # noqa: A002
     las = table.las
     roles: dict[str, int | None] = {}
     lower = [n.lower() for n in table.names]
@@ -475,10 +523,13 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> R
                 file=name,
                 where=table.label(roles["time"]),
             )
-    return record(
-        columns["time"],
-        columns["input"],
-        columns["output"],
+    n = table.values.shape[0]
+    if n < MIN_SAMPLES:
+        raise InputError(f"a record needs at least {MIN_SAMPLES} samples, got {n}", file=name)
+    return TimeSeries(
+        time_s=columns["time"],
+        input=columns["input"],
+        output=columns["output"],
         input_name=table.names[roles["input"]],
         output_name=table.names[roles["output"]],
         input_unit=si_units["input"],
@@ -540,7 +591,7 @@ def _check_missing(table: _Table, roles: dict, name: str) -> None:
 def _check_time(table: _Table, t: np.ndarray, j: int, name: str) -> None:
     """A non-uniform or non-increasing time column: an error naming the file row.
 
-    Each step must be within half of :data:`~drillwave.imaging.record.UNIFORM_TOLERANCE` of
+    Each step must be within half of :data:`UNIFORM_TOLERANCE` of
     the median step (so that all are within the tolerance of the mean, which
     :func:`~drillwave.imaging.record.record` checks)."""
     label = table.label(j)
@@ -570,4 +621,13 @@ def _check_time(table: _Table, t: np.ndarray, j: int, name: str) -> None:
         )
 
 
-__all__ = ["LAS_UNITS", "NULL_VALUE", "SUFFIX_UNITS", "read_timeseries", "si_unit"]
+__all__ = [
+    "LAS_UNITS",
+    "MIN_SAMPLES",
+    "NULL_VALUE",
+    "SUFFIX_UNITS",
+    "UNIFORM_TOLERANCE",
+    "TimeSeries",
+    "read_timeseries",
+    "si_unit",
+]
