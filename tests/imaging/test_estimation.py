@@ -17,13 +17,8 @@ import pytest
 from scipy.signal import freqz, get_window, lfilter
 
 from drillwave.errors import InputError
-from drillwave.imaging.estimation import (
-    TransferEstimate,
-    cross_correlation,
-    impulse_response,
-    transfer_function_h1,
-    whitening_filter,
-)
+from drillwave.imaging.correlation import cross_correlation, whitening_filter
+from drillwave.imaging.estimation import TransferEstimate, impulse_response, transfer_function_h1
 from drillwave.imaging.inertia import compensate_inertia, inertia_correction, top_drive_reflection
 from drillwave.imaging.record import record
 
