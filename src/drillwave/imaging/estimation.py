@@ -396,7 +396,8 @@ def impulse_response(
         Longest lag [s]: for ``h1`` below ``nperseg/fs``, default half of it; for
         ``deconvolution`` below the record's length and at most
         :data:`MAX_DECONVOLUTION_TAPS` samples, default the smaller of a quarter of the
-        record and that many samples.
+        record (the whole record when ``at_rest``: a start-up's response lasts as long as
+        the record) and that many samples.
     regularisation : {'gcv', 'lcurve'} or float
         How λ is chosen (deconvolution), a float is λ relative to the largest eigenvalue of
         ``XᵀX`` (≥ 0).
@@ -468,7 +469,8 @@ def _deconvolution(rec: Record, band, max_lag_s, regularisation, at_rest) -> Imp
     x = rec.input - (0.0 if at_rest else rec.input.mean())
     y = rec.output - (0.0 if at_rest else rec.output.mean())
     n = x.size
-    lags = _lag_count(max_lag_s, rec.fs_hz, n, min(n // 4, MAX_DECONVOLUTION_TAPS - 1)) + 1
+    default = min(n - 1 if at_rest else n // 4, MAX_DECONVOLUTION_TAPS - 1)
+    lags = _lag_count(max_lag_s, rec.fs_hz, n, default) + 1
     if lags > MAX_DECONVOLUTION_TAPS:
         raise InputError(
             f"asks for {lags} lags; deconvolution solves for at most "

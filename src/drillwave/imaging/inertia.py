@@ -41,7 +41,7 @@ def _non_negative(value, name: str) -> float:
 
 
 def inertia_correction(
-    record: Record, *, inertia_kg_m2: float, window_length: int = 5, polyorder: int = 2
+    record: Record, *, inertia_kg_m2: float, window_length: int = 3, polyorder: int = 2
 ) -> Record:
     """The record with the pipe torque as output: ``τ_pipe = τ_vfd − J_td dΩ/dt``
     (Shor 2016 eq. 6.10).
@@ -54,7 +54,11 @@ def inertia_correction(
         ``J_td`` of the top drive between the speed sensor and the pipe [kg·m²], ≥ 0.
     window_length, polyorder : int
         Of the Savitzky–Golay differentiator
-        (:func:`~drillwave.imaging.filters.fir_derivative`).
+        (:func:`~drillwave.imaging.filters.fir_derivative`); the default, 3 taps of a
+        quadratic, is the central difference: the narrowest stencil exact for a quadratic
+        speed. Wider windows smooth noise but smear the jumps of the acceleration at a
+        ramp's corners, where ``J dΩ/dt`` is largest (the stickslip case's start-up,
+        J = 1200 kg·m² at 100 Hz: 313 N·m off there with 3 taps, 597 N·m with 5).
 
     Returns
     -------
