@@ -9,6 +9,7 @@ User text that goes into a message (a ``uid``, a value) is excerpted and kept on
 
 from __future__ import annotations
 
+import codecs
 import math
 import xml.etree.ElementTree as ET
 
@@ -92,6 +93,8 @@ def witsml_table(data: bytes, name: str, depth_unit: str | None) -> SurveyTable:
         trajectory or no stations, a station outside a ``<trajectory>``, a missing or
         non-numeric value, an unknown or contradicting uom.
     """
+    if data.startswith((codecs.BOM_UTF32_LE, codecs.BOM_UTF32_BE)):
+        raise InputError("UTF-32 XML cannot be read; save it as UTF-8 or UTF-16", file=name)
     try:
         root = DefusedET.fromstring(data, forbid_dtd=True, forbid_entities=True)
     except (DTDForbidden, EntitiesForbidden, ExternalReferenceForbidden):

@@ -106,6 +106,8 @@ def _check_archive(data: bytes, name: str) -> None:
                 with archive.open(part) as stream:  # reading to the end checks the CRC
                     while stream.read(1 << 20):
                         pass
+            except InputError:
+                raise
             except (zipfile.BadZipFile, zlib.error, EOFError, OSError, ValueError) as exc:
                 raise InputError(
                     f"the workbook is corrupt: part {shown} cannot be read ({excerpt(exc)})",
@@ -115,6 +117,20 @@ def _check_archive(data: bytes, name: str) -> None:
                 raise InputError(
                     f"the workbook's part {shown} cannot be read ({excerpt(exc)})", file=name
                 ) from None
+
+
+def _open_workbook(stream):
+    """The workbook in openpyxl's read-only mode, values only, chartsheets left out (openpyxl
+    3.1 fails on a chartsheet without drawings in read-only mode; a survey never is one)."""
+    from openpyxl.reader.excel import ExcelReader
+
+    class _WorksheetsOnly(ExcelReader):
+        def read_chartsheet(self, sheet, rel):  # noqa: ARG002 - openpyxl's signature
+            return None
+
+    reader = _WorksheetsOnly(stream, read_only=True, data_only=True)
+    reader.read()
+    return reader.wb
 
 
 def _first_worksheet(book, name: str):
@@ -193,14 +209,10 @@ def xlsx_rows(data: bytes, name: str) -> list[tuple[int, list]]:
         openpyxl cannot read.
     """
     _check_archive(data, name)
-    try:
-        import openpyxl
-    except ImportError:  # pragma: no cover - openpyxl is a dependency
-        raise InputError("reading .xlsx needs openpyxl", file=name) from None
     with warnings.catch_warnings():  # openpyxl's notes on styles are not the user's concern
         warnings.simplefilter("ignore")
         try:
-            book = openpyxl.load_workbook(io.BytesIO(data), read_only=True, data_only=True)
+            book = _open_workbook(io.BytesIO(data))
         except MemoryError:
             raise
         except Exception as exc:  # noqa: BLE001 - any failure to parse the user's file
