@@ -27,6 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from drillwave.errors import InputError, number_argument
+from drillwave.io.files import read_text
 from drillwave.units import to_si
 
 _NOISE_GRID_PER_PERIOD = 16
@@ -189,13 +190,11 @@ def read_setpoint_file(spec, base_dir=None) -> tuple[np.ndarray, np.ndarray]:
     if not path.is_absolute() and base_dir is not None:
         path = Path(base_dir) / path
     name = str(spec.file)
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except (OSError, UnicodeDecodeError) as exc:
+    try:  # a regular file of bounded size, UTF-8 or with a byte-order mark
+        text = read_text(path, what="set-point file", file=name)
+    except InputError as exc:
         raise InputError(
-            f"cannot read the set-point file ({exc.__class__.__name__}: {exc})",
-            file=name,
-            where="setpoint.file",
+            f"cannot read the set-point file ({exc.message})", file=name, where="setpoint.file"
         ) from None
     rows = [(i + 1, row) for i, row in enumerate(csv.reader(text.splitlines())) if row]
     if not rows:
