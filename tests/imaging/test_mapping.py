@@ -159,6 +159,30 @@ def test_transfer_and_xcorr_images_of_the_closed_form_line():
         assert found.amplitude[0] > 0 > found.amplitude[1]
 
 
+def test_deconvolution_of_a_stuck_bit_start_up_from_rest():
+    # the rig start-up of §6.5.3 as a closed-form line: pipe, heavy pipe 4.2 times heavier
+    # from 1216 m, collars 22.3 times from 1459.2 m to a stuck (fixed) bit at 1523.2 m; at
+    # rest, then a 1.5 s speed ramp, 8 s at 125 Hz, no noise. The ramp's band is ~1 Hz, yet
+    # an exact record deconvolves to every step, 64 m apart, at the sampling resolution
+    # 2cΔt = 51.2 m (each pick within half of it)
+    sections = [(1.0, 95 * SAMPLE_M), (4.2, 19 * SAMPLE_M), (22.3, 5 * SAMPLE_M)]
+    ends = np.cumsum([length for _, length in sections])
+    n = 1001
+    t = np.arange(n) / FS
+    speed = np.clip((t - 1.0) / 1.5, 0.0, 1.0) * 6.28
+    m = 2**15
+    z = _line_impedance(np.fft.rfftfreq(m, 1 / FS), sections, round_trip_loss=0.1, bottom=-1.0)
+    h = np.fft.irfft(z, m)
+    torque = np.fft.irfft(np.fft.rfft(speed, 2 * m) * np.fft.rfft(h, 2 * m), 2 * m)[:n]
+    image = deconvolution_image(record(t, speed, torque), wave_speed_m_s=C, at_rest=True)
+    # searched to the bit and half a resolution on: the next pick, 1587 m, is the echo
+    # inside the collars (one collar round trip after the bit's)
+    found = image.reflectors(max_distance_m=ends[-1] + 25.6)
+    assert image.resolution_m == pytest.approx(51.2)
+    np.testing.assert_allclose(found.features_m, ends, atol=image.resolution_m / 2)
+    assert np.all(found.amplitude > 0)  # heavier below, and a fixed end: positive echoes
+
+
 def test_map_image_of_a_struck_rod_from_dalembert():
     # velocity at the struck end of a free-free rod: each round trip 2L/c adds 2F/Z;
     # 50 kHz and c = 5188.7 m/s: 2cΔt = 0.208 m, the half-sine of 0.1 ms a bandwidth of
