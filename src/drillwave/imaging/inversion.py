@@ -1,0 +1,593 @@
+"""Model-based inversion of an impedance map (Shor 2016 §6.4.3.1, §6.5.2.3, §6.5.3.2).
+
+:func:`invert_impedance` fits the impedance of every cell of a Goupillaud-layered string,
+Drumheller's mass-coordinate wave equation (Shor 2016 eq. 6.16–6.23, the scheme and its
+boundary conditions derived in :mod:`drillwave.imaging.mass_coordinate`), to a record of
+surface speed (input) and surface torque (output).
+
+The fit
+-------
+Cells of equal travel time ``τ = cell_length_m / wave_speed_m_s`` run from the sensor to the
+model's end (``length_m`` when the length is known: the prior ends the model there). The
+record's input, taken relative to its first sample (the string at rest, or turning rigidly
+at that speed: a constant speed twists nothing), drives the top; the model's torque
+``Z_1 ŷ(t) + c`` is compared with the measured one at the record's samples (linear
+interpolation between the model's steps and back, exact adjoints of each other). The
+unknowns are ``θ_k = ln(Z_k / Z_1)`` of cells 2…N (positivity; ``θ_1 = 0``, the prior that
+the first section is the reference, and any cells within ``fixed_top_m`` held at 0 too),
+and optionally the wave decay rate. The impedance scale ``Z_1`` [N·m·s/rad] and the torque
+offset ``c`` [N·m] (steady friction the lossless model cannot make) enter linearly and are
+solved for in closed form at every evaluation (variable projection); ``Z_1`` may be given
+instead.
+
+Objective (the L2 misfit of eq. 6.24 with its sum restored, ``‖e‖ = √Σ(y_i − ŷ_i)²``, made
+dimensionless by the energy of the measured torque about its mean, ``E = Σ(y_i − ȳ)²``)::
+
+    J(θ) = Σ(y_i − Z_1 ŷ_i − c)² / E + λ R(θ)
+
+with ``R`` on the differences ``d_k = θ_{k+1} − θ_k``: total variation smoothed as
+``Σ(√(d_k² + δ²) − δ)``, ``δ =`` :data:`TV_SMOOTHING` (keeps steps sharp), or Tikhonov
+``Σ d_k²`` (smooth maps). Weight rule (``regularisation_weight=None``): ``λ =
+f · J_data(uniform)``, :data:`WEIGHT_FACTOR` ``f`` times the misfit the uniform starting
+string leaves: a step of ``|Δ ln Z| = 1`` (TV) has to explain at least that fraction ``f`` of
+what the uniform string cannot, whatever the record's units, length and level. The gradient
+is the adjoint of the discrete scheme (never finite differences); the optimiser is
+:func:`scipy.optimize.minimize` with L-BFGS-B and the ``bounds`` on ``Z/Z_1``.
+
+Steps (:func:`find_steps`): the runs of interfaces where ``θ`` changes by more than
+:data:`STEP_CELL_CHANGE` per cell in one direction, kept when their total change is at least
+``ln`` :data:`STEP_MIN_RATIO`; each reported at the change-weighted mean of its interfaces.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from drillwave.errors import InputError, number_argument
+from drillwave.imaging import mass_coordinate as _mc
+from drillwave.imaging.inversion_result import (
+    STEP_CELL_CHANGE,
+    STEP_MIN_RATIO,
+    Inversion,
+    find_steps,
+)
+
+REGULARISATIONS = ("tv", "tikhonov", "none")
+"""Regularisation choices of :func:`invert_impedance`."""
+
+HOLDS = ("linear", "previous")
+"""How :func:`invert_impedance` reads the input between its samples."""
+
+BOTTOMS = ("free", "fixed")
+"""Bottom ends of the model: free (zero torque, a bit off bottom), fixed (a stuck bit)."""
+
+TV_SMOOTHING = 0.01
+"""``δ`` of the smoothed total variation ``√(d² + δ²)`` [-]: differences of ln Z much larger
+than 1 % count by their size, smaller ones quadratically (a differentiable TV)."""
+
+WEIGHT_FACTOR = {"tv": 1e-3, "tikhonov": 1e-2, "none": 0.0}
+"""``f`` of the weight rule ``λ = f · J_data(uniform)`` per regularisation (module docstring)."""
+
+DEFAULT_BOUNDS = (0.02, 50.0)
+"""Default bounds on ``Z/Z_1`` [-]: 0.02 behaves as a free end (speed-wave reflection 0.96),
+50 as a fixed one."""
+
+CONTINUATION_START = 2.0
+"""The first window of the continuation in time: this many two-way travel times [-]."""
+
+CONTINUATION_GROWTH = 2.0
+"""Each window of the continuation is this much longer than the last [-]."""
+
+STALL_ITERATIONS = 20
+"""A window's fit ends when its objective fell by less than :data:`STALL_FRACTION` of itself
+over this many iterations (the slow polishing of a fit that no longer changes the map)."""
+
+STALL_FRACTION = 0.01
+"""See :data:`STALL_ITERATIONS` [-]."""
+
+MAX_CELLS = 5000
+"""Most cells of a model."""
+
+MAX_WORK = 4e9
+"""Most cell-steps (cells × model steps) of one forward run: about a minute per evaluation."""
+
+
+def _positive_int(value, parameter: str, minimum: int, maximum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+        raise InputError(
+            f"{parameter} must be a whole number from {minimum} to {maximum}, got {value!r}",
+            parameter=parameter,
+        )
+    if not minimum <= int(value) <= maximum:
+        raise InputError(
+            f"{parameter} must be from {minimum} to {maximum}, got {value!r}",
+            parameter=parameter,
+        )
+    return int(value)
+
+
+def _grid(record, speed, n_cells, cell_length_m, length_m):
+    """(n, cell length [m], whether the length is a prior) from the arguments (documented in
+    :func:`invert_impedance`)."""
+    dt = record.dt_s
+    natural = speed * dt  # Δz = v Δt, the dissertation's grid
+    if n_cells is not None:
+        n_cells = _positive_int(n_cells, "n_cells", 2, MAX_CELLS)
+    if cell_length_m is not None:
+        cell_length_m = number_argument(cell_length_m, "cell_length_m", above=0)
+    if length_m is not None:
+        length = number_argument(length_m, "length_m", above=0)
+        if n_cells is not None and cell_length_m is not None:
+            if not math.isclose(n_cells * cell_length_m, length, rel_tol=1e-6):
+                raise InputError(
+                    f"n_cells × cell_length_m = {n_cells * cell_length_m:.6g} m is not the "
+                    f"length_m {length:.6g} m; give two of the three",
+                    parameter="cell_length_m",
+                )
+        if n_cells is None:
+            cell = natural if cell_length_m is None else cell_length_m
+            n_cells = max(2, int(round(length / cell)))
+            if n_cells > MAX_CELLS:
+                raise InputError(
+                    f"length_m {length:.6g} m in cells of {cell:.4g} m makes {n_cells} cells, "
+                    f"more than {MAX_CELLS}; give a longer cell_length_m or fewer n_cells",
+                    parameter="cell_length_m" if cell_length_m is not None else "n_cells",
+                )
+        return n_cells, length / n_cells, True
+    if n_cells is None:
+        raise InputError(
+            "give length_m (a known string length: the model ends there) or n_cells (the "
+            "model runs n_cells × cell_length_m from the sensor)",
+            parameter="length_m",
+        )
+    return n_cells, natural if cell_length_m is None else cell_length_m, False
+
+
+class _Problem:
+    """The discretised fit: interpolation operators, objective and adjoint gradient."""
+
+    def __init__(self, t, x, y, tau, n, bottom, scale, reg, free_mask, kappa_fixed, hold):
+        self.n = n
+        self.tau = tau
+        self.free_bottom = bottom == "free"
+        k = int(math.ceil(t[-1] / tau - 1e-9)) + 1
+        self.steps = np.arange(k + 1) * tau
+        if hold == "linear":
+            self.x = np.interp(self.steps, t, x)
+        else:  # "previous": each sample held until the next (a logged set point)
+            dt = t[1] - t[0]
+            self.x = x[np.minimum(np.floor(self.steps / dt + 1e-9).astype(np.int64), t.size - 1)]
+        pos = t / tau
+        idx = np.minimum(np.floor(pos).astype(np.int64), k - 1)
+        self.idx = idx
+        self.w = pos - idx
+        self.y = y
+        self.energy = float(np.sum((self.y - self.y.mean()) ** 2))
+        self.known_scale = scale
+        self.reg = reg
+        self.weight = 0.0
+        self.free = free_mask
+        self.kappa_fixed = kappa_fixed
+        self.normal = 1.0
+        self.every = _mc.checkpoint_interval(self.steps.size)
+
+    def theta(self, p):
+        theta = np.zeros(self.n)
+        theta[self.free] = p[: int(self.free.sum())]
+        return theta
+
+    def kappa(self, p, fit_decay):
+        """``κ = 1/(1 + γτ)``; the fitted parameter is ``γ N τ``, the decay over one way."""
+        return 1.0 / (1.0 + p[-1] / self.n) if fit_decay else self.kappa_fixed
+
+    def sample(self, y_steps):
+        return (1.0 - self.w) * y_steps[self.idx] + self.w * y_steps[self.idx + 1]
+
+    def unsample(self, g_rec):
+        size = self.steps.size
+        return np.bincount(self.idx, (1.0 - self.w) * g_rec, size) + np.bincount(
+            self.idx + 1, self.w * g_rec, size
+        )
+
+    def fit_linear(self, yhat):
+        """Impedance scale and torque offset minimising the misfit for a model output."""
+        if self.known_scale is not None:
+            scale = self.known_scale
+        else:
+            centred = yhat - yhat.mean()
+            denom = float(np.sum(centred * centred))  # not @: BLAS threads cost more here
+            scale = float(np.sum(centred * self.y)) / denom if denom > 0 else 0.0
+        offset = float(np.mean(self.y - scale * yhat))
+        return scale, offset
+
+    def regulariser(self, theta):
+        d = np.diff(theta)
+        if self.reg == "tv":
+            root = np.sqrt(d * d + TV_SMOOTHING**2)
+            value, dd = float(np.sum(root - TV_SMOOTHING)), d / root
+        elif self.reg == "tikhonov":
+            value, dd = float(np.sum(d * d)), 2.0 * d
+        else:
+            return 0.0, np.zeros_like(theta)
+        grad = np.zeros_like(theta)
+        grad[:-1] -= dd
+        grad[1:] += dd
+        return value, grad
+
+    def data_misfit(self, theta, kappa):
+        """(J_data, scale, offset, modelled torque at the record's samples)."""
+        yhat = self.sample(
+            _mc.forward(_mc.reflection_coefficients(theta), kappa, self.free_bottom, self.x)
+        )
+        scale, offset = self.fit_linear(yhat)
+        resid = self.y - scale * yhat - offset
+        return float(np.sum(resid * resid)) / self.energy, scale, offset, scale * yhat + offset
+
+    def evaluate(self, p, fit_decay):
+        """Objective and gradient with respect to the free parameters."""
+        theta = self.theta(p)
+        kappa = self.kappa(p, fit_decay)
+        refl = _mc.reflection_coefficients(theta)
+        y_steps, saved_a, saved_b = _mc.forward_checkpointed(
+            refl, kappa, self.free_bottom, self.x, self.every
+        )
+        yhat = self.sample(y_steps)
+        scale, offset = self.fit_linear(yhat)
+        resid = self.y - scale * yhat - offset
+        data = float(np.sum(resid * resid)) / self.energy
+        g_steps = self.unsample(-2.0 * scale * resid / self.energy)
+        d_refl, d_kappa = _mc.adjoint(
+            refl, kappa, self.free_bottom, self.x, g_steps, self.every, saved_a, saved_b
+        )
+        grad_theta = _mc.reflection_gradient_to_log_impedance(refl, d_refl)
+        reg_value, reg_grad = self.regulariser(theta)
+        grad_theta = grad_theta + self.weight * reg_grad
+        grad = grad_theta[self.free]
+        if fit_decay:
+            grad = np.append(grad, d_kappa * (-kappa * kappa / self.n))
+        value = (data + self.weight * reg_value) * self.normal
+        grad = grad * self.normal
+        return value, grad
+
+
+class _Monitor:
+    """L-BFGS-B's callback: the whole record's L2 misfit after each iteration, and the stall
+    rule (:data:`STALL_ITERATIONS`)."""
+
+    def __init__(self, full, fit_decay, history):
+        self.full = full
+        self.fit_decay = fit_decay
+        self.history = history
+        self.values: list[float] = []
+        self.stalled = False
+
+    def __call__(self, intermediate_result):
+        full = self.full
+        params = np.asarray(intermediate_result.x, dtype=float)
+        data = full.data_misfit(full.theta(params), full.kappa(params, self.fit_decay))[0]
+        self.history.append(math.sqrt(data * full.energy))
+        values = self.values
+        values.append(float(intermediate_result.fun))
+        if len(values) > STALL_ITERATIONS:
+            gain = values[-1 - STALL_ITERATIONS] - values[-1]
+            if gain < STALL_FRACTION * values[-1]:
+                self.stalled = True
+                raise StopIteration
+
+
+def invert_impedance(
+    record,
+    *,
+    wave_speed_m_s=None,
+    n_cells: int | None = None,
+    cell_length_m: float | None = None,
+    length_m: float | None = None,
+    bottom: str = "free",
+    regularisation: str = "tv",
+    regularisation_weight: float | None = None,
+    bounds: tuple[float, float] = DEFAULT_BOUNDS,
+    max_iterations: int = 300,
+    impedance_scale: float | None = None,
+    fixed_top_m: float = 0.0,
+    fit_decay: bool = False,
+    decay_rate_1_s: float = 0.0,
+    tolerance: float = 1e-7,
+    continuation: bool = True,
+    input_hold: str = "linear",
+) -> Inversion:
+    """Impedance map of a string from its surface speed and torque, by fitting Drumheller's
+    mass-coordinate wave equation (Shor 2016 eq. 6.16–6.24, §6.5.2.3, §6.5.3.2).
+
+    The model, its boundary conditions, the objective, the weight rule and the adjoint
+    gradient are in the module docstrings (:mod:`drillwave.imaging.inversion`,
+    :mod:`drillwave.imaging.mass_coordinate`) and ``docs/models/imaging-inversion.md``.
+
+    Parameters
+    ----------
+    record : drillwave.imaging.record.Record
+        Input: surface speed [rad/s]; output: surface (pipe) torque [N·m]; uniformly sampled.
+        It must last at least the model's two-way travel time ``2 L / c``.
+    wave_speed_m_s : float
+        Torsional wave speed ``√(G/ρ)`` [m/s] (about 3200 m/s in steel), > 0. Required.
+    n_cells : int, optional
+        Cells of the model, 2 to :data:`MAX_CELLS`. Without ``length_m`` the model runs
+        ``n_cells × cell_length_m`` from the sensor; with it the cells share ``length_m``.
+    cell_length_m : float, optional
+        Cell length [m], > 0; default ``wave_speed_m_s / fs_hz`` (``Δz = v Δt``, the
+        dissertation's grid: one model step per sample). With ``length_m`` and without
+        ``n_cells`` the length is cut into ``round(length_m / cell_length_m)`` equal cells.
+    length_m : float, optional
+        Known string length [m] (a prior): the model's bottom end is there. Without it give
+        ``n_cells``; the model then ends at ``n_cells × cell_length_m``.
+    bottom : {'free', 'fixed'}
+        The model's bottom end: free (zero torque: a bit off bottom, the laboratory string of
+        §6.5.2.3) or fixed (zero speed: a stuck bit, the start of rotation of §6.5.3.2).
+    regularisation : {'tv', 'tikhonov', 'none'}
+        Penalty on the differences of ln Z between neighbouring cells: smoothed total
+        variation (sharp steps), Tikhonov (smooth changes) or none.
+    regularisation_weight : float, optional
+        ``λ`` [-], ≥ 0; default the rule ``λ = f · J_data(uniform)`` with ``f`` from
+        :data:`WEIGHT_FACTOR`.
+    bounds : (float, float)
+        Lowest and highest ``Z / Z_1`` [-], ``0 < low < 1 < high``.
+    max_iterations : int
+        Most L-BFGS-B iterations, 1 to 100 000.
+    impedance_scale : float, optional
+        Known impedance of the first cell ``Z_1 = J_p √(ρ G)`` [N·m·s/rad], > 0; default
+        fitted (closed form, each evaluation).
+    fixed_top_m : float
+        Cells whose centre lies within this distance of the sensor are held at ``Z_1`` (a
+        top section known to be uniform) [m], ≥ 0; cell 1 always is.
+    fit_decay : bool
+        Fit the decay rate ``γ`` too (a viscous damper to ground proportional to the inertia,
+        ``2 γ ρ J`` per length, at the nodes); default ``γ`` fixed at ``decay_rate_1_s``.
+    decay_rate_1_s : float
+        Amplitude decay rate ``γ`` of waves and modes (``e^{−γ t}``) [1/s], ≥ 0 (0:
+        lossless): fixed, or the start of the fit with ``fit_decay``.
+    tolerance : float
+        L-BFGS-B's ``ftol``: a window's fit stops when an iteration lowers the objective by
+        less than this fraction of the window's starting misfit [-], > 0.
+    continuation : bool
+        Fit growing windows of the record (:data:`CONTINUATION_START` two-way times, then
+        ×:data:`CONTINUATION_GROWTH` until the whole record), each starting from the last
+        fit: early data see each reflector once, late data its multiples and the string's
+        resonances, whose misfit has many local minima from a uniform start. False fits the
+        whole record at once.
+    input_hold : {'linear', 'previous'}
+        How the input is read between its samples at the model's steps: linearly (a sampled
+        speed) or each sample held until the next (a logged set point that steps at the
+        samples, as the laboratory's white noise).
+
+    Returns
+    -------
+    Inversion
+        Cell centres one-way from the sensor, ``Z/Z_1``, the misfit history, iterations,
+        convergence, the steps found (:func:`find_steps`).
+
+    Raises
+    ------
+    InputError
+        Naming the parameter: no or a bad wave speed, ``n_cells`` < 2, a record shorter than
+        the model's two-way time (``record``), out-of-range bounds, unknown choices.
+    """
+    from scipy.optimize import minimize
+
+    if not all(hasattr(record, name) for name in ("time_s", "input", "output", "dt_s")):
+        raise InputError(
+            "record must be a drillwave Record (drillwave.imaging.record.record)",
+            parameter="record",
+        )
+    if wave_speed_m_s is None:
+        raise InputError(
+            "the inversion needs the wave speed (torsion: √(G/ρ), about 3200 m/s in steel) to "
+            "turn travel time into distance",
+            parameter="wave_speed_m_s",
+        )
+    speed = number_argument(wave_speed_m_s, "wave_speed_m_s", above=0)
+    if bottom not in BOTTOMS:
+        raise InputError(
+            f"bottom must be one of {', '.join(BOTTOMS)}; got {bottom!r}", parameter="bottom"
+        )
+    if input_hold not in HOLDS:
+        raise InputError(
+            f"input_hold must be one of {', '.join(HOLDS)}; got {input_hold!r}",
+            parameter="input_hold",
+        )
+    if regularisation not in REGULARISATIONS:
+        raise InputError(
+            f"regularisation must be one of {', '.join(REGULARISATIONS)}; got {regularisation!r}",
+            parameter="regularisation",
+        )
+    try:
+        low, high = (float(v) for v in bounds)
+    except (TypeError, ValueError):
+        raise InputError(
+            "bounds must be two numbers (lowest, highest Z/Z_1)", parameter="bounds"
+        ) from None
+    if not (0 < low < 1 < high < math.inf):
+        raise InputError(
+            f"bounds must satisfy 0 < low < 1 < high (Z/Z_1 of the first cell is 1); got {bounds}",
+            parameter="bounds",
+        )
+    iterations = _positive_int(max_iterations, "max_iterations", 1, 100_000)
+    scale = (
+        None
+        if impedance_scale is None
+        else number_argument(impedance_scale, "impedance_scale", above=0)
+    )
+    top_m = number_argument(fixed_top_m, "fixed_top_m", minimum=0)
+    if not isinstance(fit_decay, bool):
+        raise InputError("fit_decay must be True or False", parameter="fit_decay")
+    gamma = number_argument(decay_rate_1_s, "decay_rate_1_s", minimum=0)
+    ftol = number_argument(tolerance, "tolerance", above=0)
+    n, cell, length_prior = _grid(record, speed, n_cells, cell_length_m, length_m)
+    model_length = n * cell
+    two_way = 2.0 * model_length / speed
+    if record.duration_s < two_way:
+        raise InputError(
+            f"the record lasts {record.duration_s:.4g} s, shorter than the model's two-way travel "
+            f"time {two_way:.4g} s (2 × {model_length:.6g} m / {speed:.6g} m/s): no reflection "
+            "from the model's end would be in it; give a longer record or a shorter model "
+            "(length_m, n_cells)",
+            parameter="record",
+        )
+    tau = cell / speed
+    n_steps = int(math.ceil(record.duration_s / tau)) + 1
+    if n * n_steps > MAX_WORK:
+        raise InputError(
+            f"{n} cells × {n_steps} model steps is more than {MAX_WORK:.0e} cell-steps per "
+            "run; use longer cells (cell_length_m) or a shorter record",
+            parameter="cell_length_m",
+        )
+    weight = (
+        None
+        if regularisation_weight is None
+        else number_argument(regularisation_weight, "regularisation_weight", minimum=0)
+    )
+    centres = (np.arange(n) + 0.5) * cell
+    free = centres > top_m
+    free[0] = False
+    if not free.any():
+        raise InputError(
+            f"fixed_top_m {top_m:.6g} m holds every cell of the {model_length:.6g} m model",
+            parameter="fixed_top_m",
+        )
+    t = np.asarray(record.time_s, dtype=float) - float(record.time_s[0])
+    x = np.asarray(record.input, dtype=float) - float(record.input[0])
+    y = np.asarray(record.output, dtype=float)
+    kappa_fixed = 1.0 / (1.0 + gamma * tau)
+
+    def problem_until(t_end):
+        m = int(np.searchsorted(t, t_end * (1 + 1e-12), side="right"))
+        return _Problem(
+            t[:m],
+            x[:m],
+            y[:m],
+            tau,
+            n,
+            bottom,
+            scale,
+            regularisation,
+            free,
+            kappa_fixed,
+            input_hold,
+        )
+
+    full = problem_until(t[-1])
+    if full.energy <= 0:
+        raise InputError("the measured torque is constant: nothing to fit", parameter="record")
+    windows = [t[-1]]
+    if continuation:
+        first = CONTINUATION_START * two_way
+        windows = [first * CONTINUATION_GROWTH**k for k in range(64)]
+        windows = [w for w in windows if w < t[-1] / CONTINUATION_GROWTH**0.5] + [t[-1]]
+
+    n_free = int(free.sum())
+    p = np.zeros(n_free)
+    box = [(math.log(low), math.log(high))] * n_free
+    if fit_decay:
+        p = np.append(p, gamma * tau * n)
+        box.append((0.0, 10.0))
+    theta = full.theta(p)
+    history = [math.sqrt(full.data_misfit(theta, full.kappa(p, fit_decay))[0] * full.energy)]
+    total_iterations = total_evaluations = 0
+    found = None
+    stalled = False
+    for t_end in windows:
+        problem = full if t_end == t[-1] else problem_until(t_end)
+        if problem.energy <= 0:
+            continue
+        start_data, *_ = problem.data_misfit(problem.theta(p), problem.kappa(p, fit_decay))
+        if regularisation == "none":
+            problem.weight = 0.0
+        elif weight is None:
+            problem.weight = WEIGHT_FACTOR[regularisation] * start_data
+        else:
+            problem.weight = weight
+        problem.normal = 1.0 / max(start_data, 1e-300)  # J / J_start: ftol relative to it
+
+        def objective(params, problem=problem):
+            return problem.evaluate(np.asarray(params, dtype=float), fit_decay)
+
+        monitor = _Monitor(full, fit_decay, history)
+        found = minimize(
+            objective,
+            p,
+            jac=True,
+            method="L-BFGS-B",
+            bounds=box,
+            callback=monitor,
+            options={"maxiter": iterations, "ftol": ftol, "gtol": 1e-12, "maxcor": 20},
+        )
+        stalled = monitor.stalled
+        p = np.asarray(found.x, dtype=float)
+        total_iterations += int(found.nit)
+        total_evaluations += int(found.nfev)
+    theta = full.theta(p)
+    kappa = full.kappa(p, fit_decay)
+    data, z1, offset, modelled = full.data_misfit(theta, kappa)
+    misfit = math.sqrt(data * full.energy)
+    steps_m, ratios = find_steps(np.arange(1, n) * cell, theta)
+    warnings = []
+    if not (found.success or stalled):
+        warnings.append(
+            f"the fit stopped after {found.nit} iterations without converging "
+            f"({found.message}); raise max_iterations or check the model's ends"
+        )
+    at_bound = np.isclose(theta[free], math.log(low)) | np.isclose(theta[free], math.log(high))
+    if at_bound.any():
+        warnings.append(
+            f"{int(at_bound.sum())} cells sit at the bounds on Z/Z_1 ({low:g}, {high:g}): "
+            "the model's end or a feature the bounds clip"
+        )
+    return Inversion(
+        distance_m=centres,
+        impedance_relative=np.exp(theta),
+        cell_length_m=float(cell),
+        wave_speed_m_s=speed,
+        length_m=float(model_length),
+        length_known=length_prior,
+        bottom=bottom,
+        regularisation=regularisation,
+        regularisation_weight=float(problem.weight),
+        windows_s=tuple(float(w) for w in windows),
+        impedance_scale=float(z1),
+        impedance_scale_fitted=scale is None,
+        torque_offset_nm=float(offset),
+        decay_rate_1_s=float((1.0 / kappa - 1.0) / tau),
+        misfit_history_nm=np.asarray(history, dtype=float),
+        misfit_nm=float(misfit),
+        relative_misfit=float(data),
+        n_iterations=total_iterations,
+        n_evaluations=total_evaluations,
+        converged=bool(found.success or stalled),
+        message="the objective fell by less than "
+        f"{STALL_FRACTION:.0%} over {STALL_ITERATIONS} iterations"
+        if stalled
+        else str(found.message),
+        steps_m=steps_m,
+        step_ratios=ratios,
+        resolution_m=float(max(2.0 * speed * record.dt_s, cell)),
+        time_s=np.asarray(record.time_s, dtype=float),
+        measured_output=np.asarray(record.output, dtype=float),
+        modelled_output=modelled,
+        source=str(getattr(record, "source", "")),
+        warnings=tuple(warnings),
+    )
+
+
+__all__ = [
+    "BOTTOMS",
+    "DEFAULT_BOUNDS",
+    "MAX_CELLS",
+    "REGULARISATIONS",
+    "STEP_CELL_CHANGE",
+    "STEP_MIN_RATIO",
+    "TV_SMOOTHING",
+    "WEIGHT_FACTOR",
+    "Inversion",
+    "find_steps",
+    "invert_impedance",
+]
