@@ -299,3 +299,111 @@ def test_numbers_in_messages_are_short(path, value):
     assert "np.float64" not in problem.message
     assert not re.search(r"\d{16,}", problem.message), problem.message
     assert len(problem.message) < 300
+
+
+# --- 5. what `check` refuses is refused at load, for every verb ---------------------------
+
+
+@pytest.mark.parametrize(
+    ("overrides", "where", "words"),
+    [
+        # 8000 ft of string at 0.1 m elements: 24,385 elements > 20,000
+        (
+            {
+                "grid": {"element_length": "0.1 m"},
+                "well": {"plan": {"type": "vertical", "total_depth": 8000}, "hole_diameter": 8.5},
+                "operation": {"bit_depth": 8000},
+            },
+            "grid.element_length",
+            "more than the 20000",
+        ),
+        ({"operation": {"bit_depth": 7000}}, "operation.bit_depth", "beyond the well path"),
+        ({"operation": {"bit_depth": 100}}, "operation.bit_depth", "cannot reach the bit depth"),
+    ],
+)
+def test_a_case_that_check_refuses_is_refused_at_load(overrides, where, words):
+    # Source: the rules of drillwave.case.placement, the ones build_grid applies (check).
+    with pytest.raises(InputError) as info:
+        case_from_mapping(minimal(**overrides), source="case.yaml")
+    problem = problems_of(info.value)[0]
+    assert (problem.file, problem.where) == ("case.yaml", where)
+    assert words in problem.message
+
+
+def test_a_component_wider_than_the_hole_is_refused_at_load():
+    data = minimal()
+    data["string"][1]["od"] = 9  # a 9 in collar in an 8.5 in hole
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data, source="case.yaml")
+    problem = problems_of(info.value)[0]
+    assert problem.where == "string[1]"
+    assert "does not fit the hole" in problem.message
+
+
+def test_the_load_rules_are_the_grid_rules():
+    # Agreement: build_grid of a loadable case places it (no rule of placement is stricter at
+    # load than where the grid is built), for every embedded case.
+    from drillwave.string.builder import build_grid
+
+    for name in embedded_case_names():
+        case = load_case(name)
+        assert build_grid(case).bit_depth_m == pytest.approx(case.bit_depth_m, rel=1e-9)
+
+
+def test_a_missing_survey_file_is_refused_at_load(tmp_path):
+    data = minimal(well={"survey": "missing.csv", "hole_diameter": 8.5})
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data, base_dir=str(tmp_path))
+    assert problems_of(info.value)[0].file == str(tmp_path / "missing.csv")
+
+
+def test_a_survey_file_is_placed_against_at_load(tmp_path):
+    (tmp_path / "short.csv").write_text("MD[ft],Inc[deg],Azi[deg]\n0,0,0\n3000,0,0\n")
+    data = minimal(well={"survey": "short.csv", "hole_diameter": 8.5})
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data, source="case.yaml", base_dir=str(tmp_path))
+    problem = problems_of(info.value)[0]
+    assert problem.where == "operation.bit_depth"
+    assert "beyond the well path" in problem.message
+
+
+def test_spectra_refuses_before_work_a_case_that_check_refuses(tmp_path, capsys):
+    # `spectra` ran 60 s and 3.3 GB on a case whose grid check refuses: the bit depths it
+    # sweeps are shallower, their grids smaller. Now load_case refuses it.
+    import yaml
+
+    from drillwave.cli import main
+
+    data = yaml.safe_load(_vibounce_text())  # the embedded case, refined to 0.1 m elements
+    data["grid"] = {"element_length": "0.1 m"}
+    path = tmp_path / "fine.yaml"
+    path.write_text(yaml.safe_dump(data))
+    assert main(["spectra", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "grid.element_length" in err and "more than the 20000" in err
+
+
+def _vibounce_text() -> str:
+    from importlib import resources
+
+    return (resources.files("drillwave") / "data" / "cases" / "vibounce.yaml").read_text()
+
+
+def test_a_case_file_is_read_as_a_regular_file_only(tmp_path):
+    # /dev/zero gave a MemoryError; the hardened reader refuses anything but a regular file.
+    with pytest.raises(InputError) as info:
+        load_case("/dev/zero")
+    assert info.value.file == "/dev/zero"
+
+
+def test_a_case_file_refuses_yaml_1_1_numbers_and_booleans_for_counts(tmp_path):
+    base = _vibounce_text()
+    for old, new, words in (
+        ("lines: 10", "lines: yes", "whole number"),  # yes is text for the hardened loader
+        ("lines: 10", "lines: true", "booleans"),
+        ("length: 90 ft", "length: 010", "leading zero"),
+    ):
+        path = tmp_path / "c.yaml"
+        path.write_text(base.replace(old, new, 1))
+        with pytest.raises(InputError, match=words):
+            load_case(path)

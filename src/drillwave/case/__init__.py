@@ -36,7 +36,6 @@ from pathlib import Path
 from typing import Annotated, Any, Literal
 
 import pydantic
-import yaml
 from pydantic import BaseModel, Field, ValidationInfo
 
 from drillwave.case.control import (  # noqa: F401 - re-exported
@@ -68,6 +67,7 @@ from drillwave.case.messages import (  # noqa: F401 - re-exported
     _validation_problems,
     _written_at,
 )
+from drillwave.case.placement import placement_problems
 from drillwave.case.quantities import (  # noqa: F401 - re-exported
     _NUMBER_AND_UNIT,
     _SI,
@@ -121,6 +121,8 @@ from drillwave.case.yaml_reader import (  # noqa: F401 - re-exported
     _CommentedNumber,
     _numbers_before_comments,
     _UniqueKeyLoader,
+    load_yaml_text,
+    read_case_text,
 )
 from drillwave.errors import MAX_PROBLEMS, InputError, InputErrors, problems_of  # noqa: F401
 from drillwave.units import DEFAULT_UNITS, to_si
@@ -604,7 +606,7 @@ class Case(_Model):
                 value = {**current, **value}
             data[key] = value
         try:
-            case = _validated(data, source=self.source)
+            case = _validated(data, source=self.source, base_dir=self.base_dir)
         except InputError as exc:
             problems = []
             for problem in problems_of(exc):
@@ -702,15 +704,21 @@ def case_from_mapping(data: Any, *, source: str = "<case>", base_dir: str | None
     ------
     InputError
         Naming ``source``, the field path and the rule broken; :class:`InputErrors` (every
-        problem in ``problems``) when several rules are broken.
+        problem in ``problems``) when several rules are broken. The rules include placing the
+        string at its operating bit depth (:func:`drillwave.case.placement.check_placement`:
+        inside the well path, within reach, at most ``MAX_ELEMENTS`` elements, inside the
+        hole); a survey file is read for that when ``base_dir`` is given.
     """
-    case = _validated(data, source=source)
+    case = _validated(data, source=source, base_dir=base_dir)
     return case.model_copy(update={"source": source, "base_dir": base_dir})
 
 
-def _validated(data: Any, *, source: str) -> Case:
+def _validated(data: Any, *, source: str, base_dir: str | None = None) -> Case:
     """The schema check of a case mapping (loading and :meth:`Case.replace` alike): every
-    problem found is raised together (:class:`InputErrors`)."""
+    problem found is raised together (:class:`InputErrors`). A case that passes the schema is
+    placed in its well at its operating bit depth (:mod:`drillwave.case.placement`; a survey
+    file is read for it when ``base_dir`` is known: :func:`_well_path`), so that what
+    ``drillwave check`` refuses is refused at load, before any verb starts work."""
     if not isinstance(data, dict):
         raise InputError(
             "a case file must be a YAML mapping (name:, well:, string:, ...)", file=source
@@ -738,9 +746,39 @@ def _validated(data: Any, *, source: str) -> Case:
         problems += [p for p in found if p.where not in flagged]
         problems += _path_problems(_well_alone(data, units), units, source)
         raise _combined(problems) from None
-    problems += _path_problems(case.well, units, source)
+    survey, found = _well_path(case.well, units, source, base_dir)
+    problems += found
+    if not problems:
+        problems += placement_problems(case.model_copy(update={"source": source}), survey)
     _raise_all(problems)
     return case
+
+
+def _well_path(well: Well, units: str, source: str, base_dir: str | None):
+    """The well path of a validated ``well`` section (a plan, stations or the survey file,
+    read relative to ``base_dir``) and the problems found making it: ``(survey or None,
+    problems)``. A survey file is read only with a ``base_dir`` (a case loaded from a file, or
+    :func:`case_from_mapping` told where relative paths start); without one it is read where
+    it is used."""
+    try:
+        survey = planned_path(well, units, source)
+        if survey is None and base_dir is None:
+            return None, []  # a mapping without a folder: its survey file is read at use
+        if survey is None:
+            from drillwave.io.surveys import read_survey
+
+            path = Path(well.survey)
+            if not path.is_absolute() and base_dir is not None:
+                path = Path(base_dir) / path
+            try:
+                survey = read_survey(path, depth_unit=well.depth_unit)
+            except InputError as exc:
+                raise exc.located(file=str(path)) from None
+    except InputErrors as exc:
+        return None, list(exc.problems)
+    except InputError as exc:
+        return None, [exc]
+    return survey, []
 
 
 def _well_alone(data: dict, units: str) -> Well | None:
@@ -896,20 +934,11 @@ def load_case(name_or_path: str | Path) -> Case:
 
 
 def _load_file(path: Path, *, source: str) -> Case:
-    try:
-        text = path.read_text(encoding="utf-8")
-    except (OSError, UnicodeDecodeError) as exc:
-        raise InputError(
-            f"cannot read the file ({exc.__class__.__name__}: {exc})", file=source
-        ) from None
-    try:
-        data = yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
-    except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark is not None else None
-        problem = getattr(exc, "problem", None) or str(exc).splitlines()[0]
-        hint = _comment_hint(text, mark.line if mark is not None else None)
-        raise InputError(f"broken YAML: {problem}{hint}", file=source, where=where) from None
+    """A case file read and validated: a regular file within the size limit, UTF-8 (or with
+    a UTF-16/32 byte-order mark), read by the hardened YAML loader (alias, size and nesting
+    limits; numbers YAML 1.1 reads surprisingly refused: :mod:`drillwave.case.yaml_reader`)."""
+    text = read_case_text(path, source=source)
+    data = load_yaml_text(text, source=source)
     if data is None:
         raise InputError("the file is empty", file=source)
     return case_from_mapping(data, source=source, base_dir=str(path.parent.resolve()))

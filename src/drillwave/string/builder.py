@@ -29,9 +29,15 @@ import math
 import numpy as np
 
 from drillwave.case import Case, Component, planned_path, resolve_path
+from drillwave.case.placement import (  # noqa: F401 - re-exported: the rules of placement
+    MAX_ELEMENTS,
+    check_placement,
+    placed_lengths,
+    shallowest_bit_depth_m,
+)
+from drillwave.case.placement import joint_count as _joint_count
 from drillwave.errors import InputError
 from drillwave.string.grid import Grid, LumpedItem, PlacedComponent
-from drillwave.units import MD_TOLERANCE
 
 
 def well_survey(case: Case):
@@ -53,74 +59,6 @@ def well_survey(case: Case):
     return planned_path(well, case.units, case.source)
 
 
-MAX_ELEMENTS = 20_000
-"""Most elements a grid may have (a 20 km string at 1 m elements)."""
-
-
-def _path_field(case: Case) -> str:
-    well = case.well
-    return "well.survey" if well.survey else ("well.stations" if well.stations else "well.plan")
-
-
-def shallowest_bit_depth_m(case: Case) -> float:
-    """The shallowest bit depth the string can reach [m]: all of it but the top drill pipe.
-
-    A string whose top component is not drill pipe reaches only its own length.
-
-    Parameters
-    ----------
-    case : Case
-    """
-    if case.string[0].kind != "drill_pipe":
-        return case.string_length_m
-    return float(sum(c.length for c in case.string[1:]))
-
-
-def placed_lengths(case: Case, bit_depth_m: float) -> list[float]:
-    """Component lengths [m] for a bit depth (drill pipe added or removed at the top).
-
-    Parameters
-    ----------
-    case : Case
-    bit_depth_m : float
-        Bit depth [m]: the sum of the lengths returned.
-
-    Returns
-    -------
-    list of float
-        One length per ``case.string`` component [m].
-
-    Raises
-    ------
-    InputError
-        If only a top drill pipe can change length and it is not drill pipe, or the depth is
-        shallower than the components below the top drill pipe.
-    """
-    lengths = [c.length for c in case.string]
-    difference = bit_depth_m - sum(lengths)
-    if abs(difference) <= 1e-9 * max(1.0, bit_depth_m):
-        return lengths
-    top = case.string[0]
-    if top.kind != "drill_pipe":
-        raise InputError(
-            f"the string cannot reach the bit depth {bit_depth_m:.2f} m: it is "
-            f"{sum(lengths):.2f} m long and its top component is a {top.kind}, not drill_pipe "
-            "(only drill pipe is added or removed at the top)",
-            file=case.source,
-            where="operation.bit_depth",
-        )
-    if lengths[0] + difference < 0:
-        below = sum(lengths[1:])
-        raise InputError(
-            f"the string cannot reach the bit depth {bit_depth_m:.2f} m: the components below "
-            f"the top drill pipe are {below:.2f} m long; the bit depth must be at least that",
-            file=case.source,
-            where="operation.bit_depth",
-        )
-    lengths[0] += difference
-    return lengths
-
-
 def _material(case: Case, component: Component) -> tuple[float, float, float, float]:
     base = case.material
     over = component.material
@@ -133,37 +71,6 @@ def _material(case: Case, component: Component) -> tuple[float, float, float, fl
         )
 
     return (pick("youngs_modulus"), pick("shear_modulus"), pick("density"), pick("loss_factor"))
-
-
-def _segments(
-    component: Component, length: float, element_length: float, tool_joints_as_elements: bool
-) -> list[tuple[float, bool]]:
-    """(length, is_tool_joint) of the elements a component is cut into."""
-    if length <= 0:
-        return []
-    is_spring = component.axial_stiffness is not None or component.torsional_stiffness is not None
-    if component.kind == "shock_sub" or (is_spring and component.kind != "bit"):
-        return [(length, False)]
-    if tool_joints_as_elements and component.tool_joint is not None:
-        tj = component.tool_joint.length
-        n_joints = _joint_count(component, length)
-        joint_actual = length / n_joints
-        body = joint_actual - tj
-        if body <= 0:
-            return [(length, False)]
-        per_body = max(1, math.ceil(body / element_length - 1e-9))
-        out: list[tuple[float, bool]] = []
-        for _ in range(n_joints):
-            out.extend([(body / per_body, False)] * per_body)
-            out.append((tj, True))
-        return out
-    count = max(1, math.ceil(length / element_length - 1e-9))
-    return [(length / count, False)] * count
-
-
-def _joint_count(component: Component, length: float) -> int:
-    """Whole joints in a pipe component of ``length`` [m] (at least one)."""
-    return max(1, round(length / component.joint_length))
 
 
 def _mass_per_length(component: Component, density: float, length: float) -> float:
@@ -212,40 +119,14 @@ def build_grid(
     InputError
         If the string cannot reach the bit depth or the well path does not reach it.
     """
-    depth = case.bit_depth_m if bit_depth_m is None else float(bit_depth_m)
-    if not math.isfinite(depth) or depth <= 0:
-        raise InputError(
-            f"bit depth must be a finite number > 0, got {depth}",
-            file=case.source,
-            where="operation.bit_depth",
-        )
-    element_length = element_length_m or case.grid.element_length
-    if element_length <= 0:
-        raise InputError(
-            "element length must be > 0", file=case.source, where="grid.element_length"
-        )
-    tj_elements = (
-        case.grid.tool_joints_as_elements
-        if tool_joints_as_elements is None
-        else tool_joints_as_elements
-    )
     survey = well_survey(case) if survey is None else survey
-    if survey.md_m[0] > 1e-9:
-        raise InputError(
-            f"the well path starts at MD {survey.md_m[0]:.2f} m; it must start at the surface "
-            "(MD 0) so that the string can be placed in it",
-            file=case.source,
-            where=_path_field(case),
-        )
-    last_md = float(survey.md_m[-1])
-    if depth > last_md + MD_TOLERANCE * max(last_md, 1.0):  # beyond round-off (units)
-        raise InputError(
-            f"the bit depth {depth:.2f} m is beyond the well path, which ends at {last_md:.2f} m",
-            file=case.source,
-            where="operation.bit_depth",
-        )
-    depth = min(depth, last_md)  # at the end of the well path up to round-off
-    lengths = placed_lengths(case, depth)
+    depth, lengths, all_segments = check_placement(
+        case,
+        survey,
+        bit_depth_m,
+        element_length_m=element_length_m,
+        tool_joints_as_elements=tool_joints_as_elements,
+    )
 
     cols: dict[str, list[np.ndarray]] = {}
 
@@ -255,18 +136,10 @@ def build_grid(
     placed: list[PlacedComponent] = []
     md = 0.0
     n_elements = 0
-    estimate = sum(math.ceil(length / element_length) for length in lengths)
-    if estimate > MAX_ELEMENTS:
-        raise InputError(
-            f"{estimate} elements of {element_length:.3g} m is more than the {MAX_ELEMENTS} "
-            "allowed; use a longer grid.element_length",
-            file=case.source,
-            where="grid.element_length",
-        )
     for index, (component, length) in enumerate(zip(case.string, lengths, strict=True)):
         E, G, rho, eta = _material(case, component)
         first = n_elements
-        segments = _segments(component, length, element_length, tj_elements)
+        segments = all_segments[index]
         seg_length = np.array([seg for seg, _ in segments], dtype=float)
         is_tj = np.array([tj for _, tj in segments], dtype=bool)
         n_elements += seg_length.size
@@ -343,16 +216,6 @@ def build_grid(
     cased = mid_md < case.well.casing_shoe_md
     casing_id = case.well.casing_id or case.well.hole_diameter
     hole = np.where(cased, casing_id, case.well.hole_diameter)
-    too_big = np.flatnonzero(col["contact"] > hole)  # full gauge (equal) is allowed
-    if too_big.size:
-        i = int(col["comp"][too_big[0]])
-        raise InputError(
-            f"the {case.string[i].kind}'s outer diameter {col['contact'][too_big[0]] * 1e3:.1f} mm "
-            f"does not fit the hole ({hole[too_big[0]] * 1e3:.1f} mm) at MD "
-            f"{mid_md[too_big[0]]:.1f} m; it must not be larger than the hole or casing ID",
-            file=case.source,
-            where=f"string[{i}]",
-        )
     od = col["od"]
     id_ = col["id"]
     lumped = _lumped_items(case, placed)
