@@ -52,7 +52,7 @@ def test_count_text():
 
 
 def test_every_limit_is_listed_with_its_value():
-    names = [name for name in dir(limits) if name.startswith("MAX_")]
+    names = [name for name in dir(limits) if name.startswith(("MAX_", "MIN_"))]
     assert sorted(names) == sorted(limits.LIMITS)
     for name, (value, what) in limits.LIMITS.items():
         assert getattr(limits, name) == value and what

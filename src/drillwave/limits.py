@@ -45,6 +45,10 @@ MAX_FREQUENCY_HZ = 1.0e6
 waves) stops describing a drillstring long before: its first cross-section modes are at tens of
 kHz."""
 
+MIN_FREQUENCY_HZ = 1.0e-6
+"""Lowest frequency any analysis evaluates [Hz] (one cycle in 11.6 days; below it ω² of a
+transfer matrix underflows towards zero and a static problem is solved as a dynamic one)."""
+
 MAX_BIT_DEPTHS = 1_000
 """Most bit depths of one depth sweep (each is a grid of its own)."""
 
@@ -58,6 +62,15 @@ frequencies a natural-frequency search scans × elements). About 5 times the lar
 of the embedded cases; at the slowest analysis' rate (about 1e6 cells/s on one core) a few
 minutes."""
 
+MAX_PLACEMENT_POINTS = 20_000
+"""Most bit depths × tool positions of a placement map (each point is a self-consistent
+solve of its own; the default AOT map has 20 × 60)."""
+
+MAX_NATURAL_FREQUENCIES = 1_000
+"""Most natural frequencies one search up to a highest frequency may find (estimated from the
+string's wave travel time τ: about ``2 τ fmax``). Each root is refined on its own (about 15 ms
+for a 300-element string), so 1,000 roots are about 15 s."""
+
 LIMITS: dict[str, tuple[float, str]] = {
     "MAX_STATIONS": (MAX_STATIONS, "stations of a well path (plan, survey, resample)"),
     "MAX_MEASURED_DEPTH_M": (MAX_MEASURED_DEPTH_M, "measured depth of a plan [m]"),
@@ -65,9 +78,12 @@ LIMITS: dict[str, tuple[float, str]] = {
     "MAX_FREQUENCIES": (MAX_FREQUENCIES, "frequencies of one frequency axis"),
     "MAX_RPM_POINTS": (MAX_RPM_POINTS, "rotary speeds of a bounce diagram"),
     "MAX_FREQUENCY_HZ": (MAX_FREQUENCY_HZ, "highest frequency evaluated [Hz]"),
+    "MIN_FREQUENCY_HZ": (MIN_FREQUENCY_HZ, "lowest frequency evaluated [Hz]"),
     "MAX_BIT_DEPTHS": (MAX_BIT_DEPTHS, "bit depths of one sweep"),
     "MAX_ELEMENT_FREQUENCIES": (MAX_ELEMENT_FREQUENCIES, "elements x frequencies of one solve"),
     "MAX_SWEEP_CELLS": (MAX_SWEEP_CELLS, "elements x frequencies x depths of one analysis"),
+    "MAX_NATURAL_FREQUENCIES": (MAX_NATURAL_FREQUENCIES, "natural frequencies one search finds"),
+    "MAX_PLACEMENT_POINTS": (MAX_PLACEMENT_POINTS, "bit depths x tool positions of a map"),
 }
 """Every limit: name → (value, what it bounds), for the documentation and the tests."""
 
@@ -150,9 +166,12 @@ __all__ = [
     "MAX_FREQUENCIES",
     "MAX_FREQUENCY_HZ",
     "MAX_MEASURED_DEPTH_M",
+    "MAX_NATURAL_FREQUENCIES",
+    "MAX_PLACEMENT_POINTS",
     "MAX_RPM_POINTS",
     "MAX_STATIONS",
     "MAX_SWEEP_CELLS",
+    "MIN_FREQUENCY_HZ",
     "check_size",
     "count_text",
 ]

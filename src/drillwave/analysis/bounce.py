@@ -60,7 +60,14 @@ from drillwave.analysis.bounce_result import (  # noqa: F401 - re-exported
 from drillwave.attachments import rock_stiffness
 from drillwave.case import Case
 from drillwave.errors import InputError, number_argument, whole_number_argument
-from drillwave.model import DampingSources, bit_speed_rad_s, build_model, case_and_depth
+from drillwave.limits import MAX_FREQUENCY_HZ, MAX_RPM_POINTS
+from drillwave.model import (
+    DampingSources,
+    bit_speed_rad_s,
+    build_model,
+    case_and_depth,
+    check_sweep_size,
+)
 
 DEFAULT_RPM_MIN = 20.0
 """Lowest surface rotary speed of the default bounce diagram [rpm]."""
@@ -345,14 +352,35 @@ def _lobes(case: Case, lobes: int | None) -> int:
 
 
 def _rpm_grid(rpm_min, rpm_max, n_rpm) -> np.ndarray:
+    """The RPM axis; a bad range is blamed on the bound the caller gave (``rpm_min`` when
+    both are given)."""
     lo = DEFAULT_RPM_MIN if rpm_min is None else number_argument(rpm_min, "rpm_min", minimum=0.0)
-    hi = DEFAULT_RPM_MAX if rpm_max is None else number_argument(rpm_max, "rpm_max")
+    hi = DEFAULT_RPM_MAX if rpm_max is None else number_argument(rpm_max, "rpm_max", above=0.0)
     if lo >= hi:
+        default = {"rpm_min": rpm_min is None, "rpm_max": rpm_max is None}
+        shown = {
+            name: f"{value:.6g}{', the default' if default[name] else ''}"
+            for name, value in (("rpm_min", lo), ("rpm_max", hi))
+        }
+        blamed = "rpm_max" if rpm_min is None else "rpm_min"
         raise InputError(
-            f"rpm_min ({lo:g}) must be smaller than rpm_max ({hi:g})",
-            parameter="rpm_min",
+            f"rpm_max ({shown['rpm_max']}) must be larger than rpm_min ({shown['rpm_min']})",
+            parameter=blamed,
         )
-    return np.linspace(lo, hi, whole_number_argument(n_rpm, "n_rpm", minimum=2))
+    count = whole_number_argument(n_rpm, "n_rpm", minimum=2, maximum=MAX_RPM_POINTS)
+    return np.linspace(lo, hi, count)
+
+
+def _check_excitation(case: Case, rpm: np.ndarray, lobes: int, rpm_given: bool) -> None:
+    """Refuse an RPM range whose excitation (lobes × bit speed) goes beyond
+    :data:`drillwave.limits.MAX_FREQUENCY_HZ`, before any solve."""
+    top = float(_frequencies(case, rpm[-1:], lobes)[0])
+    if top > MAX_FREQUENCY_HZ:
+        raise InputError(
+            f"{rpm[-1]:.6g} rpm excites the bit at {top:.6g} Hz ({lobes} lobes x bit speed), "
+            f"above the {MAX_FREQUENCY_HZ:.6g} Hz allowed; give a lower rpm_max",
+            parameter="rpm_max" if rpm_given else "lobes",
+        )
 
 
 def bit_phase(
@@ -487,8 +515,11 @@ def bounce(
     Raises
     ------
     InputError
-        ``rpm_min >= rpm_max``, ``n_rpm < 2``, negative levels, a threshold outside (0, 180),
-        no rig for the rig boundary, a bit without lobes, a bad collar length.
+        ``rpm_min >= rpm_max`` (blaming the bound given, ``rpm_min`` if both), ``n_rpm``
+        outside 2 to :data:`drillwave.limits.MAX_RPM_POINTS`, an excitation above
+        :data:`drillwave.limits.MAX_FREQUENCY_HZ`, more curves × speeds × elements than
+        :data:`drillwave.limits.MAX_SWEEP_CELLS`, negative levels, a threshold outside
+        (0, 180), no rig for the rig boundary, a bit without lobes, a bad collar length.
     """
     case, bit_depth_m = case_and_depth(case, bit_depth_m)
     rpm = _rpm_grid(rpm_min, rpm_max, n_rpm)
@@ -499,6 +530,7 @@ def bounce(
             parameter="threshold_deg",
         )
     n_lobes = _lobes(case, lobes)
+    _check_excitation(case, rpm, n_lobes, rpm_max is not None)
     damping = DampingSources.from_case(case)
     if levels is not None:
         level_values = _check_levels(levels)
@@ -516,6 +548,22 @@ def bounce(
                 "shock_sub_collar_lengths_m must be a non-empty list of lengths [m]",
                 parameter="shock_sub_collar_lengths_m",
             )
+    n_variants = 1 if shock_sub_collar_lengths_m is None else lengths.size
+    blamed = "n_rpm"  # the argument that makes the diagram large
+    if n_variants > 1:
+        blamed = "shock_sub_collar_lengths_m"
+    elif levels is not None and level_values.size > 1:
+        blamed = "levels"
+    check_sweep_size(
+        case,
+        np.full(
+            n_variants * level_values.size, case.bit_depth_m if bit_depth_m is None else bit_depth_m
+        ),
+        rpm.size,
+        parameter=blamed,
+        what="curves",
+    )
+    if shock_sub_collar_lengths_m is not None:
         variants = [(float(x), case_with_collar_below_shock_sub(case, float(x))) for x in lengths]
 
     from drillwave.analysis.modes import damping_sources, merge_damping_sources, undamped
@@ -616,9 +664,19 @@ def _critical_rpm(case: Case, model, rpm: np.ndarray, lobes: int) -> tuple[float
 
     frequency = _frequencies(case, np.array([rpm[0], rpm[-1]]), lobes)
     _, free = attachment_for(case, "bit", "axial", "free")
-    f = natural_frequencies(
-        model.line, motion="axial", top=model.top, bit=free, count=None, fmax_hz=frequency[1]
-    )
+    try:
+        f = natural_frequencies(
+            model.line, motion="axial", top=model.top, bit=free, count=None, fmax_hz=frequency[1]
+        )
+    except InputError as exc:  # the scan to the top excitation is too large: the RPM range is
+        if exc.parameter != "fmax_hz":
+            raise
+        found = exc.message.split(";")[0]  # without the search's own hint
+        raise InputError(
+            f"{rpm[-1]:.6g} rpm excites the bit up to {frequency[1]:.6g} Hz: {found}; give a "
+            "lower rpm_max",
+            parameter="rpm_max",
+        ) from None
     f = f[f >= frequency[0]]
     # frequency = a + b·rpm (eq. 4.15 with the motor's constant speed): invert
     slope = (frequency[1] - frequency[0]) / (rpm[-1] - rpm[0])

@@ -58,12 +58,12 @@ from drillwave.analysis.mobility_result import (
     well_path_of,
 )
 from drillwave.analysis.progress import Progress
-from drillwave.analysis.spectra import MAX_FREQUENCIES
 from drillwave.attachments import Attachment, Fixed, Free, Impedance
 from drillwave.case import as_case
 from drillwave.errors import InputError, number_argument, whole_number_argument
 from drillwave.frequency.elements import LineParameters
-from drillwave.model import check_bit_depths, models_for_depths
+from drillwave.limits import MAX_FREQUENCIES, MAX_FREQUENCY_HZ, MIN_FREQUENCY_HZ, check_size
+from drillwave.model import check_bit_depths, check_sweep_size, models_for_depths
 from drillwave.string.builder import shallowest_bit_depth_m, well_survey
 
 DEFAULT_FMIN_HZ = 0.02
@@ -118,7 +118,7 @@ def mobility_frequencies(
         Step of a linear grid [Hz], > 0; not with ``n_frequencies``.
     n_frequencies : int, optional
         Number of geometrically spaced frequencies, 2 to
-        :data:`drillwave.analysis.spectra.MAX_FREQUENCIES`.
+        :data:`drillwave.limits.MAX_FREQUENCIES`.
 
     Returns
     -------
@@ -132,6 +132,13 @@ def mobility_frequencies(
     """
     fmin = DEFAULT_FMIN_HZ if fmin_hz is None else number_argument(fmin_hz, "fmin_hz", above=0)
     fmax = DEFAULT_FMAX_HZ if fmax_hz is None else number_argument(fmax_hz, "fmax_hz", above=0)
+    for name, value, given in (("fmin_hz", fmin, fmin_hz), ("fmax_hz", fmax, fmax_hz)):
+        if given is not None and not MIN_FREQUENCY_HZ <= value <= MAX_FREQUENCY_HZ:
+            raise InputError(
+                f"{name} must be from {MIN_FREQUENCY_HZ:.6g} to {MAX_FREQUENCY_HZ:.6g} Hz, got "
+                f"{value:.6g} Hz",
+                parameter=name,
+            )
     if fmax <= fmin:
         raise InputError(
             f"fmax_hz ({fmax:g} Hz) must be larger than fmin_hz ({fmin:g} Hz)",
@@ -145,14 +152,15 @@ def mobility_frequencies(
                 parameter="n_frequencies",
             )
         df = number_argument(df_hz, "df_hz", above=0)
-        steps = (fmax - fmin) / df
-        if steps >= MAX_FREQUENCIES:
-            raise InputError(
-                f"{fmin:g} to {fmax:g} Hz in steps of {df:g} Hz is more than the "
-                f"{MAX_FREQUENCIES} frequencies allowed; use a larger step",
-                parameter="df_hz",
-            )
-        return np.arange(fmin, fmax + 0.5 * df, df)
+        # fmin + k df for k = 0 .. floor((fmax - fmin) / df): never beyond fmax
+        steps = check_size(
+            np.floor((fmax - fmin) / df * (1 + 1e-12)) + 1,  # inf for a subnormal step
+            MAX_FREQUENCIES,
+            what=f"frequencies ({fmin:.6g} to {fmax:.6g} Hz in steps of {df:.6g} Hz)",
+            parameter="df_hz",
+            hint="use a larger step",
+        )
+        return np.minimum(fmin + df * np.arange(steps), fmax)
     count = whole_number_argument(
         DEFAULT_FREQUENCY_COUNT if n_frequencies is None else n_frequencies,
         "n_frequencies",
@@ -160,6 +168,15 @@ def mobility_frequencies(
         maximum=MAX_FREQUENCIES,
     )
     return np.geomspace(fmin, fmax, count)
+
+
+def _frequency_parameter(fmax_hz, df_hz, n_frequencies) -> str:
+    """The frequency argument that makes a mobility map large (for a size error)."""
+    if df_hz is not None:
+        return "df_hz"
+    if n_frequencies is not None:
+        return "n_frequencies"
+    return "fmax_hz"
 
 
 def default_mobility_depths_m(case, count: int = DEFAULT_DEPTH_COUNT) -> np.ndarray:
@@ -569,6 +586,14 @@ def mobility(
         case,
         default_mobility_depths_m(case) if bit_depths_m is None else bit_depths_m,
         survey,
+    )
+    check_sweep_size(
+        case,
+        depths,
+        f.size,
+        parameter=_frequency_parameter(fmax_hz, df_hz, n_frequencies)
+        if bit_depths_m is None
+        else "bit_depths_m",
     )
     rows = np.empty((depths.size, f.size))
     sources, assumed, quiet = [], [], 0

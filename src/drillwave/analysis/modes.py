@@ -42,6 +42,7 @@ from drillwave.analysis.assumptions import (  # noqa: F401 - DAMPING_SOURCE_NAME
     damping_sources_text,
 )
 from drillwave.errors import InputError, whole_number_argument
+from drillwave.limits import MAX_FREQUENCY_HZ
 from drillwave.model import StringModel, as_model
 from drillwave.results import Result
 from drillwave.string.line import check_motion
@@ -571,6 +572,13 @@ def modes(
     if freqs.size == 0:
         raise InputError(
             "no natural frequency found for these boundaries", file=case.source, where="string"
+        )
+    if freqs.size < count:  # a short string: its modes are far apart
+        raise InputError(
+            f"the search found {freqs.size} natural frequencies (up to {freqs[-1]:.6g} Hz; it "
+            f"looks no higher than {MAX_FREQUENCY_HZ:.6g} Hz), fewer than the {count} asked "
+            f"for; ask for {freqs.size} or fewer",
+            parameter="count",
         )
     shapes = np.atleast_2d(mode_shapes(params, freqs, motion=motion, top=top_b, bit=bit_b)).astype(
         float

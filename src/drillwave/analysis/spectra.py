@@ -70,7 +70,8 @@ from drillwave.analysis.spectra_results import (
 from drillwave.attachments import rock_stiffness
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError, whole_number_argument
-from drillwave.model import case_and_depth, check_bit_depths, models_for_depths
+from drillwave.limits import MAX_FREQUENCIES, MAX_FREQUENCY_HZ, MIN_FREQUENCY_HZ
+from drillwave.model import case_and_depth, check_bit_depths, check_sweep_size, models_for_depths
 from drillwave.string.builder import shallowest_bit_depth_m
 from drillwave.string.grid import Grid
 from drillwave.string.line import check_motion
@@ -186,17 +187,14 @@ def uniform_rod_bit_displacement(
 # ------------------------------------------------------------------------------------------
 
 
-MAX_FREQUENCIES = 100_000
-"""Most frequencies one map or spectrum takes."""
-
-
 def check_frequencies(frequency_hz, where: str = "frequency_hz") -> np.ndarray:
     """Frequencies [Hz] as a 1-D array, finite and > 0, or an InputError at ``where``.
 
     Parameters
     ----------
     frequency_hz : float or array_like, shape (nf,)
-        Frequencies [Hz]: 1 to :data:`MAX_FREQUENCIES` values, finite and > 0.
+        Frequencies [Hz]: 1 to :data:`drillwave.limits.MAX_FREQUENCIES` values, finite, from
+        :data:`drillwave.limits.MIN_FREQUENCY_HZ` to :data:`drillwave.limits.MAX_FREQUENCY_HZ`.
     where : str
         Option named in the error.
 
@@ -215,7 +213,19 @@ def check_frequencies(frequency_hz, where: str = "frequency_hz") -> np.ndarray:
         )
     if not np.all(np.isfinite(f)) or np.any(f <= 0):
         raise InputError(
-            f"frequencies must be finite and > 0 Hz, got {f[~(np.isfinite(f) & (f > 0))][0]}",
+            "frequencies must be finite and > 0 Hz, got "
+            f"{float(f[~(np.isfinite(f) & (f > 0))][0]):.6g}",
+            parameter=where,
+        )
+    if np.any(f < MIN_FREQUENCY_HZ):
+        raise InputError(
+            f"frequencies must be at least {MIN_FREQUENCY_HZ:.6g} Hz, got {float(f.min()):.6g} Hz",
+            parameter=where,
+        )
+    if np.any(f > MAX_FREQUENCY_HZ):
+        raise InputError(
+            f"frequencies must be at most {MAX_FREQUENCY_HZ:.6g} Hz (the rod model of the "
+            f"string has no meaning far below that), got {float(f.max()):.6g} Hz",
             parameter=where,
         )
     return f
@@ -567,6 +577,9 @@ def spectra(
     depths = check_bit_depths(
         case, default_bit_depths_m(case) if bit_depths_m is None else bit_depths_m, survey
     )
+    check_sweep_size(
+        case, depths, f.size, parameter="frequency_hz" if bit_depths_m is None else "bit_depths_m"
+    )
     mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, depths, case.units)
     models = models_for_depths(
         case,
@@ -785,6 +798,13 @@ def formation_spectra(
         check_bit_depths(
             case, case.bit_depth_m if bit_depth_m is None else bit_depth_m, survey, "bit_depth_m"
         )[0]
+    )
+    check_sweep_size(
+        case,
+        np.full(len(springs), depth),
+        f.size,
+        parameter="frequency_hz" if stiffnesses_n_per_m is None else "stiffnesses_n_per_m",
+        what="formations",
     )
     mode, value, label = resolve_sensor(sensor, sensor_from_bit_m, np.array([depth]), case.units)
     (model,) = models_for_depths(

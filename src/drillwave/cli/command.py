@@ -14,7 +14,10 @@ as typed in front when the command line converted it from the case's units (``--
 (given '-5') ...``: the API's message shows the SI value). An option that does not apply to the
 function called (``--bit-depths`` with ``--formations``) is an error, as are two options that
 say the same thing differently (``--sensor surface --sensor-md 500``). Flags are never
-abbreviated (``--bit`` is ``--bit``, not ``--bit-depths``).
+abbreviated (``--bit`` is ``--bit``, not ``--bit-depths``). ``-o ""`` is an error, not a run
+that writes nothing. Python warnings raised during a run (numpy's ``RuntimeWarning``) never
+reach stderr: stderr holds only ``error:`` and ``warning:`` lines (with ``DRILLWAVE_DEBUG=1``
+they are printed as ``debug:`` lines).
 """
 
 from __future__ import annotations
@@ -25,10 +28,11 @@ import json
 import os
 import re
 import sys
+import warnings
 from collections.abc import Sequence
 from pathlib import Path
 
-from drillwave.cli.parse import CLI, error_lines
+from drillwave.cli.parse import CLI, error_lines, typed
 from drillwave.cli.table import VERBS, Verb
 from drillwave.errors import InputError, InputErrors
 from drillwave.io.json import jsonable
@@ -183,7 +187,7 @@ def _under_option(exc: InputError, verb: Verb, flag: str, args) -> InputError:
     option = next(o for o in verb.options if o.flag == flag)
     text = getattr(args, option.dest, None)
     if option.converts and isinstance(text, str) and text.strip():
-        return InputError(f"(given {text.strip()!r}) {exc.message}", file=CLI, where=flag)
+        return InputError(f"(given {typed(text)}) {exc.message}", file=CLI, where=flag)
     return exc.for_option(flag)
 
 
@@ -257,6 +261,11 @@ def run(args) -> None:
     from drillwave.analysis.progress import reporting
 
     verb: Verb = args.verb
+    output = getattr(args, "output", None)
+    if output is not None and not output.strip():  # -o "" would write nothing, silently
+        raise InputError(
+            "is empty: give a figure file (.png, .pdf, .svg) or a folder", file=CLI, where="-o"
+        )
     _check_figure_path(verb, args)
     if args.json:  # nothing but the JSON, and no progress (stderr stays for errors)
         result = call(verb, args)
@@ -296,6 +305,17 @@ def print_warnings(result, stream=None) -> None:
         print(f"{WARNING_PREFIX}{text}", file=out)
 
 
+def _debug_warnings(caught) -> None:
+    """Python warnings a run raised (numpy's RuntimeWarning ...) never reach stderr raw: what is
+    suspect about a result is one of its ``warning:`` lines. With ``DRILLWAVE_DEBUG=1`` they
+    are printed as ``debug:`` lines, for a developer to find their source."""
+    if not os.environ.get("DRILLWAVE_DEBUG"):
+        return
+    for item in caught:
+        where = f"{Path(item.filename).name}:{item.lineno}"
+        print(f"debug: {item.category.__name__} at {where}: {item.message}", file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run ``drillwave``; returns the exit status.
 
@@ -312,7 +332,10 @@ def main(argv: Sequence[str] | None = None) -> int:
     """
     parser = build_parser()
     try:
-        run(parser.parse_args(argv))
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            run(parser.parse_args(argv))
+        _debug_warnings(caught)
     except InputError as exc:
         for line in error_lines(exc):  # one line per problem, at most 10
             print(f"error: {line}", file=sys.stderr)

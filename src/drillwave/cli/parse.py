@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.errors import MAX_PROBLEMS, InputError, problems_of
+from drillwave.limits import MAX_FREQUENCIES, MAX_FREQUENCY_HZ, MIN_FREQUENCY_HZ, check_size
 
 CLI = "<command line>"
 """The ``file`` of an error in a command-line option."""
@@ -105,14 +106,43 @@ def case_parser(function: Callable | None = None, *, converts: bool = False):
     return CaseParser(function, converts=converts)
 
 
+TYPED_CHARS = 40
+"""Longest piece of an option's text an error quotes (then ``...`` and its end)."""
+
+
+def typed(text: str, limit: int = TYPED_CHARS) -> str:
+    """An option's text as an error quotes it: stripped, quoted, on one line (control
+    characters escaped) and cut to about ``limit`` characters (``'3000,3001,...,7999'``), so
+    that a 5,000-item list or a 4,300-digit number is not echoed whole.
+
+    Parameters
+    ----------
+    text : str
+        The text as typed.
+    limit : int
+        Longest excerpt [characters].
+
+    Returns
+    -------
+    str
+        ``'<excerpt>'``.
+    """
+    text = str(text).strip()
+    text = "".join(c if c.isprintable() else repr(c)[1:-1] for c in text)
+    if len(text) > limit:
+        head = limit * 2 // 3
+        text = f"{text[:head]}...{text[-(limit - head - 3) :]} ({len(text)} characters)"
+    return f"'{text}'"
+
+
 def _finite(text: str, what: str = "a number") -> float:
     """``float(text)``, refusing text that is not a number or not finite."""
     try:
         value = float(text)
     except ValueError:
-        raise InputError(f"'{text.strip()}' is not {what}") from None
+        raise InputError(f"{typed(text)} is not {what}") from None
     if not math.isfinite(value):
-        raise InputError(f"'{text.strip()}' is not a finite number")
+        raise InputError(f"{typed(text)} is not a finite number")
     return value
 
 
@@ -125,13 +155,13 @@ def _quantity(item: str, kind: str, case) -> float:
         value = item.strip()
     else:
         if not math.isfinite(value):
-            raise InputError(f"'{item.strip()}' is not a finite number")
+            raise InputError(f"{typed(item)} is not a finite number")
     try:
         si = to_si(value, kind, case.units)
     except InputError as exc:
         raise InputError(exc.message) from None
     if not math.isfinite(si):  # finite as typed, but overflows once converted
-        raise InputError(f"'{item.strip()}' is too large: not finite in SI units")
+        raise InputError(f"{typed(item)} is too large: not finite in SI units")
     return si
 
 
@@ -170,10 +200,14 @@ def whole_number(maximum: int | None = None, why: str = "") -> CaseParser:
     """
 
     def parse_whole(text: str, case=None) -> int:
+        digits = text.strip().lstrip("+-").lstrip("0")
+        if len(digits) > WHOLE_DIGITS and digits.isdigit():  # before int(): no 4,300-digit text
+            limit = f"the {maximum} allowed" if maximum is not None else f"{WHOLE_DIGITS} digits"
+            raise InputError(f"{typed(text)} is too large: more than {limit}")
         try:
             value = int(text)
         except ValueError:
-            raise InputError(f"'{text.strip()}' is not a whole number") from None
+            raise InputError(f"{typed(text)} is not a whole number") from None
         if maximum is not None and value > maximum:
             reason = f" ({why})" if why else ""
             raise InputError(f"{value} is more than the {maximum} allowed{reason}")
@@ -182,8 +216,12 @@ def whole_number(maximum: int | None = None, why: str = "") -> CaseParser:
     return CaseParser(parse_whole)
 
 
+WHOLE_DIGITS = 15
+"""Most digits of a whole number on the command line (exact as a float: the API's range
+checks convert it)."""
+
 integer = whole_number()
-"""One whole number, any size (the API checks its range)."""
+"""One whole number of at most :data:`WHOLE_DIGITS` digits (the API checks its range)."""
 
 
 def quantity(kind: str, *, to: str | None = None) -> CaseParser:
@@ -205,7 +243,7 @@ def quantity(kind: str, *, to: str | None = None) -> CaseParser:
 
     def parse_quantity(text: str, case) -> float:
         if "," in text:
-            raise InputError(f"give one value, not a list ('{text.strip()}')")
+            raise InputError(f"give one value, not a list ({typed(text)})")
         value = _quantity(text, kind, case)
         if to is None:
             return value
@@ -232,7 +270,7 @@ def quantities(kind: str) -> CaseParser:
     def parse_quantities(text: str, case) -> list[float]:
         items = [item.strip() for item in text.split(",")]
         if any(not item for item in items):
-            raise InputError(f"'{text}' has an empty item")
+            raise InputError(f"{typed(text)} has an empty item")
         return [_quantity(item, kind, case) for item in items]
 
     return CaseParser(parse_quantities, converts=True)
@@ -256,7 +294,7 @@ def lengths(text: str, case) -> list[float]:
     values = []
     for item in (part.strip() for part in text.split(",")):
         if not item:
-            raise InputError(f"'{text}' has an empty item")
+            raise InputError(f"{typed(text)} has an empty item")
         values.append(_quantity(item, "length", case))
     return values
 
@@ -301,8 +339,8 @@ def numbers(text: str, case=None) -> list[float]:
     values = []
     for item in (part.strip() for part in text.split(",")):
         if not item:
-            raise InputError(f"'{text}' has an empty item")
-        values.append(_finite(item, f"a number (in '{text}')"))
+            raise InputError(f"{typed(text)} has an empty item")
+        values.append(_finite(item, f"a number (in {typed(text)})"))
     return values
 
 
@@ -329,9 +367,9 @@ def stiffnesses(text: str, case) -> dict[str, float] | None:
         name, sep, value = item.partition("=")
         name = name.strip()
         if not sep or not name:
-            raise InputError(f"'{item}' is not name=stiffness")
+            raise InputError(f"{typed(item)} is not name=stiffness")
         if name in out:
-            raise InputError(f"formation '{name}' is given twice; give each name once")
+            raise InputError(f"formation {typed(name)} is given twice; give each name once")
         out[name] = _quantity(value, "stiffness", case)
     return out
 
@@ -391,11 +429,10 @@ def frequency_grid(values: Mapping[str, float]) -> np.ndarray:
     InputError
         Under the option at fault: ``fmin <= 0`` (``--fmin``), ``fmax <= fmin`` (``--fmax``,
         or ``--fmin`` when ``--fmax`` is left out), ``df <= 0`` or more than
-        :data:`drillwave.analysis.spectra.MAX_FREQUENCIES` frequencies (``--df``, or the
-        last of ``--fmin``/``--fmax`` given when ``--df`` is left out).
+        :data:`drillwave.limits.MAX_FREQUENCIES` frequencies (``--df``, or the
+        last of ``--fmin``/``--fmax`` given when ``--df`` is left out), a band outside
+        :data:`drillwave.limits.MIN_FREQUENCY_HZ` to :data:`drillwave.limits.MAX_FREQUENCY_HZ`.
     """
-    from drillwave.analysis.spectra import MAX_FREQUENCIES
-
     fmin = values.get("--fmin", DEFAULT_FMIN_HZ)
     fmax = values.get("--fmax", DEFAULT_FMAX_HZ)
     df = values.get("--df", DEFAULT_DF_HZ)
@@ -408,6 +445,10 @@ def frequency_grid(values: Mapping[str, float]) -> np.ndarray:
 
     if fmin <= 0:
         raise InputError(f"must be > 0 Hz, got {fmin:g}", file=CLI, where="--fmin")
+    if fmin < MIN_FREQUENCY_HZ:
+        raise InputError(
+            f"must be at least {MIN_FREQUENCY_HZ:.6g} Hz, got {fmin:.6g}", file=CLI, where="--fmin"
+        )
     if fmax <= fmin:
         raise InputError(
             f"--fmax ({shown('--fmax', fmax)}) must be larger than --fmin "
@@ -417,21 +458,24 @@ def frequency_grid(values: Mapping[str, float]) -> np.ndarray:
         )
     if df <= 0:
         raise InputError(f"must be > 0 Hz, got {df:g}", file=CLI, where="--df")
-    steps = (fmax - fmin) / df  # inf when the band over the step overflows a float
-    if steps >= MAX_FREQUENCIES:  # floor(steps) + 1 > MAX_FREQUENCIES
-        bounds = [flag for flag in ("--fmin", "--fmax") if flag in values]
-        where = bounds[-1] if bounds and "--df" not in values else "--df"
-        if steps < 1e15:
-            many = str(math.floor(steps) + 1)
-        else:
-            many = f"about {steps:.3g}" if math.isfinite(steps) else "over 1e+308"
+    # fmin + k df for k = 0 .. floor((fmax - fmin) / df): the last never beyond fmax
+    steps = (fmax - fmin) / df * (1 + 1e-12)  # inf when it overflows
+    bounds = [flag for flag in ("--fmin", "--fmax") if flag in values]
+    count = check_size(
+        math.floor(steps) + 1 if math.isfinite(steps) else math.inf,
+        MAX_FREQUENCIES,
+        what="frequencies",
+        file=CLI,
+        where=bounds[-1] if bounds and "--df" not in values else "--df",
+        hint="use a larger --df or a narrower band",
+    )
+    if fmax > MAX_FREQUENCY_HZ:
         raise InputError(
-            f"{many} frequencies is more than the {MAX_FREQUENCIES} allowed; use a larger "
-            "--df or a narrower band",
+            f"must be at most {MAX_FREQUENCY_HZ:.6g} Hz, got {fmax:.6g}",
             file=CLI,
-            where=where,
+            where="--fmax" if "--fmax" in values else "--fmin",
         )
-    return np.arange(fmin, fmax + 0.5 * df, df)
+    return np.minimum(fmin + df * np.arange(count), fmax)
 
 
 __all__ = [

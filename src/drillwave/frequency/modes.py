@@ -34,12 +34,18 @@ from scipy.optimize import brentq
 from drillwave.errors import InputError
 from drillwave.frequency.elements import as_line_parameters, check_frequency
 from drillwave.frequency.solve import prepare_chain
+from drillwave.limits import (
+    MAX_FREQUENCY_HZ,
+    MAX_NATURAL_FREQUENCIES,
+    MAX_SWEEP_CELLS,
+    check_size,
+)
 
 _SCAN_PER_SPACING = 32
 _CHUNK = 2048
 _CHUNK_BUDGET = 10_000_000
 """Most elements × frequencies per characteristic-function scan (bounds memory)."""
-_F_LIMIT_HZ = 1.0e6
+_F_LIMIT_HZ = MAX_FREQUENCY_HZ
 
 
 def characteristic(params, frequency_hz, *, motion: str, top, bit, loads: Sequence = ()):
@@ -107,7 +113,10 @@ def natural_frequencies(
     count : int or None
         Number of lowest natural frequencies wanted; None for all up to ``fmax_hz``.
     fmax_hz : float or None
-        Upper limit [Hz]; the result is the lowest ``count`` frequencies not above it.
+        Upper limit [Hz], at most :data:`drillwave.limits.MAX_FREQUENCY_HZ`; the result is the
+        lowest ``count`` frequencies not above it. Without ``count`` the search up to it may find
+        about :data:`drillwave.limits.MAX_NATURAL_FREQUENCIES` roots and scan
+        :data:`drillwave.limits.MAX_SWEEP_CELLS` elements × frequencies.
     loads : sequence of LumpedLoad
         Lumped masses and springs (their dampers are dropped).
     """
@@ -118,10 +127,31 @@ def natural_frequencies(
         raise InputError(f"count must be a whole number >= 1 (got {count!r})", parameter="count")
     if fmax_hz is not None:
         check_frequency(fmax_hz)
+        if float(fmax_hz) > MAX_FREQUENCY_HZ:
+            raise InputError(
+                f"fmax_hz must be at most {MAX_FREQUENCY_HZ:.6g} Hz, got {float(fmax_hz):.6g}",
+                parameter="fmax_hz",
+            )
     loads = tuple(loads)
     df = _frequency_scale(p, loads) / _SCAN_PER_SPACING
     if fmax_hz is not None:
         limit = float(fmax_hz)
+        if count is None:  # the scan runs to fmax_hz: the roots, elements x scanned frequencies
+            check_size(
+                limit / (df * _SCAN_PER_SPACING),
+                MAX_NATURAL_FREQUENCIES,
+                what=f"natural frequencies below {limit:.6g} Hz (an estimate)",
+                parameter="fmax_hz",
+                hint="ask for a lower highest frequency",
+            )
+            check_size(
+                p.n_elements * (limit / df),
+                MAX_SWEEP_CELLS,
+                what=f"elements x frequencies to scan for natural frequencies up to "
+                f"{limit:.6g} Hz ({p.n_elements} elements, steps of {df:.3g} Hz)",
+                parameter="fmax_hz",
+                hint="ask for a lower highest frequency",
+            )
     else:  # modes are spaced about 1/(2τ); a wide margin for strongly non-uniform strings
         limit = min(_F_LIMIT_HZ, 64.0 * (count + 1) * df * _SCAN_PER_SPACING)
 

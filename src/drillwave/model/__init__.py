@@ -5,7 +5,7 @@ a :class:`StringModel` in SI: the grid, the line of the motion, the attachments 
 the damping sources and the wall friction, and the case's sources.
 """
 
-from drillwave.model.depths import check_bit_depths
+from drillwave.model.depths import check_bit_depths, check_sweep_size, estimated_elements
 from drillwave.model.friction import (
     FrictionFactors,
     WallFriction,
@@ -49,6 +49,8 @@ __all__ = [
     "build_model",
     "case_and_depth",
     "check_bit_depths",
+    "check_sweep_size",
+    "estimated_elements",
     "models_for_depths",
     "nozzle_pressure_drop_pa",
     "operating_mode",

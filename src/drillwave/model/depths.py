@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.limits import MAX_BIT_DEPTHS, MAX_SWEEP_CELLS, check_size
 from drillwave.units import MD_TOLERANCE, from_si
 
 
@@ -21,7 +22,8 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
     ----------
     case : drillwave.case.Case
     bit_depths_m : float or array_like
-        Bit depths [m]: one, or a non-empty list. Each must lie deeper than the components
+        Bit depths [m]: one, or a non-empty list of at most
+        :data:`drillwave.limits.MAX_BIT_DEPTHS`. Each must lie deeper than the components
         below the top drill pipe and not beyond the well path's last MD (by more than
         :data:`drillwave.units.MD_TOLERANCE` × the MD: float round-off, which the grid builder
         places at the last MD).
@@ -42,6 +44,13 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
         ) from None
     if depths.ndim != 1 or depths.size == 0:
         raise InputError("give one or more bit depths [m]", parameter=parameter)
+    check_size(
+        depths.size,
+        MAX_BIT_DEPTHS,
+        what="bit depths",
+        parameter=parameter,
+        hint="sweep fewer depths (each is a grid and a solve of its own)",
+    )
     if not np.all(np.isfinite(depths)):
         raise InputError("bit depths must be finite numbers [m]", parameter=parameter)
     last = float(survey.md_m[-1])
@@ -74,3 +83,63 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
                 parameter=parameter,
             )
     return depths
+
+
+def estimated_elements(case, bit_depth_m: float) -> float:
+    """About how many grid elements the string has at a bit depth (before building it).
+
+    ``bit_depth / element_length`` plus one per component (each is cut into whole elements);
+    tool joints modelled as elements add a few more, so this is a lower estimate.
+
+    Parameters
+    ----------
+    case : drillwave.case.Case
+    bit_depth_m : float
+        Bit depth [m].
+
+    Returns
+    -------
+    float
+    """
+    return float(bit_depth_m) / case.grid.element_length + len(case.string)
+
+
+def check_sweep_size(
+    case,
+    depths_m,
+    frequency_count: int,
+    *,
+    parameter: str = "bit_depths_m",
+    what: str = "bit depths",
+) -> None:
+    """Refuse a sweep whose elements × frequencies × depths exceed
+    :data:`drillwave.limits.MAX_SWEEP_CELLS`, from the estimate, before any grid is built.
+
+    Parameters
+    ----------
+    case : drillwave.case.Case
+    depths_m : array_like, shape (nd,)
+        The bit depths of the sweep [m] (checked by :func:`check_bit_depths`), one per solve
+        (a formation sweep repeats its one depth per formation).
+    frequency_count : int
+        Frequencies of each solve.
+    parameter : str
+        The argument named in the error (the one that makes the sweep large).
+    what : str
+        What ``depths_m`` counts, for the message (``bit depths``, ``formations``).
+
+    Raises
+    ------
+    InputError
+        ``<cells> elements x frequencies x <what> ... is more than the 500000000 allowed``.
+    """
+    depths = np.atleast_1d(np.asarray(depths_m, dtype=float))
+    elements = sum(estimated_elements(case, d) for d in depths)
+    check_size(
+        elements * int(frequency_count),
+        MAX_SWEEP_CELLS,
+        what=f"elements x frequencies x {what} (about {elements / max(depths.size, 1):.0f} "
+        f"elements, {int(frequency_count)} frequencies, {depths.size} {what})",
+        parameter=parameter,
+        hint="use fewer frequencies or fewer depths",
+    )

@@ -36,6 +36,7 @@ from drillwave.analysis.coulomb import (
 from drillwave.case import Case, as_case
 from drillwave.errors import InputError
 from drillwave.frequency.greens import greens_function
+from drillwave.limits import MAX_PLACEMENT_POINTS, check_size
 from drillwave.model import AotTool, aot_node, check_bit_depths, models_for_depths
 from drillwave.results import Result
 from drillwave.string.builder import well_survey
@@ -382,7 +383,8 @@ def aot(
         at/above the surface (``aot_distances_m``); a bad bit depth (``bit_depths_m``); a
         force ≤ 0 (``force_n``); ``move='with_shock_sub'`` without a shock sub below the AOT;
         ``force_model='pair'`` without a shock sub below the AOT or with ``move='source'``
-        (the shock sub would stay behind); an unknown ``amplitude``.
+        (the shock sub would stay behind); an unknown ``amplitude``; more bit depths × distances
+        than :data:`drillwave.limits.MAX_PLACEMENT_POINTS`.
     """
     case = as_case(case)
     rule, reference = criterion_of(case, criterion, reference_length_m)
@@ -462,6 +464,13 @@ def aot(
                 f"{shallowest:.2f} m; distances must be below every bit depth",
                 parameter="aot_distances_m",
             )
+    check_size(
+        depths.size * distances.size,
+        MAX_PLACEMENT_POINTS,
+        what=f"map points ({depths.size} bit depths x {distances.size} AOT distances)",
+        parameter="bit_depths_m" if aot_distances_m is None else "aot_distances_m",
+        hint="give fewer bit depths or distances",
+    )
     rows = []
     previous = None
     window = 0.0
