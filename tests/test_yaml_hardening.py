@@ -213,11 +213,6 @@ def _load_case_outcome(path: Path, seconds: float) -> BaseException | None:
     return outcome[0]
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="drillwave.case._load_file (owned by hardening-values) still reads with "
-    "path.read_text; it switches to read_case_text + load_yaml_text",
-)
 def test_load_case_refuses_a_fifo_without_blocking(tmp_path):
     fifo = tmp_path / "case.yaml"
     os.mkfifo(fifo)

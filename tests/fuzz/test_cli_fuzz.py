@@ -1,0 +1,85 @@
+"""Property-based test of the command line (issue 11): whatever the mutated case or survey,
+every run exits 0 or 2, never 1 or by a signal, within the time bound and under the memory
+cap, with nothing but ``error:``/``warning:`` lines on stderr (fuzz_harness documents the
+contract, the runner and the mutation families).
+
+Independent source: the command line's documented contract (exit statuses and the one-line
+errors of ``drillwave --help``). There is no tolerance: a run keeps the contract or not.
+
+CI runs a bounded, reproducible sample (``derandomize=True``: the same examples every run,
+about 60 runs of 0.1-1 s each); ``tests/fuzz/campaign.py`` runs the long campaign. A family
+whose failures lie in code other engineers own is marked ``xfail(strict=True)`` with the
+owner in the reason, so that the mark must go when the fix lands.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import pytest
+from hypothesis import HealthCheck, Phase, given, settings
+from hypothesis import strategies as st
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import fuzz_harness as fh  # noqa: E402
+
+EXAMPLES = 8
+"""Examples per mutation family in CI (6 case families and 3 survey families)."""
+
+CI_SETTINGS = settings(
+    max_examples=EXAMPLES,
+    derandomize=True,  # the same examples on every run: CI is reproducible
+    database=None,
+    deadline=None,
+    phases=[Phase.explicit, Phase.generate],  # no shrinking: each step is a process
+    suppress_health_check=list(HealthCheck),
+)
+
+XFAIL: dict[str, str] = {}
+"""Family -> the reason its CI sample still fails outside this engineer's files (owner)."""
+
+
+def _family(name: str):
+    marks = [pytest.mark.xfail(strict=True, reason=XFAIL[name])] if name in XFAIL else []
+    return pytest.param(name, marks=marks, id=name)
+
+
+@pytest.fixture(scope="module")
+def runner():
+    with fh.Runner() as worker:
+        yield worker
+
+
+@pytest.mark.parametrize("family", [_family(name) for name in fh.CASE_FAMILIES])
+def test_mutated_cases_keep_the_contract(runner, family):
+    @CI_SETTINGS
+    @given(st.data())
+    def one(data):
+        _, text = data.draw(fh.CASE_FAMILIES[family], label="case")
+        verb = data.draw(st.sampled_from(fh.CASE_VERBS), label="verb")
+        outcome = fh.run_case(runner, text, verb)
+        assert not outcome.problems(), outcome.report()
+
+    one()
+
+
+@pytest.mark.parametrize("family", [_family(name) for name in fh.SURVEY_FAMILIES])
+def test_mutated_surveys_keep_the_contract(runner, family):
+    @CI_SETTINGS
+    @given(st.data())
+    def one(data):
+        name, content = data.draw(fh.SURVEY_FAMILIES[family], label="survey")
+        verb = data.draw(st.sampled_from(fh.SURVEY_VERBS), label="verb")
+        outcome = fh.run_survey(runner, name, content, verb)
+        assert not outcome.problems(), outcome.report()
+
+    one()
+
+
+def test_files_that_are_not_files_keep_the_contract(runner):
+    # a FIFO would block forever and /dev/zero fill the memory: 10 s is ample for a refusal
+    for argv, label in fh.special_files(runner):
+        outcome = runner.run(argv, input_text=label, timeout_s=10)
+        assert not outcome.problems(), outcome.report()
+        assert outcome.code == 2
