@@ -26,8 +26,9 @@ import fuzz_harness as fh  # noqa: E402
 def _campaign(runner, family: str, examples: int, seed_value: int) -> tuple[int, list[dict]]:
     failures: list[dict] = []
     count = 0
-    strategy = fh.CASE_FAMILIES[family] if family in fh.CASE_FAMILIES else fh.SURVEY_FAMILIES[family]
-    verbs = fh.CASE_VERBS if family in fh.CASE_FAMILIES else fh.SURVEY_VERBS
+    is_case = family in fh.CASE_FAMILIES
+    strategy = fh.CASE_FAMILIES[family] if is_case else fh.SURVEY_FAMILIES[family]
+    verbs = fh.CASE_VERBS if is_case else fh.SURVEY_VERBS
 
     @seed(seed_value)
     @settings(
@@ -42,7 +43,7 @@ def _campaign(runner, family: str, examples: int, seed_value: int) -> tuple[int,
         nonlocal count
         document = data.draw(strategy)
         verb = data.draw(st.sampled_from(verbs))
-        if family in fh.CASE_FAMILIES:
+        if is_case:
             outcome = fh.run_case(runner, document[1], verb)
         else:
             outcome = fh.run_survey(runner, document[0], document[1], verb)
