@@ -235,3 +235,29 @@ def test_utf16_case_text_is_read(tmp_path):
     path.write_bytes((CASES / "vibounce.yaml").read_text().encode("utf-16"))  # with a BOM
     text = read_case_text(path, source="case.yaml")
     assert load_yaml_text(text, source="case.yaml")["name"] == "vibounce"
+
+
+def _cli_stderr(argv, capsys) -> tuple[int, list[str]]:
+    from drillwave.cli.command import main
+
+    code = main(argv)
+    return code, capsys.readouterr().err.splitlines()
+
+
+def test_command_line_prints_forged_keys_on_their_own_line(tmp_path, capsys):
+    # the issue: a YAML key "a\nb" forged a second error line; every line the command line
+    # prints must be one of its own error lines
+    text = (CASES / "vibounce.yaml").read_text() + '"x\\nerror: forged": 1\n'
+    path = tmp_path / "case.yaml"
+    path.write_text(text)
+    code, lines = _cli_stderr(["check", str(path)], capsys)
+    assert code == 2 and lines and all(line.startswith("error: ") for line in lines)
+    assert not any(line.startswith("error: forged") for line in lines)
+    assert any("x\\nerror: forged" in line for line in lines)
+
+
+def test_command_line_refuses_an_alias_bomb_in_one_short_line(tmp_path, capsys):
+    path = tmp_path / "bomb.yaml"
+    path.write_text((CASES / "vibounce.yaml").read_text() + _laughs(9) + "extra: *a8\n")
+    code, lines = _cli_stderr(["check", str(path)], capsys)
+    assert code == 2 and len(lines) == 1 and len(lines[0]) < 300
