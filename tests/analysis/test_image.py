@@ -145,6 +145,21 @@ def test_json_keys_and_types(laboratory):
     assert frame.attrs["features_m"] == data["features_m"]
 
 
+def test_invert_end_to_end_fast():
+    rec = laboratory_string(duration_s=20.0, seed=2)
+    result = image(rec, method="invert", n_cells=48)
+    data = result.to_json()
+    assert data["method"] == "invert"
+    assert len(data["distance_m"]) == len(data["impedance_relative"]) == 48
+    assert data["impedance_relative"][0] == pytest.approx(1.0)
+    # the collar step (ratio 6.9) is the inversion's largest; a 48-cell model of 5750 m has
+    # 120 m cells: within the 190 m of the issue
+    big = max(result.features, key=lambda f: f.impedance_ratio or 0.0)
+    assert big.distance_m == pytest.approx(4500.0, abs=LAB_TOLERANCE_M)
+    assert big.impedance_ratio > 2.0
+    assert "relative_misfit" in data and isinstance(data["n_iterations"], int)
+
+
 def test_map_of_a_hammer_blow_on_the_beam():
     result = image(synthetic="beam-axial", method="map")
     assert result.source == "<synthetic:beam-axial>"

@@ -27,8 +27,10 @@ Methods (``method=``)
 ``deconvolution``
     The impulse response by Tikhonov-regularised least-squares deconvolution of the record
     itself (λ by generalised cross-validation,
-    :func:`drillwave.imaging.mapping.deconvolution_image`), tapered at the input's band; the
-    system is taken at rest before the record when the input starts at zero.
+    :func:`drillwave.imaging.mapping.deconvolution_image`, no taper: the regularisation
+    keeps the unexcited band's noise down); the system is taken at rest before the record
+    when the input starts at zero. A stuck bit makes the response a spring's, which never
+    decays: the last lags of the deconvolution absorb it, beyond the image's reach.
 
 Every image is mapped to distance by ``d = c t / 2`` (two-way travel time to one-way
 distance, :func:`drillwave.imaging.mapping.time_space_map`) and normalised by its direct
@@ -376,7 +378,7 @@ def _other(rec: Record, method: str, c: float, lag_s: float):
     at_rest = abs(rec.input[0]) <= 1e-6 * float(np.max(np.abs(rec.input)))
     try:
         picture = mapping.deconvolution_image(
-            rec, wave_speed_m_s=c, bandwidth_hz=band, max_lag_s=lag_s, at_rest=at_rest
+            rec, wave_speed_m_s=c, max_lag_s=lag_s, at_rest=at_rest
         )
     except InputError as exc:
         if exc.parameter != "max_lag_s":
