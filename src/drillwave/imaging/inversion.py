@@ -34,6 +34,16 @@ what the uniform string cannot, whatever the record's units, length and level. T
 is the adjoint of the discrete scheme (never finite differences); the optimiser is
 :func:`scipy.optimize.minimize` with L-BFGS-B and the ``bounds`` on ``Z/Z_1``.
 
+Continuation in time: the fit runs on growing windows of the record, the first
+:data:`CONTINUATION_START` two-way travel times long, each next :data:`CONTINUATION_GROWTH`
+times longer, the last the whole record, each starting from the fit before. The early data
+hold each reflection once; the later ones its multiples and the string's resonances, whose
+misfit from a uniform start has many local minima (a 100 s lossless record fitted at once
+stays at the uniform string). In each window ``λ`` follows the rule on that window, the
+objective is divided by its value at the window's start (so that ``tolerance`` is relative)
+and the fit ends at convergence, at ``max_iterations`` or when it stalls
+(:data:`STALL_ITERATIONS`).
+
 Steps (:func:`find_steps`): the runs of interfaces where ``θ`` changes by more than
 :data:`STEP_CELL_CHANGE` per cell in one direction, kept when their total change is at least
 ``ln`` :data:`STEP_MIN_RATIO`; each reported at the change-weighted mean of its interfaces.
@@ -503,7 +513,8 @@ def invert_impedance(
         if regularisation == "none":
             problem.weight = 0.0
         elif weight is None:
-            problem.weight = WEIGHT_FACTOR[regularisation] * start_data
+            uniform, *_ = problem.data_misfit(np.zeros(n), kappa_fixed)
+            problem.weight = WEIGHT_FACTOR[regularisation] * uniform
         else:
             problem.weight = weight
         problem.normal = 1.0 / max(start_data, 1e-300)  # J / J_start: ftol relative to it
