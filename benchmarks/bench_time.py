@@ -5,11 +5,14 @@ Jobs (targets from issue 8, real time over the target's factor):
 - the whole chain at 30 ft cells: the stiff PI of Fig. 5.9 (Table 5.2's top drive, VFD,
   filters and delays) on the Stribeck bit of Table 5.3 — ≥ 3000× real time (≤ 40 ms);
 - the same at 1 m cells — ≥ 100× real time (≤ 1.2 s);
+- the 30 ft job with the material damping as relaxation mechanisms (the default) against the
+  same with the earlier viscous conversion (no memory torques): the cost of the memory;
 - the kernel with a speed-driven top against a NumPy implementation of the same scheme that
   vectorises over the cells and loops over the steps in Python (the way published MATLAB
   models are written) — ≥ 30×. The baseline is timed over 12 s of the 120 s and scaled by 10
   (``baseline_scale``); :func:`numpy_run` reproduces the kernel's bit speed to round-off
-  (``python benchmarks/bench_time.py`` prints the difference and the real-time factors).
+  (``python benchmarks/bench_time.py`` prints the difference and the real-time factors);
+  both run the viscous conversion, which :func:`numpy_run` mirrors.
 
 Compilation happens in the harness's warm-up call (and is cached on disk by numba).
 """
@@ -33,10 +36,10 @@ BASELINE_SHARE = 10  # the NumPy baseline runs DURATION / BASELINE_SHARE and is 
 SPEED = 2 * math.pi  # 60 rpm [rad/s]
 
 
-def _inputs(cell_length_m: float | None):
+def _inputs(cell_length_m: float | None, material_damping: str = "relaxation"):
     case = load_case("stickslip")
     model = build_model(case, motion="torsional")
-    line = time_line(model, cell_length_m=cell_length_m)
+    line = time_line(model, cell_length_m=cell_length_m, material_damping=material_damping)
     rock = case.bit_rock
     law = BitLaw(a=rock.a, b=rock.b, c=rock.c, cutoff_speed_rad_s=rock.cutoff_speed)
     return case, line, law
@@ -47,8 +50,8 @@ def _setpoint(line, duration):
     return SPEED * np.minimum(line.chain_times(duration) / 1.0, 1.0)
 
 
-def _chain_job(cell_length_m: float | None):
-    case, line, law = _inputs(cell_length_m)
+def _chain_job(cell_length_m: float | None, material_damping: str = "relaxation"):
+    case, line, law = _inputs(cell_length_m, material_damping)
     chain = pack_chain(
         case.top_drive, case.controllers["stiff"], line.chain_dt_s(), line.top_mobility
     )
@@ -134,7 +137,7 @@ def numpy_run(line, duration: float, law: BitLaw) -> dict:
 
 
 def _speed_jobs():
-    _, line, law = _inputs(None)
+    _, line, law = _inputs(None, "viscous")  # numpy_run has no relaxation mechanisms
     setpoint = _setpoint(line, DURATION)
 
     def kernel():
@@ -153,6 +156,12 @@ def benchmarks() -> list[Benchmark]:
             name="time: stickslip 120 s, 30 ft cells, stiff PI chain + bit",
             run=_chain_job(None),
             target_s=DURATION / 3000,
+        ),
+        Benchmark(
+            name="time: stickslip 120 s, 30 ft cells, chain + bit, relaxation damping",
+            run=_chain_job(None),
+            baseline=_chain_job(None, "viscous"),
+            baseline_name="the same with the loss factors as viscous dampers (no memory)",
         ),
         Benchmark(
             name="time: stickslip 120 s, 1 m cells, stiff PI chain + bit",
@@ -192,7 +201,7 @@ if __name__ == "__main__":  # the figures of the issue, and the baseline's agree
     print(
         f"speed top: kernel {t_kernel * 1e3:.1f} ms, NumPy {t_base:.2f} s: {t_base / t_kernel:.0f}x"
     )
-    _, line, law = _inputs(None)
+    _, line, law = _inputs(None, "viscous")
     ref = numpy_run(line, 10.0, law)
     run = run_line(
         line,

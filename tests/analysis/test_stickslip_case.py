@@ -1,7 +1,13 @@
 """The embedded ``stickslip`` case against Shor (2016) §5.6: what its calibrated constants
-(bit_rock.cutoff_speed 0.09 rpm, bit_rock.bha_inertia 100 kg·m², the impedance-matching torque
+(bit_rock.cutoff_speed 0.2 rpm, bit_rock.bha_inertia 100 kg·m², the impedance-matching torque
 filters 1 s / 1 s; docs/models/control.md, "Calibration of the stickslip case") make the
 compiled wave solver and the top-drive chain do over the 120 s of §5.6.5.
+
+The time-domain string damps as the frequency domain's loss factors do (relaxation mechanisms,
+ζ ≈ η/2 at every mode; docs/models/time-domain.md, "Material damping"): the stick-slip mode's
+damping ratio is 0.0047 (the frequency domain's 0.0051), where the earlier viscous conversion
+gave it 0.027. The cutoff was recalibrated for it (0.09 → 0.2 rpm) and the numbers below were
+re-measured.
 
 The stick-slip of this model is a limit cycle next to a stable steady rotation, so single runs
 are chaotic: every time-domain check runs at the two cell lengths the issue names (30 ft, the
@@ -17,7 +23,7 @@ import numpy as np
 import pytest
 
 import drillwave as dw
-from drillwave.analysis.metrics import RPM, rms_above_hz
+from drillwave.analysis.metrics import RPM
 from drillwave.analysis.simulate import simulate
 from drillwave.control.controllers import Controller
 
@@ -31,7 +37,8 @@ LAST_30_S = (90.0, 120.0)
 """The window of the issue's stuck-fraction bound."""
 
 ENDING = ("tuned", "tuned-off-bottom", "second-order", "matching-25", "matching-50", "matching-100")
-"""Controllers that end the stick-slip at both cell lengths (matching-10 does not reliably)."""
+"""Controllers that end the stick-slip at both cell lengths (matching-10 does not: it sticks
+0.47/0.44 over the last 30 s, as the stiff PI)."""
 
 
 @pytest.fixture(scope="module")
@@ -65,19 +72,14 @@ def _last_stuck_s(run):
     return float(run.time_s[stuck].max()) if stuck.any() else 0.0
 
 
-def _noise(run, start, end):
-    keep = _window(run, start, end)
-    return rms_above_hz(run.time_s[keep], run.vfd_torque_nm[keep])
-
-
 @pytest.mark.parametrize("label", CELLS)
 def test_stiff_pi_sticks_and_slips_for_the_whole_120_s(runs, label):
     """Shor (2016) §5.6.5, Fig. 5.19: the stiff PI (38000/100000) "gives clear stick slip while
     maintaining a constant surface RPM" over 120 s. The issue's bound: stuck fraction > 0.1 over
-    the last 30 s (the metrics' default window); measured 0.48 at both cell lengths. Every 30 s
-    window sticks (measured ≥ 0.42), so it is a sustained cycle, not a decaying transient;
+    the last 30 s (the metrics' default window); measured 0.48 and 0.45 at 30 and 15 ft. Every
+    30 s window sticks (measured ≥ 0.41), so it is a sustained cycle, not a decaying transient;
     the bit never turns backwards by more than the stuck threshold (1 rpm); the surface holds
-    60 rpm within 10 % after 5 s (measured within 2.6 %)."""
+    60 rpm within 10 % after 5 s (measured within 1.3 %)."""
     run = runs["stiff", label]
     assert run.stable
     assert run.metrics.window_s == pytest.approx(LAST_30_S)
@@ -93,8 +95,8 @@ def test_stiff_pi_sticks_and_slips_for_the_whole_120_s(runs, label):
 @pytest.mark.parametrize(
     "bit_rock",
     [
-        {"cutoff_speed": "0.081 rpm"},
-        {"cutoff_speed": "0.099 rpm"},
+        {"cutoff_speed": "0.18 rpm"},
+        {"cutoff_speed": "0.22 rpm"},
         {"bha_inertia": "75 kg*m^2"},
         {"bha_inertia": "125 kg*m^2"},
     ],
@@ -102,9 +104,9 @@ def test_stiff_pi_sticks_and_slips_for_the_whole_120_s(runs, label):
 )
 def test_the_stick_slip_survives_small_changes_of_the_calibrated_constants(case, label, bit_rock):
     """The calibration is not a knife edge: ±10 % on the cutoff and ±25 % on the BHA inertia
-    keep the stiff PI sticking over the last 30 s (measured 0.43-0.56; bound the issue's 0.1).
-    Over 10 cell lengths × ramp and step set points the stiff PI kept sticking in 20/20 runs
-    at 0.08 and 0.09 rpm and 19/20 at 0.1 rpm (the note's table)."""
+    keep the stiff PI sticking over the last 30 s (measured 0.41-0.48; bound the issue's 0.1).
+    Over the sweep of docs/models/control.md the stiff PI sticks from 0.12 to 0.5 rpm (0.21 at
+    0.5 rpm, none at 1 rpm)."""
     run = simulate(
         case.replace(bit_rock=bit_rock),
         bit="on",
@@ -117,9 +119,10 @@ def test_the_stick_slip_survives_small_changes_of_the_calibrated_constants(case,
 def test_the_old_cutoff_of_1_rpm_does_not_sustain_stick_slip(case):
     """Why the cutoff is not 1 rpm: its static torque law(1 rpm) = 4958 N·m is only 18 % above
     the 4204 N·m at 60 rpm; the bit sticks while the string first winds up, then the law's
-    rising branch (b − a/ω² = 27.5 N·m·s/rad at 60 rpm, a damping ratio of 0.035 of the
-    stick-slip mode) damps the cycle out: no stuck sample after 10 s (measured: the last at
-    2.1 s) and a stick-slip index below 0.05 over the last 30 s (measured 0.002)."""
+    rising branch (b − a/ω² = 27.5 N·m·s/rad at 60 rpm, a damping ratio of about 0.035 of the
+    stick-slip mode, against the string's own 0.005) damps the cycle out: no stuck sample after
+    10 s (measured: the last at 2.1 s) and a stick-slip index below 0.05 over the last 30 s
+    (measured 0.005-0.006)."""
     run = simulate(
         case.replace(bit_rock={"cutoff_speed": "1 rpm"}), bit="on", duration_s=DURATION_S
     )
@@ -132,7 +135,7 @@ def test_off_bottom_the_stiff_pi_swings_the_bit_between_zero_and_120_rpm(case, l
     """Shor (2016) Fig. 5.8a: off bottom (free bit) the stiff PI holds 60 rpm at the surface
     while the bit fluctuates from 0 to 120 rpm (a free end doubles the incident speed wave). With
     the calibrated BHA inertia at the bit: in the first 10 s the bit comes within 15 rpm of
-    stopping and peaks at 100-130 rpm (measured 0 and 115 rpm at both cell lengths)."""
+    stopping and peaks at 100-130 rpm (measured 0 and 118 rpm at both cell lengths)."""
     run = simulate(case, bit="off", duration_s=12.0, cell_length_m=CELLS[label])
     first = run.time_s < 10.0
     w = run.bit_rad_s[first] / RPM
@@ -145,7 +148,7 @@ def test_the_stick_slip_on_bottom_is_slower_than_the_free_bit_oscillation(case, 
     """Shor (2016) §5.6.1: "the change in stick slip frequency, shifting from a higher frequency
     when the bit is free to a lower frequency when the bit is on bottom"; §5.6.2 tunes the
     on-bottom PI (Fig. 5.12, 850/1061.65) to 1.25 rad/s = 0.199 Hz, "closer to the frequency
-    exhibited by the bit on bottom". Measured: 0.174/0.167 Hz on bottom, 0.222/0.225 Hz off
+    exhibited by the bit on bottom". Measured: 0.188/0.186 Hz on bottom, 0.228/0.226 Hz off
     bottom (30/15 ft); bound: on bottom lower, and within 25 % of 0.199 Hz."""
     on = runs["stiff", label].metrics.dominant_frequency_hz
     off = simulate(
@@ -160,48 +163,37 @@ def test_the_stick_slip_on_bottom_is_slower_than_the_free_bit_oscillation(case, 
 def test_tuned_second_order_and_matching_controllers_end_the_stick_slip(runs, label, name):
     """Shor (2016) §5.6.5, Figs. 5.20-5.24: the tuned PI, the second-order PI and impedance
     matching mitigate the stick-slip the stiff PI keeps. Bounds: the bit's last stuck instant
-    before 90 s (measured 9-57 s), no stuck sample over the last 30 s (stiff: 0.48), and a
-    stick-slip index there below 0.3 (measured 0.04-0.16) — 0.4 for 100 % matching, whose
-    torque noise shakes the bit (measured 0.24-0.26)."""
+    before 30 s (measured 3.5-8.3 s), no stuck sample over the last 30 s (stiff: 0.48), and a
+    stick-slip index there below 0.1 (measured at most 0.001)."""
     run = runs[name, label]
     assert run.stable
-    assert _last_stuck_s(run) < 90.0
+    assert _last_stuck_s(run) < 30.0
     assert _stuck(run, *LAST_30_S) == 0.0
-    bound = 0.4 if name == "matching-100" else 0.3
-    assert run.metrics.stick_slip_index < bound
+    assert run.metrics.stick_slip_index < 0.1
 
 
 @pytest.mark.parametrize("label", CELLS)
-def test_strong_matching_ends_the_stick_slip_sooner_than_the_tuned_pis(runs, label):
-    """Shor (2016) §5.6.5: with 50 % matching "performance can be greatly improved", with 100 %
-    "improved further"; §5.6.4: "with 50% or 100% impedance matching, stick-slip oscillations
-    attenuate almost immediately". Measured last stuck instants: matching-50 9 s, matching-100
-    14 s, against 36-57 s for the tuned and the second-order PI; bound: both matching controllers
-    end the sticking before either PI, and within 30 s."""
-    pis = min(_last_stuck_s(runs[n, label]) for n in ("tuned", "second-order"))
+def test_strong_matching_ends_the_stick_slip_almost_immediately(runs, label):
+    """Shor (2016) §5.6.4: "with 50% or 100% impedance matching, stick-slip oscillations
+    attenuate almost immediately". Measured last stuck instants: matching-50 5.3 s, matching-100
+    8.3 s (both cell lengths); bound 15 s. Not reproduced, and not asserted: that they end it
+    sooner than the tuned PIs (§5.6.5) — with the string's own damping the tuned and the
+    second-order PI end it at 4.0 and 4.7 s, matching-25 at 3.9 s."""
     for name in ("matching-50", "matching-100"):
-        last = _last_stuck_s(runs[name, label])
-        assert last < pis
-        assert last < 30.0
+        assert _last_stuck_s(runs[name, label]) < 15.0
 
 
 @pytest.mark.parametrize("label", CELLS)
-def test_full_matching_keeps_more_vfd_noise_than_25_percent(case, runs, label):
-    """Shor (2016) Fig. 5.24 and §5.7.3.2: 100 % matching injects high-frequency noise into the
-    VFD torque that "remains and does not attenuate with time", while 25 % injects "little or no
-    high frequency noise". Over the last 30 s the VFD torque's RMS above 1 Hz of matching-100
-    exceeds 10× that of matching-25 (measured 5105/105 and 5764/242 N·m at 30/15 ft) and
-    matching-50's (291/307 N·m); it does not decay (90-120 s at least half of 60-90 s;
-    measured 1.5: it grows, R = 1.07 at 3.5 Hz outweighing the string's damping there); and
-    within the 120 s it is noise, not the limiter: the VFD torque stays below Table 5.2's
-    40 kN·m (measured 31 kN·m; over 600 s it reaches the limit after about 3 minutes, while
-    matching-50's noise decays to 110 N·m, the note's table)."""
-    full = runs["matching-100", label]
-    noise = full.metrics.vfd_torque_rms_above_1hz_nm
-    assert noise > 10.0 * runs["matching-25", label].metrics.vfd_torque_rms_above_1hz_nm
-    assert noise > 10.0 * runs["matching-50", label].metrics.vfd_torque_rms_above_1hz_nm
-    assert noise > 0.5 * _noise(full, 60.0, 90.0)
-    assert np.abs(full.vfd_torque_nm).max() < case.top_drive.vfd.torque_limit - 1000.0
+def test_the_case_observer_leaves_little_vfd_noise(runs, label):
+    """With the case's first-order 1 s / 1 s observer and the string's own damping, the 100 %
+    top's reflectivity above 1 (at most 1.066, at 3.5 Hz) is outweighed by the string's damping
+    there (ζ ≈ 0.006-0.007, modes 3-5): the VFD torque's RMS above 1 Hz over the last 30 s is
+    small for every fraction (measured 1, 2 N·m for 50, 100 %; bound 100 N·m) and the VFD torque
+    stays well below Table 5.2's 40 kN·m (measured 17.7 kN·m at 100 %). Fig. 5.24's lasting
+    noise of 100 % matching needs the second-order observer (next test)."""
+    for name in ("matching-25", "matching-50", "matching-100"):
+        assert runs[name, label].metrics.vfd_torque_rms_above_1hz_nm < 100.0
+    assert np.abs(runs["matching-100", label].vfd_torque_nm).max() < 30000.0
 
 
 def test_reflectivity_orders_the_controllers_as_section_5_6_5(case):
@@ -238,16 +230,19 @@ def test_reflectivity_orders_the_controllers_as_section_5_6_5(case):
 def test_a_second_order_observer_is_not_adopted_in_the_time_domain(case, label):
     """Why the case keeps the first-order 1 s torque low pass although ``low_pass_order: 2``
     with 0.45 s gives Fig. 5.37's shapes (R peaks 1.21 and 1.48 at 0.77 Hz; the frequency
-    test in tests/analysis/test_controllers.py): its R > 1 extends over the string's second
-    mode (R 1.12 and 1.27 at 1.3 Hz), whose damping ratio in the time domain is 0.0019
-    (docs/models/control.md, "Damping"), so 50 % matching grows a 1.3 Hz oscillation that
-    sticks the bit again (stuck fraction over the last 30 s measured 0.21 at both cell
-    lengths; bound > 0.1, the stiff PI's criterion) and 100 % drives the VFD torque to Table
-    5.2's 40 kN·m limit (measured 40 kN·m at both; bound within 1 kN·m of it)."""
+    test in tests/analysis/test_controllers.py). With the string's own damping (relaxation
+    mechanisms) 25 % and 50 % now end the stick-slip with it (last stuck 3.9 and 5.4 s,
+    measured; bound: none stuck over the last 30 s), and 100 % keeps far more VFD noise above
+    1 Hz than 25 %, as Fig. 5.24 has it (measured 36.6/37.0 kN·m against 19 N·m; bound 10×).
+    But its R > 1 extends over the string's second mode (R 1.27 at 1.31 Hz), whose damping
+    ratio is 0.0057 in the time domain (0.0054 in the frequency domain, modal strain energy):
+    the 1.31 Hz oscillation grows until the VFD torque reaches Table 5.2's 40 kN·m limit and the
+    bit turns backwards (measured −72 rpm at both cell lengths; bounds: within 1 kN·m of the
+    limit, below −10 rpm)."""
     spec = {"kind": "impedance_matching", "kp": 38000, "ki": 100000, "high_pass": 1.0}
     order2 = {**spec, "low_pass": 0.45, "low_pass_order": 2}
     trial = case.replace(
-        controllers={f"order2-{p}": {**order2, "fraction": p / 100} for p in (50, 100)}
+        controllers={f"order2-{p}": {**order2, "fraction": p / 100} for p in (25, 50, 100)}
     )
     runs = {
         p: simulate(
@@ -257,8 +252,12 @@ def test_a_second_order_observer_is_not_adopted_in_the_time_domain(case, label):
             duration_s=DURATION_S,
             cell_length_m=CELLS[label],
         )
-        for p in (50, 100)
+        for p in (25, 50, 100)
     }
-    assert _stuck(runs[50], *LAST_30_S) > 0.1
+    for p in (25, 50):
+        assert _stuck(runs[p], *LAST_30_S) == 0.0
+    noise = runs[100].metrics.vfd_torque_rms_above_1hz_nm
+    assert noise > 10.0 * runs[25].metrics.vfd_torque_rms_above_1hz_nm
     limit = case.top_drive.vfd.torque_limit
     assert np.abs(runs[100].vfd_torque_nm).max() > limit - 1000.0
+    assert runs[100].bit_rad_s.min() < -10.0 * RPM

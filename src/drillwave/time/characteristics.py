@@ -32,6 +32,7 @@ from drillwave.string.grid import GRAVITY
 from drillwave.time import kernel as _kernel
 from drillwave.time.bit import BitLaw
 from drillwave.time.line import LineRun, Section, TimeLine
+from drillwave.time.relaxation import WORST_ACCEPTED_ERROR, fit_relaxation
 
 DEFAULT_STICK_SPEED = {"torsional": 1.0, "axial": 0.01}
 """Default re-stick threshold of the wall contacts: 1 rad/s in torsion (about 0.06 m/s at a
@@ -210,12 +211,15 @@ def time_line(
     stick_speed: float | None = None,
     wall_friction: bool | None = None,
     bit_inertia_kg_m2: float | None = None,
+    material_damping: str = "relaxation",
 ) -> TimeLine:
     """Cells of equal travel time on a string model (Shor 2016 §3.3, eq. 5.11; Aarsnes & Shor
     2018).
 
     The wave step is ``dt = cell_length_m / c_max`` (``c_max`` the fastest section's wave
-    speed). Each section (a run of elements of one impedance and wave speed) gets a whole
+    speed in the model; with relaxation mechanisms the cells carry the unrelaxed speed, so they
+    are ``√(G_U/G)`` longer: 1.8 % for η = 0.01, 20 % for η = 0.1). Each section (a run of
+    elements of one impedance and wave speed) gets a whole
     number of cells: its lower end is put at the multiple of ``dt`` nearest to the cumulative
     travel time from the surface, so every section boundary — and the bit — is reached within
     ``dt/2`` of the true time, and the cells of a section share its length equally. The
@@ -224,12 +228,23 @@ def time_line(
     travel gets no cell: its inertia is lumped at the node where it sits (and a warning says
     so).
 
+    Material damping (the loss factor η of each element, Shor 2016 §3.4.1), by default
+    (``material_damping='relaxation'``): four relaxation mechanisms per cell acting on its
+    twist (:func:`drillwave.time.relaxation.fit_relaxation`), fitted so that the stepped line's
+    loss factor is η within a few per cent from 0.05 to 20 Hz — internal, like the frequency
+    domain's complex modulus ``G(1 + iη)``: no torque on a rigidly turning string, ``ζ ≈ η/2`` at
+    every mode. The cells then carry the unrelaxed modulus ``G_U`` (impedance and wave speed
+    ``√(G_U/G)`` times the model's, cut as above), with ``Re G* = G`` at
+    ``damping_frequency_hz``. ``material_damping='viscous'`` is the older model: the viscous
+    equivalent ``η ω ρA`` to ground at ``damping_frequency_hz`` only (exact there, ``ζ`` falling
+    as ``1/f`` above it, and a drag on steady rotation).
+
     Lumps at the nodes, each over the half cells on either side (totals conserved):
 
-    - viscous damping: ``model.damping_per_length(f, coulomb=False)`` (constant and mud
-      damping; wall friction is modelled as friction, not as its Coulomb equivalent) plus the
-      viscous equivalent of the loss factor, ``η ω ρA`` (Shor 2016 §3.4.1), both at
-      ``f = damping_frequency_hz``;
+    - viscous damping to ground: ``model.damping_per_length(f, coulomb=False)`` (constant and
+      mud damping, as the frequency domain has them; wall friction is modelled as friction,
+      not as its Coulomb equivalent) at ``f = damping_frequency_hz`` (plus ``η ω ρA`` with
+      ``material_damping='viscous'``);
     - wall friction: the normal force of the operating mode per length (``model.wall``,
       soft-string torque and drag) times the static and the kinetic factors, times the
       contact radius ``contact_od / 2`` for torsion;
@@ -245,9 +260,10 @@ def time_line(
         (``grid.element_length``, 30 ft). Allowed: at least 0.1 m (and at most 100 000
         cells), at most 100 m and half the string.
     damping_frequency_hz : float, optional
-        Where frequency-dependent damping (loss factor, mud) is evaluated [Hz], > 0; default
-        the first natural frequency of the string clamped at the top and free at the bit
-        (the stick-slip mode).
+        Where frequency-dependent damping (mud; the viscous loss factor) is evaluated and where
+        the relaxation model's modulus equals the model's [Hz], > 0; default the first natural
+        frequency of the string clamped at the top and free at the bit (the stick-slip
+        mode).
     stick_speed : float, optional
         Re-stick threshold of the wall contacts [rad/s] or [m/s], ≥ 0; default the case's
         ``friction.stick_speed`` (torsion) when it has one, else 1 rad/s (torsion) or
@@ -259,6 +275,8 @@ def time_line(
         Extra inertia at the bit node [kg·m²] or [kg], ≥ 0 (a BHA lumped at the bit); default
         the case's ``bit_rock.bha_inertia`` for a torsional line when it gives one, else 0
         (the BHA's components are cells of the line already).
+    material_damping : {'relaxation', 'viscous'}
+        How the loss factors enter (above); default ``'relaxation'``.
 
     Returns
     -------
@@ -298,14 +316,28 @@ def time_line(
         cell_length_m = getattr(grid_spec, "element_length", float(np.max(length)))
         cell_length_m = min(float(cell_length_m), total / 2)
     cell = _check_cell_length(cell_length_m, total)
-    speed = np.asarray(line.wave_speed_m_s, dtype=float)
-    impedance = np.asarray(line.impedance, dtype=float)
-    dt = cell / float(np.max(speed))
+    if material_damping not in ("relaxation", "viscous"):
+        raise InputError(
+            f"material_damping must be 'relaxation' or 'viscous'; got {material_damping!r}",
+            parameter="material_damping",
+        )
+    freq = _damping_frequency(model, damping_frequency_hz)
+    loss = np.broadcast_to(np.asarray(line.loss_factor, dtype=float), length.shape)
+    relax = material_damping == "relaxation" and bool(np.any(loss > 0))
+    ratio = np.ones(length.size)  # G_U / G per element
+    if relax:
+        for eta in np.unique(loss):
+            ratio[loss == eta] = fit_relaxation(float(eta), reference_hz=freq).unrelaxed_ratio
+    nominal_speed = np.asarray(line.wave_speed_m_s, dtype=float)
+    speed = nominal_speed * np.sqrt(ratio)
+    impedance = np.asarray(line.impedance, dtype=float) * np.sqrt(ratio)
+    dt = cell / float(np.max(nominal_speed))  # the cells are √(G_U/G) longer
 
     runs = _sections(length, impedance, speed)
     travel = np.concatenate([[0.0], np.cumsum(length / speed)])
     node_md = [0.0]
     cell_z: list[float] = []
+    cell_element: list[int] = []  # an element of each cell's section
     sections = []
     collapsed = []  # (md, inertia)
     notes = []
@@ -325,6 +357,7 @@ def time_line(
             continue
         node_md.extend(np.linspace(md0, md1, cells + 1)[1:].tolist())
         cell_z.extend([float(impedance[i0])] * cells)
+        cell_element.extend([i0] * cells)
     if len(cell_z) < 2:
         raise InputError(
             f"cell_length_m {cell:.4g} m leaves fewer than 2 cells; use a shorter cell",
@@ -333,15 +366,32 @@ def time_line(
     node_md_arr = np.asarray(node_md)
     node_md_arr[-1] = total
 
-    freq = _damping_frequency(model, damping_frequency_hz)
     c_per_length = np.asarray(model.damping_per_length([freq], coulomb=False), dtype=float)[:, 0]
-    c_per_length = (
-        c_per_length
-        + hysteretic_equivalent_damping_per_length(
-            line.inertia_per_length, line.loss_factor, [2.0 * math.pi * freq]
-        )[:, 0]
-    )
+    if material_damping == "viscous":
+        c_per_length = (
+            c_per_length
+            + hysteretic_equivalent_damping_per_length(
+                line.inertia_per_length, line.loss_factor, [2.0 * math.pi * freq]
+            )[:, 0]
+        )
     damping = _lumped(edges, c_per_length, node_md_arr)
+    cell_eta = loss[np.asarray(cell_element, dtype=int)]
+    times = np.zeros(0)
+    strength = None
+    fits = []
+    if relax:
+        for eta in np.unique(cell_eta):
+            fit = fit_relaxation(float(eta), reference_hz=freq, time_step_s=dt)
+            fits.append(fit)
+            times = fit.relaxation_times_s
+            if strength is None:
+                strength = np.zeros((cell_eta.size, times.size))
+            strength[cell_eta == eta] = fit.strengths
+            if fit.max_error > WORST_ACCEPTED_ERROR:
+                notes.append(
+                    f"loss factor {eta:g}: the relaxation mechanisms give it within "
+                    f"{fit.max_error:.0%} only over {fit.band_hz[0]:g}-{fit.band_hz[1]:g} Hz"
+                )
     static_pl, kinetic_pl, has_wall = _wall_limits(model, wall_friction)
     static = _lumped(edges, static_pl, node_md_arr)
     kinetic = _lumped(edges, kinetic_pl, node_md_arr)
@@ -385,6 +435,11 @@ def time_line(
         static_displacement_m=displacement,
         warnings=tuple(notes),
         name=str(name),
+        material_damping=material_damping if relax else ("viscous" if np.any(loss > 0) else "none"),
+        relaxation_times_s=times,
+        cell_relaxation_strength=strength,
+        relaxation_fits=tuple(fits),
+        cell_modulus_ratio=ratio[np.asarray(cell_element, dtype=int)],
     )
 
 
@@ -597,6 +652,13 @@ def run_line(
     b = np.full(n + 1, 0.5 * speed0)
     w = np.full(n + 1, speed0)
     speed_limit, load_limit = _LIMITS[line.motion]
+    if line.cell_relaxation_strength is None:
+        decay = np.zeros(0)
+        strength = np.zeros((n, 0))
+    else:
+        decay = np.exp(-line.time_step_s / line.relaxation_times_s)
+        strength = np.ascontiguousarray(line.cell_relaxation_strength)
+    memory = np.zeros(strength.shape)  # untwisted at t = 0: no memory torque
     written, status, a, b = _kernel.run_kernel(
         np.ascontiguousarray(line.cell_impedance),
         np.ascontiguousarray(line.node_inertia),
@@ -626,6 +688,9 @@ def run_line(
         bool(record_energy),
         speed_limit,
         load_limit,
+        decay,
+        strength,
+        memory,
     )
     notes = list(line.warnings)
     stable = status == _kernel.STATUS_OK

@@ -176,6 +176,64 @@ def bit_law_speed(drive, impedance, a, b, c, cutoff, wall_static, wall_kinetic, 
 
 
 @njit(cache=True, nogil=True)
+def relax(memory, gain, decay, cell_impedance, a, b, inv_z, xi, push):
+    """Advance every cell's memory torques one step (the material damping).
+
+    ``ξ_k ← e^{−dt/T_k} ξ_k + r_k (1 − e^{−dt/T_k}) τ_c`` with ``τ_c = Z (a_j − b_{j+1})`` the
+    cell's elastic torque at the half step (:mod:`drillwave.time.relaxation`); then each
+    node's speed share ``(Σξ_below − Σξ_above) / Z_eff``. Three mechanisms (the default) run
+    unrolled.
+
+    Parameters
+    ----------
+    memory : float64[:, :], shape (N, K)
+        Memory torques [N·m] or [N] (updated in place).
+    gain : float64[:, :], shape (N, K)
+        ``r_k (1 − e^{−dt/T_k})`` [-].
+    decay : float64[:], shape (K,)
+        ``e^{−dt/T_k}`` [-].
+    cell_impedance : float64[:], shape (N,)
+        [N·m·s/rad] or [N·s/m].
+    a, b : float64[:], shape (N+1,)
+        The waves of the last step [rad/s] or [m/s].
+    inv_z : float64[:], shape (N+1,)
+        ``1 / Z_eff`` of each node.
+    xi : float64[:], shape (N,)
+        Out: ``Σ_k ξ_k`` of each cell.
+    push : float64[:], shape (N+1,)
+        Out: the memory torques' share of each node's speed below the top [rad/s] or [m/s].
+    """
+    n = cell_impedance.size
+    k = decay.size
+    above = 0.0
+    if k == 3:
+        d0, d1, d2 = decay[0], decay[1], decay[2]
+        for j in range(n):
+            tc = cell_impedance[j] * (a[j] - b[j + 1])
+            v0 = d0 * memory[j, 0] + gain[j, 0] * tc
+            v1 = d1 * memory[j, 1] + gain[j, 1] * tc
+            v2 = d2 * memory[j, 2] + gain[j, 2] * tc
+            memory[j, 0] = v0
+            memory[j, 1] = v1
+            memory[j, 2] = v2
+            total = v0 + v1 + v2
+            xi[j] = total
+            push[j] = inv_z[j] * (total - above)
+            above = total
+    else:
+        for j in range(n):
+            tc = cell_impedance[j] * (a[j] - b[j + 1])
+            total = 0.0
+            for m in range(k):
+                value = decay[m] * memory[j, m] + gain[j, m] * tc
+                memory[j, m] = value
+                total += value
+            xi[j] = total
+            push[j] = inv_z[j] * (total - above)
+            above = total
+
+
+@njit(cache=True, nogil=True)
 def run_kernel(
     cell_impedance,
     node_inertia,
@@ -205,6 +263,9 @@ def run_kernel(
     record_energy,
     speed_limit,
     load_limit,
+    relaxation_decay,
+    relaxation_strength,
+    memory,
 ):
     """Advance the line ``n_steps`` wave steps and write decimated outputs.
 
@@ -255,6 +316,14 @@ def run_kernel(
         Write the wave + lumped kinetic energy [J] into column :data:`CH_ENERGY`.
     speed_limit, load_limit : float
         Speeds and loads beyond these mean a blown-up run [rad/s or m/s], [N·m or N].
+    relaxation_decay : float64[:], shape (K,)
+        ``exp(−dt/T_k)`` of each relaxation mechanism of the material damping
+        (:mod:`drillwave.time.relaxation`; K = 0: none).
+    relaxation_strength : float64[:, :], shape (N, K)
+        ``r_k`` of each cell and mechanism [-].
+    memory : float64[:, :], shape (N, K)
+        The memory torques ``ξ_k`` of each cell and mechanism [N·m] or [N] (updated in
+        place).
 
     Returns
     -------
@@ -321,6 +390,21 @@ def run_kernel(
         else:
             mode[j] = start_mode
 
+    # material damping: memory torques of each cell (generalized Maxwell body)
+    n_mech = relaxation_decay.size
+    gain = np.zeros((n, n_mech))  # r_k (1 − e^{−dt/T_k})
+    has_memory = False
+    for j in range(n):
+        for m in range(n_mech):
+            gain[j, m] = relaxation_strength[j, m] * (1.0 - relaxation_decay[m])
+            if relaxation_strength[j, m] > 0.0:
+                has_memory = True
+    xi = np.zeros(n)  # Σ_k ξ_k of each cell: its torque is the waves' less this
+    for j in range(n):
+        for m in range(n_mech):
+            xi[j] += memory[j, m]
+    push = np.zeros(n_nodes)  # the memory torques' share of a linear node's speed
+
     # ends
     z_top = cell_impedance[0]
     z_bot = cell_impedance[n - 1]
@@ -360,15 +444,19 @@ def run_kernel(
 
     for step in range(n_steps + 1):
         if step > 0:
+            # ------ memory torques from the waves of the last step (they meet mid-cell) ------
+            if has_memory:
+                relax(memory, gain, relaxation_decay, cell_impedance, a, b, inv_z, xi, push)
             # ---------------- top node (incoming b[1]) ----------------
             b_in0 = b[1]
+            xi0 = xi[0]
             w0_old = w0
             if top_kind == TOP_FIXED:
                 w0 = 0.0
             elif top_kind == TOP_SPEED:
                 w0 = setpoint[step * substeps]
             elif top_kind == TOP_FREE:
-                d = zd2[0] * b_in0 + j_dt[0] * w0_old
+                d = zd2[0] * b_in0 + j_dt[0] * w0_old + xi0
                 w0, top_mode = junction(
                     d, z_eff[0], static_limit[0], kinetic_limit[0], top_mode, stick_speed
                 )
@@ -378,7 +466,7 @@ def run_kernel(
                 fk_q = quill_friction + kinetic_limit[0]
                 for k in range(1, substeps + 1):
                     b_k0 = b_top_prev + (b_in0 - b_top_prev) * ((k - 1) / substeps)
-                    pipe = z_top * (w0 - 2.0 * b_k0)
+                    pipe = z_top * (w0 - 2.0 * b_k0) - xi0
                     motor = chain_step(
                         chain_params,
                         chain_state,
@@ -389,7 +477,7 @@ def run_kernel(
                         h,
                     )
                     b_k = b_top_prev + (b_in0 - b_top_prev) * (k / substeps)
-                    d = (quill_h + top_mass_h) * w0 + motor + 2.0 * z_top * b_k
+                    d = (quill_h + top_mass_h) * w0 + motor + 2.0 * z_top * b_k + xi0
                     w0, quill_mode = junction(d, zq, fs_q, fk_q, quill_mode, 0.0)
                 top_mode = quill_mode
             b_top_prev = b_in0
@@ -403,20 +491,29 @@ def run_kernel(
                     probe_in_b[p] = b[probe_nodes[p] + 1]
             a_prev = a[0]  # the wave node 1 receives (sent by the top last step)
             a[0] = w0 - b_in0
-            for j in range(1, n):  # massless linear junctions
-                ain = a_prev
-                bin_ = b[j + 1]
-                a_prev = a[j]
-                wj = ku[j] * ain + kd[j] * bin_
-                a[j] = wj - bin_
-                b[j] = wj - ain
+            if has_memory:  # the same, pushed by the cells' memory torques
+                for j in range(1, n):
+                    ain = a_prev
+                    bin_ = b[j + 1]
+                    a_prev = a[j]
+                    wj = ku[j] * ain + kd[j] * bin_ + push[j]
+                    a[j] = wj - bin_
+                    b[j] = wj - ain
+            else:
+                for j in range(1, n):  # massless linear junctions
+                    ain = a_prev
+                    bin_ = b[j + 1]
+                    a_prev = a[j]
+                    wj = ku[j] * ain + kd[j] * bin_
+                    a[j] = wj - bin_
+                    b[j] = wj - ain
             a_inn = a_prev  # arrives at the bit
             count = 0
             for k in range(n_special):  # friction and inertia: redo these nodes
                 j = special[k]
                 ain = in_a[k]
                 bin_ = in_b[k]
-                d = zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w_special[k]
+                d = zu2[j] * ain + zd2[j] * bin_ + j_dt[j] * w_special[k] + xi[j] - xi[j - 1]
                 if static_limit[j] > 0.0:
                     wj, mj = junction(
                         d, z_eff[j], static_limit[j], kinetic_limit[j], mode[j], stick_speed
@@ -433,7 +530,7 @@ def run_kernel(
             # ---------------- bit node ----------------
             if bit_kind == BIT_FIXED:
                 wn = 0.0
-                bit_load = zu2[n] * a_inn
+                bit_load = zu2[n] * a_inn - xi[n - 1]
                 bit_mode = 0
             else:
                 zb = z_bot + node_damping[n]
@@ -441,7 +538,7 @@ def run_kernel(
                 mass_h = bit_mass_h * substeps / subs
                 for k in range(1, subs + 1):
                     a_k = a_bit_prev + (a_inn - a_bit_prev) * (k / subs)
-                    d = mass_h * wn + 2.0 * z_bot * a_k
+                    d = mass_h * wn + 2.0 * z_bot * a_k - xi[n - 1]
                     zk = zb + mass_h
                     if bit_kind == BIT_LAW:
                         wn, bit_mode = bit_law_speed(
@@ -464,7 +561,7 @@ def run_kernel(
             b[n] = wn - a_inn
 
             if top_kind == TOP_SPEED or top_kind == TOP_FIXED:
-                motor = z_top * (2.0 * a[0] - w0) + node_damping[0] * w0
+                motor = z_top * (2.0 * a[0] - w0) - xi0 + node_damping[0] * w0
                 motor += node_inertia[0] * (w0 - w0_old) / dt
                 if w0 > 0.0:
                     motor += kinetic_limit[0]
@@ -478,7 +575,7 @@ def run_kernel(
         # ---------------- outputs at t = step·dt ----------------
         cur[CH_TOP_SPEED] = w0
         cur[CH_BIT_SPEED] = wn
-        cur[CH_TOP_LOAD] = z_top * (2.0 * a[0] - w0)
+        cur[CH_TOP_LOAD] = z_top * (2.0 * a[0] - w0) - xi[0]
         cur[CH_MOTOR_LOAD] = motor
         cur[CH_BIT_LOAD] = bit_load
         cur[CH_STUCK] = count
@@ -493,9 +590,10 @@ def run_kernel(
                 wp = a[j] + probe_in_b[p]  # sent down plus what arrived from below
             cur[N_FIXED_CHANNELS + p] = wp
             if j < n:
-                cur[N_FIXED_CHANNELS + n_probes + p] = cell_impedance[j] * (2.0 * a[j] - wp)
+                load = cell_impedance[j] * (2.0 * a[j] - wp) - xi[j]
             else:
-                cur[N_FIXED_CHANNELS + n_probes + p] = z_bot * (wp - 2.0 * b[j])
+                load = z_bot * (wp - 2.0 * b[j]) - xi[n - 1]
+            cur[N_FIXED_CHANNELS + n_probes + p] = load
 
         # blown up?
         bad = False
@@ -514,6 +612,14 @@ def run_kernel(
             if record_energy and due:
                 for j in range(n):
                     energy += cell_impedance[j] * (a[j] * a[j] + b[j + 1] * b[j + 1])
+                    if has_memory:  # the Maxwell springs: (Σ ξ²/(2r) − ξ τ_c) / Z
+                        tc = cell_impedance[j] * (a[j] - b[j + 1])
+                        extra = -xi[j] * tc
+                        for m in range(n_mech):
+                            r = relaxation_strength[j, m]
+                            if r > 0.0:
+                                extra += 0.5 * memory[j, m] * memory[j, m] / r
+                        energy += extra / cell_impedance[j]
                 energy *= dt
                 for k in range(n_special):
                     energy += 0.5 * node_inertia[special[k]] * w_special[k] ** 2

@@ -82,6 +82,20 @@ class TimeLine:
         What the cutting changed (collapsed sections).
     name : str
         Where it came from.
+    material_damping : {'relaxation', 'viscous', 'none'}
+        How the loss factors entered: relaxation mechanisms on each cell's twist (the cell
+        impedance and wave speed are then the unrelaxed ones,
+        :mod:`drillwave.time.relaxation`), viscous dampers to ground at
+        :attr:`damping_frequency_hz` (in :attr:`node_damping`), or not at all.
+    relaxation_times_s : ndarray, shape (K,)
+        ``T_k`` of the relaxation mechanisms [s] (empty: none).
+    cell_relaxation_strength : ndarray or None, shape (N, K)
+        ``r_k`` of each cell [-] (None: no mechanisms).
+    relaxation_fits : tuple of RelaxationFit
+        The fit of each distinct loss factor (its error, unrelaxed and relaxed moduli).
+    cell_modulus_ratio : ndarray or None, shape (N,)
+        ``G_U / G`` of each cell: its unrelaxed modulus over the model's (None: 1); the
+        cell impedance is ``√(G_U/G)`` times the model's.
     """
 
     motion: str
@@ -100,6 +114,11 @@ class TimeLine:
     static_displacement_m: np.ndarray | None = None
     warnings: tuple = ()
     name: str = ""
+    material_damping: str = "none"
+    relaxation_times_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    cell_relaxation_strength: np.ndarray | None = None
+    relaxation_fits: tuple = ()
+    cell_modulus_ratio: np.ndarray | None = None
 
     def __post_init__(self):
         if self.motion not in ("torsional", "axial"):
@@ -128,6 +147,35 @@ class TimeLine:
             )
         arrays["node_kinetic_friction"] = np.minimum(kinetic, arrays["node_static_friction"])
         number_argument(self.stick_speed, "stick_speed", minimum=0)
+        if self.material_damping not in ("relaxation", "viscous", "none"):
+            raise InputError(
+                f"material_damping '{self.material_damping}' is not one of relaxation, "
+                "viscous, none",
+                parameter="material_damping",
+            )
+        times = _float_array(self.relaxation_times_s, "relaxation_times_s")
+        if np.any(times <= 0):
+            raise InputError("relaxation_times_s must be > 0", parameter="relaxation_times_s")
+        arrays["relaxation_times_s"] = times
+        strength = self.cell_relaxation_strength
+        if strength is not None:
+            strength = np.asarray(strength, dtype=float)
+            if strength.shape != (n, times.size) or not np.all(np.isfinite(strength)):
+                raise InputError(
+                    f"cell_relaxation_strength must be finite, shape ({n}, {times.size})",
+                    parameter="cell_relaxation_strength",
+                )
+            if np.any(strength < 0) or np.any(strength.sum(axis=1) >= 1):
+                raise InputError(
+                    "cell_relaxation_strength must be >= 0 with a sum below 1 per cell",
+                    parameter="cell_relaxation_strength",
+                )
+            arrays["cell_relaxation_strength"] = strength
+        if self.cell_modulus_ratio is not None:
+            ratio = _float_array(self.cell_modulus_ratio, "cell_modulus_ratio", n)
+            if np.any(ratio <= 0):
+                raise InputError("cell_modulus_ratio must be > 0", parameter="cell_modulus_ratio")
+            arrays["cell_modulus_ratio"] = ratio
         for name, arr in arrays.items():
             arr = arr.copy()
             arr.setflags(write=False)
@@ -150,8 +198,11 @@ class TimeLine:
 
     @property
     def top_impedance(self) -> float:
-        """Impedance of the top cell [N·m·s/rad] or [N·s/m] (the pipe the top drive sees)."""
-        return float(self.cell_impedance[0])
+        """The model's impedance of the top cell [N·m·s/rad] or [N·s/m] (the pipe the top
+        drive sees; with relaxation mechanisms the unrelaxed ``cell_impedance[0]`` over
+        ``√(G_U/G)``, the impedance at :attr:`damping_frequency_hz`)."""
+        ratio = 1.0 if self.cell_modulus_ratio is None else float(self.cell_modulus_ratio[0])
+        return float(self.cell_impedance[0]) / math.sqrt(ratio)
 
     @property
     def top_mobility(self) -> float:

@@ -32,13 +32,13 @@ controllers:                        # section 5.6; the first is simulate's defau
   # Impedance matching (Fig. 5.14): the dissertation prints no filter constants. Torque high
   # pass 1 s: a stuck bit is still wound up (the top turns at 60 rpm / (1 + fraction * 1 s /
   # 0.38 s), 0.38 s the pipe's one-way travel time; 5 s would hold it 14x slower at 100 %).
-  # Low pass 1 s: the 100 % top's reflectivity stays at most 1.07 (3.5 Hz); 30 ms gives 2.07 at
-  # 9.5 Hz, which the time-domain string cannot absorb (its loss factors become viscous damping
-  # at the first mode: modes 2-10 keep damping ratios of 0.0002-0.002) and the VFD torque
-  # saturates. low_pass_order 2 with 0.45 s gives Fig. 5.37's peaks (1.21 / 1.48 at 0.77 Hz)
-  # but its R > 1 covers the 1.3 Hz second mode (damping ratio 0.0019 here): 50 % sticks again
-  # and 100 % hits the torque limit, so it is not used. See docs/models/control.md,
-  # "Calibration of the stickslip case".
+  # Low pass 1 s, first order: the 100 % top's reflectivity stays at most 1.07 (3.5 Hz), which
+  # the string's own damping there outweighs (damping ratios 0.006-0.007). low_pass_order 2
+  # with 0.45 s gives Fig. 5.37's peaks (1.21 / 1.48 at 0.77 Hz) and with the string's damping
+  # 25 % and 50 % end the stick-slip with it, but its R > 1 covers the 1.31 Hz second mode
+  # (R 1.27 at 100 %; the mode's damping ratio 0.0057): 100 % grows that mode to the 40 kN.m
+  # torque limit, so it is not used. See docs/models/control.md, "Calibration of the
+  # stickslip case".
   matching-10: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.10, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16a, 5.22
   matching-25: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.25, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16b
   matching-50: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.50, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.15a, 5.23
@@ -50,15 +50,18 @@ bit_rock:                           # Table 5.3, eq. 5.17; cutoff and BHA inerti
   b: 30                             # N.m.s/rad
   c: 4000                           # N.m
   # Calibrated so that the stiff PI sticks and slips for the whole of section 5.6.5's 120 s
-  # (docs/models/control.md, "Calibration of the stickslip case"): below 0.09 rpm the bit
-  # holds until the torque on it exceeds law(0.09 rpm) = 14.6 kN.m (3.5x the 4204 N.m at
-  # 60 rpm). At 1 rpm (4958 N.m) the bit sticks only while the string first winds up: the
-  # law's rising branch (b = 30 N.m.s/rad, a damping ratio of 0.035 of the stick-slip mode)
-  # then damps the oscillation out.
-  cutoff_speed: 0.09 rpm
+  # while the tuned, second-order and matching controllers end it (docs/models/control.md,
+  # "Calibration of the stickslip case"): below 0.2 rpm the bit holds until the torque on it
+  # exceeds law(0.2 rpm) = 8.8 kN.m (2.1x the 4204 N.m at 60 rpm). At 1 rpm (4958 N.m) the bit
+  # sticks only while the string first winds up: the law's rising branch (b = 30 N.m.s/rad, a
+  # damping ratio of about 0.035 of the stick-slip mode, the string's own 0.005) then damps the
+  # oscillation out. (0.09 rpm was the value while the time domain turned the loss factors
+  # into viscous damping, which damped the stick-slip mode 5x too much.)
+  cutoff_speed: 0.2 rpm
   # The BHA beyond Table 5.1's 200 ft of collars (bit, stabilisers, MWD; eq. 5.18's J_BHA):
   # 100 kg.m^2, about 240 ft more of the 8 in collars. It lowers the free-bit mode from 0.28 to
   # 0.225 Hz and spreads the bit's break-out over J/Z = 24 ms; without it the stick-slip of
-  # this string is erratic (backward rotation, escapes to steady rotation).
+  # this string was erratic (backward rotation, escapes to steady rotation; measured with the
+  # earlier viscous damping).
   bha_inertia: 100 kg*m^2
 setpoint: {kind: ramp, ramp_time: 1 s}
