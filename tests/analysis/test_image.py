@@ -152,11 +152,14 @@ def test_invert_end_to_end_fast():
     assert data["method"] == "invert"
     assert len(data["distance_m"]) == len(data["impedance_relative"]) == 48
     assert data["impedance_relative"][0] == pytest.approx(1.0)
-    # the collar step (ratio 6.9) is the inversion's largest; a 48-cell model of 5750 m has
-    # 120 m cells: within the 190 m of the issue
+    # the collar step is the inversion's largest; a 48-cell model of 5750 m has 120 m
+    # cells: within the 190 m of the issue
     big = max(result.features, key=lambda f: f.impedance_ratio or 0.0)
     assert big.distance_m == pytest.approx(4500.0, abs=LAB_TOLERANCE_M)
-    assert big.impedance_ratio > 2.0
+    # the issue's criterion on noise-free data: the collar/pipe ratio (6.93) within 20 %
+    z, d = result.impedance_relative, result.distance_m
+    below = np.median(z[(d > 4500.0 + LAB_TOLERANCE_M) & (d < 5750.0)])
+    assert below / np.median(z[d < 4500.0]) == pytest.approx(6.93, rel=0.2)
     assert "relative_misfit" in data and isinstance(data["n_iterations"], int)
 
 

@@ -22,8 +22,10 @@ Methods (``method=``)
     (:func:`drillwave.imaging.mapping.xcorr_image`, §6.5.2.2).
 ``invert``
     The impedance map fitted with Drumheller's mass-coordinate wave equation
-    (:func:`drillwave.imaging.inversion.invert_impedance`, eq. 6.16-6.24); its image is the
-    torque reflection coefficient between neighbouring cells.
+    (:func:`drillwave.imaging.inversion.invert_impedance`, eq. 6.16-6.24), the waves' decay
+    rate fitted with it (on 40 s of the laboratory string the relative misfit drops from
+    0.36 to 0.005 and the collar step comes out 6.95 for 6.93), the known length as the
+    model's end; its image is the torque reflection coefficient between neighbouring cells.
 ``deconvolution``
     The impulse response by Tikhonov-regularised least-squares deconvolution of the record
     itself (λ by generalised cross-validation,
@@ -397,7 +399,7 @@ def _inverted(rec, c, c_from, length, reach, sections, n_cells, bottom, case) ->
 
     if bottom is None:
         bottom = rec.truth.get("bottom", "free")
-    kwargs: dict = {"wave_speed_m_s": c, "bottom": bottom}
+    kwargs: dict = {"wave_speed_m_s": c, "bottom": bottom, "fit_decay": True}
     if n_cells is not None:
         kwargs["n_cells"] = n_cells
     if length is not None:
