@@ -604,6 +604,73 @@ SURVEY_FAMILIES = {
 """Mutation families of the survey fixtures: strategies of (file name, text or bytes)."""
 
 
+# ---------------------------------------------------------------------------------------------
+# The inputs of issue 11
+# ---------------------------------------------------------------------------------------------
+
+ISSUE_CASES = [
+    # (label, (text of vibounce.yaml, its replacement), the verb and options after the case)
+    (
+        "step 1e-6 m",
+        (
+            "plan: {type: vertical, total_depth: 8487.2 ft}",
+            'plan: {type: vertical, total_depth: 8487.2 ft, step: "1e-6 m"}',
+        ),
+        ["check"],
+    ),
+    ("total_depth 5e9 ft", ("total_depth: 8487.2 ft}", "total_depth: 5e9 ft}"), ["check"]),
+    ("total_depth 8.5e-97 ft", ("total_depth: 8487.2 ft}", "total_depth: 8.5e-97 ft}"), ["check"]),
+    (
+        "youngs_modulus 1e300 GPa",
+        ("youngs_modulus: 207 GPa", 'youngs_modulus: "1e300 GPa"'),
+        ["torque-drag"],
+    ),
+    (
+        "youngs_modulus 1e-300 Pa",
+        ("youngs_modulus: 207 GPa", 'youngs_modulus: "1e-300 Pa"'),
+        ["modes", "--count", "3"],
+    ),
+    (
+        "axial_stiffness 1e307 lbf/in",
+        ("axial_stiffness: 7.5e4 lbf/in", 'axial_stiffness: "1e307 lbf/in"'),
+        ["check"],
+    ),
+    (
+        "od 1e-160 in",
+        (
+            "od: 6.5 in, id: 2.875 in, weight: 90.74 lb/ft, joint_length: 33.33 ft",
+            'od: "1e-160 in", id: 2.875 in, weight: 90.74 lb/ft, joint_length: 33.33 ft',
+        ),
+        ["modes", "--count", "3"],
+    ),
+    (
+        "friction 20 deg",
+        ("friction: {cased: 0.2, open_hole: 0.3}", 'friction: {cased: "20 deg", open_hole: 0.3}'),
+        ["check"],
+    ),
+    ("lines yes", ("lines: 10", "lines: yes"), ["check"]),
+    ("lobes true", ("lobes: 3", "lobes: true"), ["check"]),
+    ("length 010", ("length: 90 ft, od: 5 in", "length: 010, od: 5 in"), ["check"]),
+    ("length 1:30", ("length: 90 ft, od: 5 in", "length: 1:30, od: 5 in"), ["check"]),
+]
+"""The case inputs of issue 11 (each broke the contract before it was resolved)."""
+
+ISSUE_OPTIONS = [
+    ["spectra", "vibounce", "--fmax", "inf"],
+    ["spectra", "vibounce", "--df", "nan"],
+    ["spectra", "vibounce", "--fmax", "1e9", "--df", "1e4"],
+    ["bounce", "vibounce", "--rpm-max", "1e300"],
+    ["bounce", "vibounce", "--rpm-max", "-5"],
+    ["bounce", "vibounce", "--n-rpm", "1e8"],
+    ["bounce", "vibounce", "--collar-lengths", "-5"],
+    ["spectra", "vibounce", "--bit-depths", ",".join(str(1000 + k) for k in range(5000))],
+    ["spectra", "vibounce", "--formations", "soft=-1"],
+    ["torque-drag", "vibounce", "--bit-depth", "1e6"],
+    ["check", "vibounce", "-o", ""],
+]
+"""The command lines of issue 11 (each broke the contract before it was resolved)."""
+
+
 def run_case(runner: Runner, text: str, verb: list[str]) -> Outcome:
     """Write the mutated case and run ``verb`` on it."""
     path = runner.write("case.yaml", text)
@@ -615,6 +682,19 @@ def run_survey(runner: Runner, name: str, data: str | bytes, verb: list[str]) ->
     path = runner.write("survey" + Path(name).suffix, data)
     shown = data if isinstance(data, str) else data[:3000].decode("latin-1")
     return runner.run([verb[0], str(path), *verb[1:]], input_text=shown)
+
+
+def issue_runs() -> list[tuple[str, list[str], str]]:
+    """(label, argv with ``{case}`` for the case file, case text or "") of the issue's inputs."""
+    base = CASE_TEXTS["vibounce"]
+    runs = []
+    for label, (old, new), verb in ISSUE_CASES:
+        if old not in base:
+            raise ValueError(f"vibounce.yaml no longer has {old!r} ({label})")
+        runs.append((label, [verb[0], "{case}", *verb[1:]], base.replace(old, new, 1)))
+    for argv in ISSUE_OPTIONS:
+        runs.append((" ".join(argv)[:60], argv, ""))
+    return runs
 
 
 def special_files(runner: Runner) -> list[tuple[list[str], str]]:

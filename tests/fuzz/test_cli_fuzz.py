@@ -83,3 +83,16 @@ def test_files_that_are_not_files_keep_the_contract(runner):
         outcome = runner.run(argv, input_text=label, timeout_s=10)
         assert not outcome.problems(), outcome.report()
         assert outcome.code == 2
+
+
+@pytest.mark.parametrize(
+    "label, argv, text", fh.issue_runs(), ids=[run[0] for run in fh.issue_runs()]
+)
+def test_the_issues_inputs_keep_the_contract(runner, label, argv, text):
+    # each of these took minutes, gigabytes, or ended in exit 1 or a silent wrong value before
+    if text:
+        path = runner.write("issue.yaml", text)
+        argv = [str(path) if arg == "{case}" else arg for arg in argv]
+    outcome = runner.run(argv, input_text=text or label, timeout_s=20)
+    assert not outcome.problems(), outcome.report()
+    assert outcome.code == 2  # every one is bad input
