@@ -178,6 +178,25 @@ def test_numbers_refused_with_exit_2(capsys, argv, flag):
     assert len(line) < 300, line  # a 5,000-digit text is quoted as an excerpt
 
 
+def test_lists_longer_than_the_limit_are_refused_before_conversion(capsys):
+    levels = ",".join(["25"] * (parse.MAX_LIST_ITEMS + 1))
+    line = one_error_line(*run(capsys, "bounce", "vibounce", "--levels", levels))
+    assert line.startswith("error: <command line>:--levels: 10001 items is more than the 10000")
+
+
+def test_one_solve_beyond_elements_times_frequencies():
+    from drillwave.frequency.solve import end_dynamic_stiffness
+    from drillwave.model import build_model
+
+    model = build_model("vibounce", motion="axial")
+    # 284 elements x 200 000 frequencies = 5.7e7 > 5e7, refused before the arrays
+    with pytest.raises(InputError, match="elements x frequencies in one solve") as info:
+        end_dynamic_stiffness(
+            model.line, np.linspace(1, 100, 200_000), motion="axial", top=model.top, at="bit"
+        )
+    assert info.value.parameter == "frequency_hz"
+
+
 def test_typed_excerpt():
     assert parse.typed(" 12 ") == "'12'"
     long = parse.typed("1" * 5000)

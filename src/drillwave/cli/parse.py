@@ -106,6 +106,25 @@ def case_parser(function: Callable | None = None, *, converts: bool = False):
     return CaseParser(function, converts=converts)
 
 
+MAX_LIST_ITEMS = 10_000
+"""Most items of one comma-separated list (each is converted on its own; the API's limits,
+such as :data:`drillwave.limits.MAX_BIT_DEPTHS`, are checked after)."""
+
+
+def _items(text: str) -> list[str]:
+    """The stripped comma-separated items of ``text``; an empty item or more than
+    :data:`MAX_LIST_ITEMS` is an error (counted before anything is converted)."""
+    count = text.count(",") + 1
+    if count > MAX_LIST_ITEMS:
+        raise InputError(
+            f"{count} items is more than the {MAX_LIST_ITEMS} a list may have ({typed(text)})"
+        )
+    items = [item.strip() for item in text.split(",")]
+    if any(not item for item in items):
+        raise InputError(f"{typed(text)} has an empty item")
+    return items
+
+
 TYPED_CHARS = 40
 """Longest piece of an option's text an error quotes (then ``...`` and its end)."""
 
@@ -268,10 +287,7 @@ def quantities(kind: str) -> CaseParser:
     """
 
     def parse_quantities(text: str, case) -> list[float]:
-        items = [item.strip() for item in text.split(",")]
-        if any(not item for item in items):
-            raise InputError(f"{typed(text)} has an empty item")
-        return [_quantity(item, kind, case) for item in items]
+        return [_quantity(item, kind, case) for item in _items(text)]
 
     return CaseParser(parse_quantities, converts=True)
 
@@ -291,12 +307,7 @@ def lengths(text: str, case) -> list[float]:
     -------
     list of float
     """
-    values = []
-    for item in (part.strip() for part in text.split(",")):
-        if not item:
-            raise InputError(f"{typed(text)} has an empty item")
-        values.append(_quantity(item, "length", case))
-    return values
+    return [_quantity(item, "length", case) for item in _items(text)]
 
 
 @case_parser(converts=True)
@@ -336,12 +347,7 @@ def numbers(text: str, case=None) -> list[float]:
     list of float
         Each finite.
     """
-    values = []
-    for item in (part.strip() for part in text.split(",")):
-        if not item:
-            raise InputError(f"{typed(text)} has an empty item")
-        values.append(_finite(item, f"a number (in {typed(text)})"))
-    return values
+    return [_finite(item, f"a number (in {typed(text)})") for item in _items(text)]
 
 
 @case_parser(converts=True)
@@ -363,6 +369,8 @@ def stiffnesses(text: str, case) -> dict[str, float] | None:
     if not text:
         return None
     out: dict[str, float] = {}
+    if text.count(",") + 1 > MAX_LIST_ITEMS:
+        _items(text)  # the count error
     for item in text.split(","):
         name, sep, value = item.partition("=")
         name = name.strip()

@@ -40,10 +40,10 @@ from drillwave import (
     survey,
     torque_drag,
 )
-from drillwave.analysis.spectra import MAX_FREQUENCIES
 from drillwave.cli import parse
 from drillwave.cli.parse import CLI
 from drillwave.errors import InputError
+from drillwave.limits import MAX_RPM_POINTS
 from drillwave.reporting import DEMO_CASES
 
 UNIT_CHOICES = ("si", "oilfield")
@@ -526,8 +526,8 @@ VERBS: tuple[Verb, ...] = (
             Option(
                 "--n-rpm",
                 parameter="n_rpm",
-                parse=parse.whole_number(MAX_FREQUENCIES, "one frequency per RPM point"),
-                help=f"RPM points (default 500, at most {MAX_FREQUENCIES})",
+                parse=parse.whole_number(MAX_RPM_POINTS, "one frequency per RPM point"),
+                help=f"RPM points (default 500, at most {MAX_RPM_POINTS})",
             ),
             Option(
                 "--threshold",

@@ -79,6 +79,7 @@ from drillwave.frequency.elements import (
     sweep_down,
     sweep_up,
 )
+from drillwave.limits import MAX_ELEMENT_FREQUENCIES, check_size
 from drillwave.model.sources import SOURCE_KINDS, Source  # noqa: F401  (engine input)
 from drillwave.results import Result
 
@@ -370,10 +371,6 @@ class _Chain:
         return lam * bu[i] / self.kref
 
 
-MAX_ELEMENT_FREQUENCIES = 50_000_000
-"""Most elements × frequencies one solve may hold (about 1 GB per complex array set)."""
-
-
 def prepare_chain(
     params,
     frequency_hz,
@@ -415,13 +412,14 @@ def prepare_chain(
     """
     p = as_line_parameters(params, motion)
     f = check_frequency(frequency_hz)
-    if p.n_elements * f.size > MAX_ELEMENT_FREQUENCIES:
-        raise InputError(
-            f"{p.n_elements} elements × {f.size} frequencies is more than the "
-            f"{MAX_ELEMENT_FREQUENCIES:.0e} one solve may hold; use fewer frequencies or "
-            "longer elements",
-            parameter="frequency_hz",
-        )
+    check_size(
+        p.n_elements * f.size,
+        MAX_ELEMENT_FREQUENCIES,
+        what=f"elements x frequencies in one solve ({p.n_elements} elements x {f.size} "
+        "frequencies)",
+        parameter="frequency_hz",
+        hint="use fewer frequencies or longer elements",
+    )
     omega = 2 * np.pi * f
     sc = scaled_chain(p, omega, damping_per_length, undamped=undamped)
     kappa = sc.node_kappa + load_kappa(
