@@ -39,19 +39,17 @@ def _polar(od, id_):
     return math.pi / 32 * (od**4 - id_**4)
 
 
-@pytest.fixture(scope="module")
-def pipe_collar_record(uniform_pipe_case):
-    """20 s of a lossless 4500 m pipe + 1250 m collar string (free bit) driven by a band-limited
-    white-noise speed (Gaussian noise through a 4th-order 10 Hz Butterworth, ±2 rpm scale),
-    computed by run_line at 10 m cells and logged at 125 Hz."""
+def _pipe_collar(case_factory, bit, duration):
+    """A lossless 4500 m pipe + 1250 m collar string driven by a band-limited white-noise speed
+    (Gaussian noise through a 4th-order 10 Hz Butterworth, ±2 rpm scale), computed by run_line
+    at 10 m cells and logged at 125 Hz: (record, wave speed, collar/pipe impedance ratio)."""
     string = [
         {"kind": "drill_pipe", "length": PIPE_M, "od": PIPE[0], "id": PIPE[1]},
         {"kind": "collar", "length": TOTAL_M - PIPE_M, "od": COLLAR[0], "id": COLLAR[1]},
         {"kind": "bit", "od": 0.2159},
     ]
-    case = uniform_pipe_case(length=TOTAL_M, loss_factor=0.0, extra={"string": string})
+    case = case_factory(length=TOTAL_M, loss_factor=0.0, extra={"string": string})
     line = time_line(build_model(case, motion="torsional"), cell_length_m=10.0)
-    duration = 20.0
     rng = np.random.default_rng(0)
     fine = 1000.0
     t_fine = np.arange(0.0, duration + 1.0, 1.0 / fine)
@@ -63,13 +61,19 @@ def pipe_collar_record(uniform_pipe_case):
         line,
         duration,
         top="speed",
-        bit="free",
+        bit=bit,
         setpoint_rad_s=np.interp(times, t_fine, noise),
         output_rate_hz=FS,
     )
     speed = PIPE_M / line.sections[0].travel_time_s
     ratio = line.sections[1].impedance / line.sections[0].impedance
     return record(run.time_s, run.top_speed, run.top_torque_nm, source="<test>"), speed, ratio
+
+
+@pytest.fixture(scope="module")
+def pipe_collar_record(uniform_pipe_case):
+    """20 s of the pipe + collar string with a free bit."""
+    return _pipe_collar(uniform_pipe_case, "free", 20.0)
 
 
 def test_forward_reflects_one_impedance_step_as_the_closed_form():
@@ -173,6 +177,23 @@ def laboratory():
     from drillwave.imaging.synthetic_string import laboratory_string
 
     return laboratory_string(duration_s=40.0)
+
+
+def test_fixed_bottom_inversion_of_a_stuck_bit(uniform_pipe_case):
+    """The same string with the bit held (run_line bit='fixed', the start of rotation of
+    §6.5.3.2), 15 s, inverted with bottom='fixed' and the length known: the ratio within 20 %
+    and the step within the resolution limit, 159 m as above."""
+    rec, speed, ratio = _pipe_collar(uniform_pipe_case, "fixed", 15.0)
+    inv = invert_impedance(rec, wave_speed_m_s=speed, length_m=TOTAL_M, bottom="fixed")
+    resolution = max(2 * speed / FS, speed / (2 * BAND_HZ))
+    z, d = inv.impedance_relative, inv.distance_m
+    found = np.median(z[(d > PIPE_M + resolution) & (d < TOTAL_M)]) / np.median(z[d < PIPE_M])
+    assert found == pytest.approx(ratio, rel=0.2)
+    main = inv.steps_m[np.argmax(np.abs(np.log(inv.step_ratios)))]
+    assert abs(main - PIPE_M) <= resolution
+    # the free-bottom model cannot fit a held bit as well
+    wrong = invert_impedance(rec, wave_speed_m_s=speed, length_m=TOTAL_M, bottom="free")
+    assert inv.relative_misfit < wrong.relative_misfit
 
 
 def test_inversion_of_the_laboratory_string(laboratory):
