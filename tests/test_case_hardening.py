@@ -407,3 +407,85 @@ def test_a_case_file_refuses_yaml_1_1_numbers_and_booleans_for_counts(tmp_path):
         path.write_text(base.replace(old, new, 1))
         with pytest.raises(InputError, match=words):
             load_case(path)
+
+
+# --- property: any value in any quantity field loads finite and in range, or is refused ----
+
+_FIELDS = [
+    ("string", 0, "length"),
+    ("string", 0, "od"),
+    ("string", 0, "id"),
+    ("string", 0, "weight"),
+    ("string", 2, "axial_stiffness"),
+    ("string", 3, "lobes"),
+    ("fluid", "density"),
+    ("friction", "cased"),
+    ("rig", "surface_mass"),
+    ("rig", "lines"),
+    ("rig", "line_diameter"),
+    ("well", "hole_diameter"),
+    ("well", "plan", "total_depth"),
+    ("well", "plan", "azimuth"),
+]
+
+
+def _numbers():
+    from hypothesis import strategies as st
+
+    return st.one_of(
+        st.floats(allow_nan=True, allow_infinity=True),
+        st.integers(min_value=-(10**400), max_value=10**400),
+        st.booleans(),
+        st.sampled_from([0, 1, -1, 1e-300, 1e300, 5e-324, 1.7976931348623157e308]),
+    )
+
+
+def _values():
+    from hypothesis import strategies as st
+
+    from drillwave.units import SYNONYMS
+
+    number_text = st.one_of(
+        st.sampled_from(["1e300", "1e-300", "1e400", "1e-400", "0", "-5", "8-1/2", "2.5"]),
+        st.floats(allow_nan=False, allow_infinity=False).map(repr),
+    )
+    unit = st.sampled_from(sorted(SYNONYMS) + ["ft/ft", "rpm/gpm", "1/s", "deg/s"])
+    return st.one_of(_numbers(), st.builds(lambda n, u: f"{n} {u}", number_text, unit))
+
+
+def _all_finite(model) -> bool:
+    import math
+
+    from pydantic import BaseModel
+
+    for name in type(model).model_fields:
+        value = getattr(model, name)
+        if isinstance(value, BaseModel) and not _all_finite(value):
+            return False
+        if isinstance(value, list):
+            for item in value:
+                if isinstance(item, BaseModel) and not _all_finite(item):
+                    return False
+        if isinstance(value, float) and not math.isfinite(value):
+            return False
+    return True
+
+
+def test_any_value_in_a_quantity_field_loads_finite_or_is_refused():
+    # Property (hypothesis): whatever is written in one field (numbers of any size, booleans,
+    # any unit of the table, malformed numbers), loading either gives a case whose every
+    # quantity is a finite float, or raises InputError. Never another exception (exit 1).
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+    @given(st.sampled_from(_FIELDS), _values())
+    def run(path, value):
+        data = _set(copy.deepcopy(minimal()), path, value)
+        try:
+            case = case_from_mapping(data)
+        except InputError:
+            return
+        assert _all_finite(case)
+
+    run()

@@ -125,7 +125,7 @@ from drillwave.case.yaml_reader import (  # noqa: F401 - re-exported
     read_case_text,
 )
 from drillwave.errors import MAX_PROBLEMS, InputError, InputErrors, problems_of  # noqa: F401
-from drillwave.units import DEFAULT_UNITS, to_si
+from drillwave.units import DEFAULT_UNITS, excerpt, to_si
 
 
 def _combined(problems: list[InputError]) -> InputError:
@@ -815,6 +815,14 @@ def plan_in_si(plan: dict, units: str, source: str = "<case>") -> dict:
     from drillwave.well.plans import PLAN_PARAMETERS
 
     kind_of = {alias: kind for kind, aliases in PLAN_PARAMETERS.values() for alias in aliases}
+    plan_type = (plan or {}).get("type")
+    if plan_type is not None and not isinstance(plan_type, str):
+        raise InputError(
+            f"a plan's type is a name (vertical, build_and_hold, horizontal, s_shaped), got "
+            f"{'a mapping' if isinstance(plan_type, dict) else excerpt(plan_type)}",
+            file=source,
+            where="well.plan.type",
+        )
     out: dict = {}
     for key, value in (plan or {}).items():
         kind = kind_of.get(key)

@@ -30,7 +30,7 @@ from drillwave.case.quantities import (
     _si_gain,
 )
 from drillwave.errors import InputError
-from drillwave.units import to_si
+from drillwave.units import excerpt, to_si
 
 
 class Vfd(_Model):
@@ -151,7 +151,7 @@ class ImpedanceMatchingControl(_Model):
     def _order_is_a_whole_number(cls, value: Any) -> Any:
         """Refuse what pydantic would coerce to 1 or 2 (true, 2.0): the order is 1 or 2."""
         if isinstance(value, bool) or not isinstance(value, int):
-            raise ValueError(f"{value!r} is not allowed: the order is 1 or 2")
+            raise ValueError(f"{excerpt(value)!r} is not allowed: the order is 1 or 2")
         return value
 
 
