@@ -316,3 +316,36 @@ def test_figures(fir):
         transfer.plot(ax=axes)
     assert info.value.parameter == "ax"
     plt.close("all")
+
+
+def test_echoes_weaker_than_the_floor_are_not_reported():
+    # one echo of 1 % of the direct arrival (Γ = 0.005) and one of 10 %: only the second is
+    # reported (the floor MIN_ECHO is 2 %), its Γ = 0.05 back within 5 % (H1's bias from the
+    # Hann window's taper over a segment: measured -2 to -4 % on these records)
+    rng = np.random.default_rng(4)
+    x = rng.standard_normal(25000)
+    h = np.zeros(END_LAG + 1)
+    h[0], h[STEP_LAG], h[END_LAG] = 1.0, 0.01, 0.1
+    rec = record(
+        np.arange(x.size) / FS,
+        x,
+        lfilter(h, [1.0], x),
+        source="<weak>",
+        truth={"wave_speed_m_s": C},
+    )
+    result = image(rec, method="transfer", max_distance_m=4000.0)
+    (only,) = result.features
+    assert only.distance_m == pytest.approx(END_M, abs=1.3)
+    assert only.reflection == pytest.approx(0.05, rel=0.05)
+    quiet = record(
+        rec.time_s,
+        x,
+        lfilter(h[: STEP_LAG + 1], [1.0], x),
+        source="<quiet>",
+        truth={"wave_speed_m_s": C},
+    )
+    assert (
+        image(quiet, method="transfer", max_distance_m=4000.0)
+        .summary()
+        .startswith("no reflector stands out")
+    )

@@ -57,7 +57,8 @@ length (or, with no length known, the farthest with ``|Γ| ≥`` :data:`END_REFL
 the end, fixed (Γ > 0, a stuck bit) or free (Γ < 0, off bottom); beyond it the profile holds
 the last section's value, as it does past a reflector whose echo is as large as a total
 reflection (``|Γ| = 1``, no ratio). Reflectors are searched up to the known length plus half
-a resolution: what lies past the end is multiples. The amplitudes carry the waves'
+a resolution: what lies past the end is multiples; an echo weaker than :data:`MIN_ECHO` of
+the direct arrival is not reported. The amplitudes carry the waves'
 attenuation on the way, which this first-order stripping does not undo: with damping the
 steps come out smaller than they are, and a segment of ``transfer`` shorter than the
 string's ringing biases them too; the ``invert`` method fits the impedances with the wave
@@ -113,6 +114,11 @@ METHODS = ("transfer", "map", "xcorr", "invert", "deconvolution")
 
 END_REFLECTION = 0.8
 """|Γ| at or above which a reflector is the string's end (a free or fixed bit) [-]."""
+
+MIN_ECHO = 0.02
+"""Weakest echo reported, relative to the direct arrival [-]: 2 %, a torque reflection of
+1 % (an impedance step of 2 %), below which the images' leakage, regularisation and noise
+make peaks of their own."""
 
 DEFAULT_MAX_DISTANCE_M = 12000.0
 """Longest image when no string length is known [m] (no drillstring is longer)."""
@@ -479,7 +485,9 @@ def _result(rec, method, picture, c, c_from, bandwidth, reach, length, sections,
             envelope=picture.envelope,
         )
         sign = -1.0 if is_mobility(rec) else 1.0
-        features = _features(picks, resolution, sections, length, sign)
+        strong = np.abs(picks.amplitude) >= MIN_ECHO  # below: leakage and noise
+        at, peaks = picks.features_m[strong], picks.amplitude[strong]
+        features = _features(at, peaks, resolution, sections, length, sign)
     else:
         features = ()
         warnings = (
@@ -518,15 +526,15 @@ def _case_fields(case) -> dict:
     return {"case_units": case.units, "case_label": case.name}
 
 
-def _features(picks, resolution, sections, length, sign=1.0) -> tuple[Feature, ...]:
+def _features(at, peaks, resolution, sections, length, sign=1.0) -> tuple[Feature, ...]:
     """Γ of each picked reflector by first-order layer stripping (module docstring); ``sign``
     −1 for a mobility record (velocity over force), whose echoes are −Γ."""
-    at = np.asarray(picks.features_m, dtype=float)
+    at = np.asarray(at, dtype=float)
     half = 0.5 * resolution
     out: list[Feature] = []
     transmitted = 1.0
     gammas = []
-    for peak in np.asarray(picks.amplitude, dtype=float):
+    for peak in np.asarray(peaks, dtype=float):
         gamma = float(np.clip(sign * peak / (2.0 * transmitted), -1.0, 1.0))
         gammas.append(gamma)
         transmitted *= max(1.0 - gamma * gamma, 1e-12)
@@ -576,6 +584,7 @@ __all__ = [
     "INPUT_BAND_DB",
     "LENGTH_MARGIN",
     "METHODS",
+    "MIN_ECHO",
     "check_duration",
     "image",
     "input_bandwidth_hz",
