@@ -139,6 +139,13 @@ def test_a_station_md_outside_the_range_is_refused():
     assert "too large for a length" in problem.message
 
 
+def test_a_station_angle_outside_the_range_is_refused():
+    well = {"stations": [[0, 0, 0], [6000, 0, 1e300]], "hole_diameter": 8.5}
+    problem = _refused(("well",), well)
+    assert problem.where == "well.stations[1]"
+    assert problem.message.startswith("azimuth 1e+300 deg is too large for an angle")
+
+
 def test_zero_is_left_to_the_field_rule_and_negatives_to_the_sign_rule():
     # 0 is a length (casing shoe at surface); a negative diameter gets the field's own rule.
     case = case_from_mapping(minimal(well={**minimal()["well"], "casing_shoe_md": 0}))

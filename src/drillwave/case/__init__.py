@@ -867,12 +867,19 @@ def planned_path(well: Well, units: str, source: str = "<case>"):
         rows = [list(map(float, row)) for row in well.stations]
         factor = to_si(1.0, "length", units)
         for i, row in enumerate(rows):
-            try:
-                check_physical_range(row[0] * factor, "length", units, row[0])
-            except InputError as exc:
-                raise InputError(
-                    f"MD {exc.message}", file=source, where=f"well.stations[{i}]"
-                ) from None
+            for column, (name, kind, si) in enumerate(
+                (
+                    ("MD", "length", row[0] * factor),
+                    ("inclination", "angle", math.radians(row[1])),
+                    ("azimuth", "angle", math.radians(row[2])),
+                )
+            ):
+                try:
+                    check_physical_range(si, kind, units, row[column])
+                except InputError as exc:
+                    raise InputError(
+                        f"{name} {exc.message}", file=source, where=f"well.stations[{i}]"
+                    ) from None
         return survey_from_stations(
             [r[0] * factor for r in rows],
             [r[1] for r in rows],
