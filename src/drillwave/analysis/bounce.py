@@ -59,7 +59,7 @@ from drillwave.analysis.bounce_result import (  # noqa: F401 - re-exported
 )
 from drillwave.attachments import rock_stiffness
 from drillwave.case import Case
-from drillwave.errors import InputError, number_argument, whole_number_argument
+from drillwave.errors import InputError, format_value, number_argument, whole_number_argument
 from drillwave.limits import MAX_FREQUENCY_HZ, MAX_RPM_POINTS
 from drillwave.model import (
     DampingSources,
@@ -526,7 +526,7 @@ def bounce(
     thr = number_argument(threshold_deg, "threshold_deg")
     if not 0.0 < thr < 180.0:
         raise InputError(
-            f"threshold_deg must be in (0, 180) degrees, got {threshold_deg!r}",
+            f"threshold_deg must be in (0, 180) degrees, got {format_value(threshold_deg)}",
             parameter="threshold_deg",
         )
     n_lobes = _lobes(case, lobes)

@@ -31,7 +31,7 @@ from collections.abc import Sequence
 import numpy as np
 from scipy.optimize import brentq
 
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
 from drillwave.frequency.elements import as_line_parameters, check_frequency
 from drillwave.frequency.solve import prepare_chain
 from drillwave.limits import (
@@ -124,7 +124,9 @@ def natural_frequencies(
     if count is None and fmax_hz is None:
         raise InputError("give count, fmax_hz or both", parameter="count")
     if count is not None and (isinstance(count, bool) or int(count) != count or count < 1):
-        raise InputError(f"count must be a whole number >= 1 (got {count!r})", parameter="count")
+        raise InputError(
+            f"count must be a whole number >= 1 (got {format_value(count)})", parameter="count"
+        )
     if fmax_hz is not None:
         check_frequency(fmax_hz)
         if float(fmax_hz) > MAX_FREQUENCY_HZ:

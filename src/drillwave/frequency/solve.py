@@ -65,7 +65,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.attachments import Attachment
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
 from drillwave.frequency.elements import (
     LineParameters,
     ScaledChain,
@@ -312,7 +312,7 @@ def load_kappa(
                 or v < 0
             ):
                 raise InputError(
-                    f"{attr} must be a finite number >= 0 (got {v!r})",
+                    f"{attr} must be a finite number >= 0 (got {format_value(v)})",
                     parameter=f"{where}.{attr}",
                 )
             vals.append(float(v))

@@ -20,7 +20,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
 from drillwave.limits import MAX_MEASURED_DEPTH_M, MAX_STATIONS, check_size
 from drillwave.units import from_si, to_si
 from drillwave.well.survey import Survey, survey_from_stations
@@ -39,10 +39,14 @@ def _check(
 ) -> float:
     """A finite float obeying the stated rule, else InputError naming ``name``."""
     if isinstance(value, bool) or not isinstance(value, int | float | np.floating | np.integer):
-        raise InputError(f"{name} must be a number, got {value!r}", file=file, where=where)
+        raise InputError(
+            f"{name} must be a number, got {format_value(value)}", file=file, where=where
+        )
     x = float(value)
     if not math.isfinite(x):
-        raise InputError(f"{name} must be finite, got {value!r}", file=file, where=where)
+        raise InputError(
+            f"{name} must be finite, got {format_value(value)}", file=file, where=where
+        )
     if positive and not x > 0:
         raise InputError(f"{name} must be > 0, got {x:g}", file=file, where=where)
     if nonnegative and not x >= 0:
@@ -416,12 +420,14 @@ def _si_value(parameter: str, value, *, file, where) -> float:
     kind = PLAN_PARAMETERS[parameter][0]
     if isinstance(value, bool) or not isinstance(value, int | float | str):
         raise InputError(
-            f"must be a number (or a string with a unit), got {value!r}", file=file, where=where
+            f"must be a number (or a string with a unit), got {format_value(value)}",
+            file=file,
+            where=where,
         )
     if isinstance(value, int | float):
         x = float(value)
         if not math.isfinite(x):
-            raise InputError(f"must be finite, got {value!r}", file=file, where=where)
+            raise InputError(f"must be finite, got {format_value(value)}", file=file, where=where)
         return x
     try:
         si = to_si(value, kind, "si")
@@ -467,7 +473,9 @@ def plan_from_mapping(
     """
     if not isinstance(mapping, Mapping):
         raise InputError(
-            f"a plan must be a mapping with a 'type', got {mapping!r}", file=file, where=where
+            f"a plan must be a mapping with a 'type', got {format_value(mapping)}",
+            file=file,
+            where=where,
         )
     kind = mapping.get("type")
     if kind is None:

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
 from drillwave.limits import MAX_STATIONS, check_size
 from drillwave.results import Result
 from drillwave.units import from_si
@@ -460,7 +460,9 @@ class Survey(Result):
             Positions interpolated on the original arcs (exact), DLS of the new intervals.
         """
         if not (np.isfinite(step_m) and step_m > 0):
-            raise InputError(f"resample step must be a positive number of metres, got {step_m!r}")
+            raise InputError(
+                f"resample step must be a positive number of metres, got {format_value(step_m)}"
+            )
         md = self.md_m
         check_size(
             (md[-1] - md[0]) / step_m + md.size,

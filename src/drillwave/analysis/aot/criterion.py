@@ -7,7 +7,7 @@ import math
 import numpy as np
 
 from drillwave.case import Case
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
 from drillwave.model import AotTool, aot_tools
 
 PLACEMENT_DEPTHS = 20
@@ -514,12 +514,12 @@ def _check_force(force_n) -> float | None:
         value = float(force_n)
     except (TypeError, ValueError):
         raise InputError(
-            f"the AOT force must be a number, got {force_n!r}",
+            f"the AOT force must be a number, got {format_value(force_n)}",
             parameter="force_n",
         ) from None
     if not math.isfinite(value) or value <= 0:
         raise InputError(
-            f"the AOT force must be finite and > 0 N, got {force_n!r}",
+            f"the AOT force must be finite and > 0 N, got {format_value(force_n)}",
             parameter="force_n",
         )
     return value

@@ -34,7 +34,7 @@ from drillwave.analysis.coulomb import (
     serial_sweeps,
 )
 from drillwave.case import Case, as_case
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
 from drillwave.frequency.greens import greens_function
 from drillwave.limits import MAX_PLACEMENT_POINTS, check_size
 from drillwave.model import AotTool, aot_node, check_bit_depths, models_for_depths
@@ -286,7 +286,7 @@ def _check_array(values, parameter: str) -> np.ndarray:
         arr = np.atleast_1d(np.asarray(values, dtype=float))
     except (TypeError, ValueError):
         raise InputError(
-            f"{parameter} must be numbers, got {values!r}", parameter=parameter
+            f"{parameter} must be numbers, got {format_value(values)}", parameter=parameter
         ) from None
     if arr.ndim != 1 or arr.size == 0 or not np.all(np.isfinite(arr)):
         raise InputError(
