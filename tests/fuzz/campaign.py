@@ -27,7 +27,8 @@ def _campaign(runner, family: str, examples: int, seed_value: int) -> tuple[int,
     failures: list[dict] = []
     count = 0
     is_case = family in fh.CASE_FAMILIES
-    strategy = fh.CASE_FAMILIES[family] if is_case else fh.SURVEY_FAMILIES[family]
+    is_option = family in fh.OPTION_FAMILIES
+    strategy = {**fh.CASE_FAMILIES, **fh.SURVEY_FAMILIES, **fh.OPTION_FAMILIES}[family]
     verbs = fh.CASE_VERBS if is_case else fh.SURVEY_VERBS
 
     @seed(seed_value)
@@ -43,7 +44,9 @@ def _campaign(runner, family: str, examples: int, seed_value: int) -> tuple[int,
         nonlocal count
         document = data.draw(strategy)
         verb = data.draw(st.sampled_from(verbs))
-        if is_case:
+        if is_option:
+            outcome = runner.run(document[1], input_text=" ".join(document[1]))
+        elif is_case:
             outcome = fh.run_case(runner, document[1], verb)
         else:
             outcome = fh.run_survey(runner, document[0], document[1], verb)
@@ -77,7 +80,7 @@ def main(argv=None) -> int:
     argv : list of str, optional
         Command-line arguments (module docstring).
     """
-    families = [*fh.CASE_FAMILIES, *fh.SURVEY_FAMILIES]
+    families = [*fh.CASE_FAMILIES, *fh.SURVEY_FAMILIES, *fh.OPTION_FAMILIES]
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--examples", type=int, default=200, help="examples per family")
     parser.add_argument("--seed", type=int, default=1)

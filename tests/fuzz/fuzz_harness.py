@@ -491,7 +491,63 @@ def yaml_tricks(draw):
     return name, text.replace("\n  ", "\n\t", 1)
 
 
+@st.composite
+def scaled_numbers(draw):
+    """One to three numbers scaled by plausible factors, units kept: cases that often stay
+    valid, so the verbs run deeper than the schema."""
+    name = draw(st.sampled_from(sorted(CASE_DATA)))
+    data = CASE_DATA[name]
+    for _ in range(draw(st.integers(1, 3))):
+        places = [
+            (p, v)
+            for p, v in _paths(data)
+            if p
+            and isinstance(v, int | float | str)
+            and not isinstance(v, bool)
+            and _QUANTITY.match(str(v))
+        ]
+        path, value = draw(st.sampled_from(places))
+        match = _QUANTITY.match(str(value))
+        factor = draw(st.sampled_from([1e-3, 0.1, 0.5, 0.9, 1.1, 2.0, 10.0, 1e3]))
+        number = float(match.group(1)) * factor
+        if isinstance(value, int) and float(number).is_integer():
+            number = int(number)
+        new = f"{number:g} {match.group(2)}" if match.group(2) else number
+        data = _set(data, path, new)
+    return name, _dump(data)
+
+
+OPTIONS = {
+    "check": [],
+    "torque-drag": ["--bit-depth", "--units"],
+    "modes": ["--count", "--motion", "--top", "--bit", "--units"],
+    "spectra": ["--fmin", "--fmax", "--df", "--bit-depth", "--bit-depths", "--sensor-md"],
+    "bounce": ["--rpm-min", "--rpm-max", "--n-rpm", "--levels", "--collar-lengths"],
+}
+
+
+@st.composite
+def option_values(draw):
+    """An embedded case run with one option given an extreme or nasty value (the cheap verbs,
+    and spectra and bounce with a coarse grid so that a valid run stays cheap)."""
+    name = draw(st.sampled_from(sorted(CASE_DATA)))
+    verb = draw(st.sampled_from([v for v in OPTIONS if OPTIONS[v]]))
+    option = draw(st.sampled_from(OPTIONS[verb]))
+    value = draw(st.one_of(st.sampled_from(MAGNITUDES + NASTY_TEXT), st.text(max_size=12)))
+    cheap = {
+        "modes": ["--count", "3"],
+        "spectra": ["--fmax", "5", "--df", "0.5", "--bit-depth", "1000"],
+        "bounce": ["--n-rpm", "5"],
+    }.get(verb, [])
+    for k in range(0, len(cheap), 2):  # the drawn option replaces its cheap default
+        if cheap[k] == option:
+            cheap = cheap[:k] + cheap[k + 2 :]
+            break
+    return name, [verb, name, *cheap, f"{option}={value}"]
+
+
 CASE_FAMILIES = {
+    "scaled": scaled_numbers(),
     "wrong_types": wrong_types(),
     "wrong_dimensions": wrong_dimensions(),
     "extreme_magnitudes": extreme_magnitudes(),
@@ -500,6 +556,9 @@ CASE_FAMILIES = {
     "yaml_tricks": yaml_tricks(),
 }
 """Mutation families of the embedded cases: strategies of (case name, YAML text)."""
+
+OPTION_FAMILIES = {"options": option_values()}
+"""Mutation families of the command-line options: strategies of (case name, argv)."""
 
 
 # ---------------------------------------------------------------------------------------------
@@ -596,7 +655,43 @@ def witsml_mutations(draw):
     return "t.xml", text[: draw(st.integers(0, len(text) - 1))]
 
 
+XLSX_FIXTURE = DATA / "vendor-wellpath-report.xlsx"
+
+
+@st.composite
+def xlsx_mutations(draw):
+    """The spreadsheet fixture with a cell changed, a far cell added, or bytes flipped."""
+    import io
+
+    import openpyxl
+
+    kind = draw(st.sampled_from(["cell", "far", "flip", "truncate"]))
+    data = XLSX_FIXTURE.read_bytes()
+    if kind in ("flip", "truncate"):
+        raw = bytearray(data)
+        if kind == "truncate":
+            return "s.xlsx", bytes(raw[: draw(st.integers(0, len(raw) - 1))])
+        for _ in range(draw(st.integers(1, 8))):
+            raw[draw(st.integers(0, len(raw) - 1))] = draw(st.integers(0, 255))
+        return "s.xlsx", bytes(raw)
+    book = openpyxl.load_workbook(io.BytesIO(data))
+    sheet = book.worksheets[0]
+    if kind == "cell":
+        row = draw(st.integers(1, max(sheet.max_row, 1)))
+        column = draw(st.integers(1, max(sheet.max_column, 1)))
+        value = draw(st.sampled_from([*CELL_VALUES[:13], 1e300, -1.0, True, None, 0]))
+        sheet.cell(row=row, column=column, value=value)
+    else:
+        row = draw(st.sampled_from([50, 5000, 300_000, 1_048_576]))
+        column = draw(st.sampled_from([5, 500, 2000, 16_384]))
+        sheet.cell(row=row, column=column, value=1)
+    out = io.BytesIO()
+    book.save(out)
+    return "s.xlsx", out.getvalue()
+
+
 SURVEY_FAMILIES = {
+    "xlsx": xlsx_mutations(),
     "survey_cells": survey_cells(),
     "survey_headers": survey_headers(),
     "witsml": witsml_mutations(),

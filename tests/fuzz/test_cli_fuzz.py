@@ -24,8 +24,8 @@ from hypothesis import strategies as st
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import fuzz_harness as fh  # noqa: E402
 
-EXAMPLES = 8
-"""Examples per mutation family in CI (6 case families and 3 survey families)."""
+EXAMPLES = 6
+"""Examples per mutation family in CI (7 case, 4 survey and 1 option family)."""
 
 CI_SETTINGS = settings(
     max_examples=EXAMPLES,
@@ -72,6 +72,18 @@ def test_mutated_surveys_keep_the_contract(runner, family):
         name, content = data.draw(fh.SURVEY_FAMILIES[family], label="survey")
         verb = data.draw(st.sampled_from(fh.SURVEY_VERBS), label="verb")
         outcome = fh.run_survey(runner, name, content, verb)
+        assert not outcome.problems(), outcome.report()
+
+    one()
+
+
+@pytest.mark.parametrize("family", [_family(name) for name in fh.OPTION_FAMILIES])
+def test_extreme_options_keep_the_contract(runner, family):
+    @CI_SETTINGS
+    @given(st.data())
+    def one(data):
+        _, argv = data.draw(fh.OPTION_FAMILIES[family], label="argv")
+        outcome = runner.run(argv, input_text=" ".join(argv))
         assert not outcome.problems(), outcome.report()
 
     one()
