@@ -15,8 +15,9 @@ import io
 from drillwave.errors import InputError
 from drillwave.io.files import decode_text
 
-MAX_SURVEY_ROWS = 200_000
-"""Most rows (lines) of a survey file or sheet: a survey of 10,000 stations is large."""
+MAX_SURVEY_ROWS = 100_000
+"""Most rows (lines) of a survey file or sheet (a survey of 10,000 stations is large; reading
+100,000 rows takes about 5-10 s)."""
 MAX_SURVEY_COLUMNS = 1_024
 """Most cells in one row of a survey file or sheet (a survey report has about 20 columns)."""
 MAX_CELL_CHARS = 10_000
