@@ -496,3 +496,17 @@ def test_any_value_in_a_quantity_field_loads_finite_or_is_refused():
         assert _all_finite(case)
 
     run()
+
+
+def test_a_field_of_two_types_says_both_on_one_line():
+    data = minimal(setpoint={"kind": "file", "file": "x.csv", "time_column": True})
+    with pytest.raises(InputError) as info:
+        case_from_mapping(data)
+    (problem,) = problems_of(info.value)
+    assert problem.where == "setpoint.time_column"
+    assert problem.message.startswith("expected a text, got true; or expected a whole number")
+
+
+def test_a_switch_says_true_or_false():
+    problem = _refused(("damping",), {"mud": "maybe"})
+    assert problem.message == "expected true or false, got 'maybe'"

@@ -113,6 +113,8 @@ def _message(err: dict, data: Any = None, units: str = "si", model: Any = None) 
     if kind in ("float_type", "float_parsing", "int_type", "int_parsing", "string_type"):
         what = {"f": "a number", "i": "a whole number", "s": "a text"}[kind[0]]
         return f"expected {what}, got {_written(err.get('input'))}"
+    if kind in ("bool_type", "bool_parsing"):
+        return f"expected true or false, got {_written(err.get('input'))}"
     if kind == "finite_number":
         return f"expected a finite number, got {_written(err.get('input'))}"
     ops = {
@@ -168,9 +170,25 @@ def _validation_problems(
     schema the fields belong to, the case's)."""
     problems: list[InputError] = []
     seen: set[tuple[str, str]] = set()
+    members: dict[str, int] = {}  # field path -> its problem, for the members of a union
     for err in exc.errors():
         where, message = _format_loc(err["loc"]), _message(err, data, units, model)
-        if (where, message) not in seen:
-            seen.add((where, message))
-            problems.append(InputError(message, file=source, where=where or None))
+        if (where, message) in seen:
+            continue
+        seen.add((where, message))
+        union = bool(err["loc"]) and _is_member_marker(err["loc"][-1])
+        if union and where in members:  # `str | int`: one line, every alternative said
+            index = members[where]
+            joined = f"{problems[index].message}; or {message}"
+            problems[index] = InputError(joined, file=source, where=where or None)
+            continue
+        if union:
+            members[where] = len(problems)
+        problems.append(InputError(message, file=source, where=where or None))
     return problems
+
+
+def _is_member_marker(part: Any) -> bool:
+    """Whether a location part is pydantic's name of a union member (``str``,
+    ``function-before[...]``) rather than a field."""
+    return isinstance(part, str) and ("[" in part or part in _PYDANTIC_LOC_PARTS)
