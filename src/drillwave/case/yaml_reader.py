@@ -282,9 +282,6 @@ _UniqueKeyLoader.add_constructor("tag:yaml.org,2002:bool", _UniqueKeyLoader.cons
 # that every plain number with a leading zero gets the same refusal and hint as "010"
 _UniqueKeyLoader.add_implicit_resolver("tag:yaml.org,2002:int", _LEADING_ZERO, list("-+0"))
 
-CaseLoader = _UniqueKeyLoader
-"""The hardened loader of case files (a :class:`yaml.SafeLoader`)."""
-
 
 def read_case_text(path: str | os.PathLike, *, source: str) -> str:
     """The text of a case file: a regular file of at most :data:`MAX_CASE_BYTES`, UTF-8 (or
@@ -311,7 +308,8 @@ def read_case_text(path: str | os.PathLike, *, source: str) -> str:
 
 
 def load_yaml_text(text: str, *, source: str) -> Any:
-    """The data of a case file's YAML text, read by the hardened loader (:data:`CaseLoader`).
+    """The data of a case file's YAML text, read by the hardened loader (a
+    :class:`yaml.SafeLoader` subclass, see the module docstring).
 
     Parameters
     ----------
@@ -333,7 +331,7 @@ def load_yaml_text(text: str, *, source: str) -> Any:
         one YAML 1.1 reads surprisingly (``010``, ``1:30``); ``where`` is ``line N``.
     """
     try:
-        return yaml.load(text, Loader=CaseLoader)  # noqa: S506 - a SafeLoader subclass
+        return yaml.load(text, Loader=_UniqueKeyLoader)  # noqa: S506 - a SafeLoader subclass
     except _Refused as exc:
         mark = exc.problem_mark
         where = f"line {mark.line + 1}" if mark is not None else None
