@@ -131,3 +131,92 @@ def test_resample_estimates_its_stations_first():
         survey.resample(1e-9)
     assert info.value.parameter == "step_m"
     assert survey.resample(10.0).n_stations == 301
+
+
+# -- sweeps: estimated from the inputs, refused before any grid or solve ---------------------------
+
+
+def test_bit_depth_count_is_refused_before_the_depths_are_checked():
+    from drillwave.case import load_case
+    from drillwave.model import check_bit_depths
+    from drillwave.string.builder import well_survey
+
+    case = load_case("vibounce")
+    # 1001 depths, every one beyond the well: the count is refused first, naming the argument
+    with pytest.raises(InputError, match="1001 bit depths is more than the 1000") as info:
+        check_bit_depths(case, np.full(1001, 1e6), well_survey(case))
+    assert info.value.parameter == "bit_depths_m"
+
+
+def test_sweep_estimate_counts_elements_per_depth():
+    from drillwave.case import load_case
+    from drillwave.model import build_model, check_sweep_size, estimated_elements
+
+    case = load_case("vibounce")
+    # 2586.9 m / 9.144 m + 7 components = 289.9 for the 284 elements built: an estimate of the
+    # grid's size (the limits are decades above real inputs), within 5 %
+    assert estimated_elements(case, case.bit_depth_m) == pytest.approx(
+        build_model(case).n_elements, rel=0.05
+    )
+    check_sweep_size(case, [case.bit_depth_m] * 10, 1000)  # 2.3e6 cells: allowed
+    with pytest.raises(InputError, match=r"x formations .* than the 5e\+08 allowed") as info:
+        # 3000 x 1e5 x 232 = 7e10
+        check_sweep_size(
+            case, [case.bit_depth_m] * 3000, 100_000, parameter="stiffnesses", what="formations"
+        )
+    assert info.value.parameter == "stiffnesses"
+
+
+def test_broomstick_factors_and_depths_are_bounded():
+    from drillwave.analysis.torque_drag import broomstick
+
+    with pytest.raises(InputError) as info:
+        broomstick("horizontal-aot", friction_factors=[0.2] * 3_000_000)
+    assert info.value.parameter == "friction_factors"
+    with pytest.raises(InputError, match="1001 bit depths") as info:
+        broomstick("horizontal-aot", bit_depths_m=np.linspace(5000, 9000, 1001))
+    assert info.value.parameter == "bit_depths_m"
+
+
+@pytest.mark.parametrize(
+    "kwargs, parameter",
+    [
+        ({"fmax_hz": 2e6}, "fmax_hz"),
+        ({"fmin_hz": 1e-300}, "fmin_hz"),
+        ({"df_hz": 1e-9}, "df_hz"),  # (5 - 0.02) / 1e-9 = 5e9 frequencies
+        ({"bit_depths_m": np.linspace(1000, 1500, 1001)}, "bit_depths_m"),
+    ],
+)
+def test_mobility_frequency_and_depth_bounds(kwargs, parameter):
+    from drillwave import mobility
+
+    with pytest.raises(InputError) as info:
+        mobility("stickslip", **kwargs)
+    assert info.value.parameter == parameter
+
+
+def test_mobility_linear_grid_ends_at_fmax():
+    from drillwave.analysis.mobility import mobility_frequencies
+
+    # (1 - 0.5) / 0.3 = 1.67 steps: 0.5 and 0.8, never 1.1
+    np.testing.assert_allclose(mobility_frequencies(0.5, 1.0, 0.3), [0.5, 0.8])
+    assert mobility_frequencies(0.5, 1.0, 0.1).size == 6
+
+
+def test_natural_frequency_search_is_bounded_by_its_root_estimate():
+    from drillwave.attachments import attachment_for
+    from drillwave.case import load_case
+    from drillwave.frequency.modes import natural_frequencies
+    from drillwave.model import build_model
+
+    case = load_case("vibounce")
+    model = build_model(case, motion="axial", top="rig")
+    _, free = attachment_for(case, "bit", "axial", "free")
+    # modes about 1/(2 tau) = 1 Hz apart: up to 50 kHz about 50 000 roots > 1000
+    with pytest.raises(InputError, match="natural frequencies below 50000 Hz") as info:
+        natural_frequencies(
+            model.line, motion="axial", top=model.top, bit=free, count=None, fmax_hz=5e4
+        )
+    assert info.value.parameter == "fmax_hz"
+    with pytest.raises(InputError, match="at most 1e\\+06 Hz"):
+        natural_frequencies(model.line, motion="axial", top=model.top, bit=free, fmax_hz=2e6)

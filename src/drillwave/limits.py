@@ -62,6 +62,10 @@ frequencies a natural-frequency search scans × elements). About 5 times the lar
 of the embedded cases; at the slowest analysis' rate (about 1e6 cells/s on one core) a few
 minutes."""
 
+MAX_HELD_ELEMENTS = 2_000_000
+"""Most grid elements an analysis holds at once over a depth sweep (a grid of every bit depth;
+about 200 bytes per element, 400 MB)."""
+
 MAX_PLACEMENT_POINTS = 20_000
 """Most bit depths × tool positions of a placement map (each point is a self-consistent
 solve of its own; the default AOT map has 20 × 60)."""
@@ -84,6 +88,7 @@ LIMITS: dict[str, tuple[float, str]] = {
     "MAX_SWEEP_CELLS": (MAX_SWEEP_CELLS, "elements x frequencies x depths of one analysis"),
     "MAX_NATURAL_FREQUENCIES": (MAX_NATURAL_FREQUENCIES, "natural frequencies one search finds"),
     "MAX_PLACEMENT_POINTS": (MAX_PLACEMENT_POINTS, "bit depths x tool positions of a map"),
+    "MAX_HELD_ELEMENTS": (MAX_HELD_ELEMENTS, "grid elements held at once over a depth sweep"),
 }
 """Every limit: name → (value, what it bounds), for the documentation and the tests."""
 
@@ -165,6 +170,7 @@ __all__ = [
     "MAX_ELEMENT_FREQUENCIES",
     "MAX_FREQUENCIES",
     "MAX_FREQUENCY_HZ",
+    "MAX_HELD_ELEMENTS",
     "MAX_MEASURED_DEPTH_M",
     "MAX_NATURAL_FREQUENCIES",
     "MAX_PLACEMENT_POINTS",

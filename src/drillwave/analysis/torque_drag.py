@@ -44,6 +44,7 @@ import numpy as np
 
 from drillwave.case import as_case
 from drillwave.errors import InputError
+from drillwave.limits import MAX_HELD_ELEMENTS, MAX_SWEEP_CELLS, check_size
 from drillwave.mechanics.torque_drag import (
     MODES,
     ON_BOTTOM_MODES,
@@ -51,7 +52,13 @@ from drillwave.mechanics.torque_drag import (
     TorqueDragResult,
     friction_sweep,
 )
-from drillwave.model import FrictionFactors, as_model, models_for_depths
+from drillwave.model import (
+    FrictionFactors,
+    as_model,
+    check_bit_depths,
+    estimated_elements,
+    models_for_depths,
+)
 from drillwave.results import for_case
 
 BROOMSTICK_FACTORS = (0.1, 0.2, 0.3, 0.4, 0.5)
@@ -117,8 +124,16 @@ def broomstick(
     Returns
     -------
     BroomstickResult (modes ``trip_out``, ``trip_in``, ``rotating``)
+
+    Raises
+    ------
+    InputError
+        Bit depths the string cannot reach or more than :data:`drillwave.limits.MAX_BIT_DEPTHS`
+        (or, estimated, more than :data:`drillwave.limits.MAX_HELD_ELEMENTS` grid elements in
+        all) (``bit_depths_m``); more elements × factors than
+        :data:`drillwave.limits.MAX_SWEEP_CELLS` (``friction_factors``).
     """
-    from drillwave.string.builder import shallowest_bit_depth_m
+    from drillwave.string.builder import shallowest_bit_depth_m, well_survey
 
     case = as_case(case)
     friction = FrictionFactors.from_case(case)
@@ -128,7 +143,24 @@ def broomstick(
         bit_depths_m = np.linspace(min(shallowest, bit), bit, BROOMSTICK_DEPTHS)
     if friction_factors is None:
         friction_factors = sorted({*BROOMSTICK_FACTORS, float(friction.open_hole)})
-    grids = [model.grid for model in models_for_depths(case, bit_depths_m)]
+    depths = check_bit_depths(case, bit_depths_m, well_survey(case))
+    elements = sum(estimated_elements(case, d) for d in depths)
+    check_size(
+        elements,
+        MAX_HELD_ELEMENTS,
+        what=f"grid elements over {depths.size} bit depths",
+        parameter="bit_depths_m",
+        hint="give fewer bit depths",
+    )
+    n_factors = np.atleast_1d(np.asarray(friction_factors, dtype=object)).size
+    check_size(
+        elements * n_factors,
+        MAX_SWEEP_CELLS,
+        what=f"elements x friction factors x bit depths ({n_factors} factors)",
+        parameter="friction_factors",
+        hint="give fewer factors or fewer bit depths",
+    )
+    grids = [model.grid for model in models_for_depths(case, depths)]
     try:
         result = friction_sweep(
             grids,
