@@ -286,3 +286,18 @@ def test_bad_arguments_are_named(call, parameter):
     with pytest.raises(InputError) as info:
         call(_record(x, x))
     assert info.value.parameter == parameter
+
+
+def test_transfer_estimate_follows_the_result_protocol():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    x = _white(4_000, seed=14)
+    est = transfer_function_h1(_record(x, lfilter(FIR, [1.0], x)), nperseg=256)
+    data = est.to_json()
+    assert data["frequency_hz"] == est.frequency_hz.tolist()
+    assert data["h_real"] == est.h.real.tolist() and data["warnings"] == []
+    frame = est.to_dataframe()
+    assert list(frame.columns) == ["frequency_hz", "h_real", "h_imag", "h_abs", "coherence"]
+    assert "30 segments of 256 samples" in est.summary()  # 1 + (4000 - 256) // 128
+    assert len(est.plot().axes) == 2

@@ -125,6 +125,9 @@ def test_pick_reflectors_finds_isolated_gaussians_and_merges_closer_than_resolut
     np.testing.assert_allclose(found.uncertainty_m, 95.0)  # ± half the resolution
     np.testing.assert_allclose(found.amplitude, [1.0, -1.0], atol=0.1)
     assert found.to_json()["features_m"] == found.features_m.tolist()
+    assert list(found.to_dataframe()["feature_m"]) == found.features_m.tolist()
+    assert "2 reflector(s), resolution 190 m" in found.summary()
+    assert "resolution 623.36 ft" in found.summary("oilfield")  # 190 m / 0.3048
     # the direct arrival at 0 is searched when asked for, and a prior on the length cuts
     near = pick_reflectors(d, image, resolution_m=190.0, min_distance_m=0.0, max_distance_m=3000)
     assert near.features_m.size == 0  # the peak at 0 sits on the range's edge: not a peak

@@ -119,7 +119,10 @@ def dispersion_compensation(
         )
     fs = _positive(fs_hz, "fs_hz")
     a = flexural_constant(youngs_modulus_pa, density_kg_m3, area_m2, second_moment_m4)
-    lo, hi = (0.0, fs / 2) if band_hz is None else (float(band_hz[0]), float(band_hz[1]))
+    try:
+        lo, hi = (0.0, fs / 2) if band_hz is None else (float(band_hz[0]), float(band_hz[1]))
+    except (TypeError, ValueError, IndexError):
+        lo, hi = float("nan"), float("nan")
     if not 0 <= lo < hi <= fs / 2:
         raise InputError(
             f"must be 0 <= low < high <= fs_hz/2 = {fs / 2:g} Hz, got {band_hz!r}",

@@ -238,6 +238,53 @@ class TransferEstimate(Result):
             lines.append("  the coherence is zero: the output does not follow the input")
         return "\n".join(lines)
 
+    def plot(self, ax=None, units: str | None = None):
+        """|H1| (log) and the coherence against frequency, the usable band marked.
+
+        Parameters
+        ----------
+        ax : sequence of two matplotlib.axes.Axes, optional
+            Axes for |H1| and the coherence; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Accepted for the protocol; the axes are in Hz and the signals' own units.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from drillwave.plot.axes import axis_label, figure_and_panels, light_grid
+
+        self.display_units(units)
+        if ax is None:
+            import matplotlib.pyplot as plt
+
+            fig, (top, bottom) = plt.subplots(2, 1, sharex=True, figsize=(7, 5))
+        else:
+            fig, (top, bottom) = figure_and_panels(ax, 2, "|H1|, coherence")
+        f = self.frequency_hz[1:]
+        top.semilogy(f, np.maximum(np.abs(self.h[1:]), np.finfo(float).tiny))
+        unit = f"{self.output_unit}/({self.input_unit})" if self.output_unit else "-"
+        top.set_ylabel(axis_label("|H1|", unit))
+        bottom.plot(f, self.coherence[1:])
+        bottom.set_ylim(0.0, 1.05)
+        bottom.set_ylabel(axis_label("coherence γ²", "-"))
+        bottom.set_xlabel(axis_label("frequency", "Hz"))
+        try:
+            band = self.usable_bandwidth_hz()
+            for panel in (top, bottom):
+                panel.axvline(band, color="0.5", linestyle="--", linewidth=0.8)
+        except InputError:
+            pass
+        for panel in (top, bottom):
+            light_grid(panel)
+        top.set_title(
+            heading(self, f"H1 of {self.source}: {self.n_averages} segments of {self.nperseg}"),
+            fontsize="medium",
+        )
+        if ax is None:
+            fig.tight_layout()
+        return fig
+
 
 def transfer_function_h1(
     record: Record,

@@ -23,7 +23,12 @@ import numpy as np
 
 from drillwave.errors import InputError
 from drillwave.imaging.correlation import DEFAULT_AR_ORDER, cross_correlation
-from drillwave.imaging.estimation import _record, impulse_response, transfer_function_h1
+from drillwave.imaging.estimation import (
+    _positive,
+    _record,
+    impulse_response,
+    transfer_function_h1,
+)
 from drillwave.imaging.picking import Reflectors, pick_reflectors, resolution_limit
 from drillwave.imaging.record import Record
 
@@ -271,9 +276,12 @@ def map_image(
         y = filters.gaussian_filter(y, rec.fs_hz, bandwidth_hz)
     n = y.size
     if max_lag_s is not None:
-        n = min(n, int(round(float(max_lag_s) * rec.fs_hz)) + 1)
-        if not n >= 3 or not float(max_lag_s) > 0:
-            raise InputError(f"must be > 2 samples, got {max_lag_s!r} s", parameter="max_lag_s")
+        n = min(n, int(round(_positive(max_lag_s, "max_lag_s") * rec.fs_hz)) + 1)
+        if n < 3:
+            raise InputError(
+                f"must span at least 2 samples ({2 / rec.fs_hz:g} s), got {max_lag_s!r} s",
+                parameter="max_lag_s",
+            )
     band = None if bandwidth_hz is None else float(bandwidth_hz)
     return _image(np.arange(n) / rec.fs_hz, y[:n], c, rec.fs_hz, band, "map", bool(envelope))
 

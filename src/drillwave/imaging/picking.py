@@ -101,6 +101,44 @@ class Reflectors(Result):
             lines.append(f"  {length_text(d, u)} ± {length_text(e, u)} (amplitude {a:.3g})")
         return "\n".join(lines)
 
+    def plot(self, ax=None, units: str | None = None):
+        """The features against distance: each pick's signed amplitude with its ± uncertainty.
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes, optional
+            Axes to draw on; a new figure when omitted.
+        units : {'si', 'oilfield'}, optional
+            Unit system of the distance axis; None for the case's.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+        """
+        from drillwave.plot.axes import (
+            axis_label,
+            figure_and_axes,
+            length_unit,
+            light_grid,
+            to_display,
+        )
+
+        u = self.display_units(units)
+        unit = length_unit(u)
+        fig, axes = figure_and_axes(ax, figsize=(7, 3))
+        d = to_display(self.features_m, "length", unit)
+        e = to_display(self.uncertainty_m, "length", unit)
+        axes.axhline(0.0, color="0.6", linewidth=0.8)
+        if d.size:
+            axes.errorbar(d, self.amplitude, xerr=e, fmt="o", capsize=3)
+        axes.set_xlabel(axis_label("distance from the sensor", unit))
+        axes.set_ylabel("amplitude")
+        light_grid(axes)
+        axes.set_title(heading(self, f"{d.size} reflector(s)"))
+        if ax is None:
+            fig.tight_layout()
+        return fig
+
 
 def pick_reflectors(
     distance_m,
