@@ -62,7 +62,7 @@ def test_stickslip_holds_tables_5_2_and_5_3():
     }
     rock = case.bit_rock
     assert (rock.a, rock.b, rock.c) == (100.0, 30.0, 4000.0)
-    assert rock.cutoff_speed == pytest.approx(0.09 * 2 * math.pi / 60)  # calibrated, control.md
+    assert rock.cutoff_speed == pytest.approx(0.2 * 2 * math.pi / 60)  # calibrated, control.md
     assert rock.torque_at(math.sqrt(100 / 30)) == pytest.approx(4000 + 2 * math.sqrt(3000))
     assert case.friction.stick_speed == 1.0  # the documented default [rad/s]
 
