@@ -268,3 +268,15 @@ def test_too_few_samples(tmp_path):
     assert info.value.message == "a record needs at least 16 samples, got 15"
     path.write_text("\n".join(f"{k / 100},{k},{k}" for k in range(16)))
     assert read_timeseries(path).fs_hz == pytest.approx(100.0, rel=1e-12)
+
+
+def test_row_limit(tmp_path, monkeypatch):
+    import drillwave.io.timeseries as ts
+
+    monkeypatch.setattr(ts, "MAX_ROWS", 100)  # the limit's logic, on a small file
+    path = tmp_path / "long.csv"
+    path.write_text("\n".join(f"{k / 100},{k},{k}" for k in range(200)))
+    with pytest.raises(InputError, match="at most 100 data rows"):
+        read_timeseries(path)
+    path.write_text("\n".join(f"{k / 100},{k},{k}" for k in range(100)))
+    assert read_timeseries(path).time_s.size == 100

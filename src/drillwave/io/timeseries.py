@@ -64,6 +64,10 @@ the median step, which keeps every step within it of the mean."""
 MIN_SAMPLES = 16
 """Fewest samples of a record (as :func:`drillwave.imaging.record.record`)."""
 
+MAX_ROWS = 1_000_000
+"""Most data rows of a text file (2.8 h at 100 Hz; about 8 s to read): imaging needs minutes
+of log, and a longer one is cut before it is read (each row's cells are held as text)."""
+
 NULL_VALUE = -999.25
 """The missing-value marker of LAS files and of many rig exports [-]."""
 
@@ -241,13 +245,40 @@ def read_timeseries(
 class _Table:
     """Columns as read: names, units (or None), values (NaN where missing), file rows."""
 
-    def __init__(self, names, units, values, rows, numbered, las=False):
+    def __init__(self, names, units, rows, numbered, *, values=None, cells=None, las=False):
         self.las: bool = las  # LAS unit mnemonics (capitals) are mapped by LAS_UNITS
         self.names: list[str] = names
         self.units: list[str | None] = units
-        self.values: np.ndarray = values  # (n_rows, n_columns)
         self.rows: np.ndarray = rows  # file line of each sample
         self.numbered: bool = numbered  # no header: columns known by number only
+        self.n: int = len(rows)
+        self._values = values  # (n_rows, n_columns) of a LAS file
+        self._cells = cells  # the text rows' cells, converted a column at a time
+        self._columns: dict[int, np.ndarray] = {}
+        self.file = ""
+
+    def column(self, j: int) -> np.ndarray:
+        """Column ``j`` as floats (NaN where missing); a non-numeric cell is an error."""
+        if self._values is not None:
+            return self._values[:, j]
+        if j not in self._columns:
+            texts = [cells[j] if j < len(cells) else "" for cells in self._cells]
+            try:  # numpy parses the whole column at once; a bad cell falls back below
+                x = np.array(texts).astype(float)
+            except ValueError:
+                x = np.empty(len(texts))
+                for i, text in enumerate(texts):
+                    value = _number(text)
+                    if value is None:
+                        raise InputError(
+                            f"{text!r} is not a number",
+                            file=self.file,
+                            where=f"row {int(self.rows[i])}, {self.label(j)}",
+                        ) from None
+                    x[i] = value
+            x[x == NULL_VALUE] = math.nan
+            self._columns[j] = x
+        return self._columns[j]
 
     def label(self, j: int) -> str:
         return f"column {j + 1}" if self.numbered else f"column {self.names[j]}"
@@ -327,6 +358,13 @@ def _delimiter(lines: list[str]) -> str | None:
 
 
 def _text_table(text: str, name: str) -> _Table:
+    count = text.count("\n")
+    if count > MAX_ROWS + 10:  # a few header or blank lines aside
+        raise InputError(
+            f"the file has {count} lines; at most {MAX_ROWS} data rows are read (2.8 h at "
+            "100 Hz): cut the log to the minutes to image",
+            file=name,
+        )
     lines = text.splitlines()
     delimiter = _delimiter(lines)
     rows: list[tuple[int, list[str]]] = []
@@ -363,21 +401,18 @@ def _text_table(text: str, name: str) -> _Table:
     if not body:
         raise InputError("the file has a header but no data rows", file=name)
     width = len(names)
-    values = np.full((len(body), width), math.nan)
-    for i, (line, cells) in enumerate(body):
+    for line, cells in body:
         if len(cells) > width and any(c.strip() for c in cells[width:]):
             raise InputError(
                 f"{len(cells)} cells, the header row {first_line} has {width}",
                 file=name,
                 where=f"row {line}",
             )
-        for j, cell in enumerate(cells[:width]):
-            x = _number(cell)
-            if x is None:
-                where = f"row {line}, column {j + 1 if numbered else names[j]}"
-                raise InputError(f"{cell!r} is not a number", file=name, where=where)
-            values[i, j] = x
-    return _Table(names, units, values, np.array([b[0] for b in body]), numbered)
+    table = _Table(
+        names, units, np.array([b[0] for b in body]), numbered, cells=[b[1] for b in body]
+    )
+    table.file = name
+    return table
 
 
 def _all_units(cells: list[str]) -> bool:
@@ -413,7 +448,9 @@ def _las_table(text: str, name: str) -> _Table:
         raise InputError("the LAS file has no data (~A section)", file=name)
     values = np.where(values == NULL_VALUE, math.nan, values)
     rows = np.arange(1, values.shape[0] + 1)
-    return _Table(names, units, values, rows, numbered=False, las=True)
+    table = _Table(names, units, rows, False, values=values, las=True)
+    table.file = name
+    return table
 
 
 def si_unit(unit: str) -> str:
@@ -510,10 +547,10 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> T
                 target, factor = "", 1.0
         except InputError as exc:
             raise InputError(exc.message, file=name, where=label) from None
-        columns[role] = table.values[:, j] * factor
+        columns[role] = table.column(j) * factor
         si_units[role] = target
     if roles["time"] is None:
-        columns["time"] = np.arange(table.values.shape[0]) / float(fs_hz)
+        columns["time"] = np.arange(table.n) / float(fs_hz)
     _check_missing(table, roles, name)
     if roles["time"] is not None:
         _check_time(table, columns["time"], roles["time"], name)
@@ -523,7 +560,7 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> T
                 file=name,
                 where=table.label(roles["time"]),
             )
-    n = table.values.shape[0]
+    n = table.n
     if n < MIN_SAMPLES:
         raise InputError(f"a record needs at least {MIN_SAMPLES} samples, got {n}", file=name)
     return TimeSeries(
@@ -572,16 +609,17 @@ def _mapped_units(table: _Table, units: Mapping, roles: dict, name: str) -> dict
 def _check_missing(table: _Table, roles: dict, name: str) -> None:
     """A run of missing values in a column used: an error naming the column and file rows."""
     for j in (j for j in roles.values() if j is not None):
-        bad = np.flatnonzero(~np.isfinite(table.values[:, j]))
+        values = table.column(j)
+        bad = np.flatnonzero(~np.isfinite(values))
         if not bad.size:
             continue
         first = last = int(bad[0])
-        while last + 1 < table.values.shape[0] and not np.isfinite(table.values[last + 1, j]):
+        while last + 1 < values.size and not np.isfinite(values[last + 1]):
             last += 1
         r0, r1 = int(table.rows[first]), int(table.rows[last])
         rows = f"row {r0}" if first == last else f"rows {r0}-{r1}"
         raise InputError(
-            f"{rows}: missing values (empty, nan or {NULL_VALUE:g}; {bad.size} in this column "
+            f"{rows}: missing values (empty, nan, inf or {NULL_VALUE:g}; {bad.size} in this column "
             "in all); imaging needs every sample: fill the gap or cut the record around it",
             file=name,
             where=table.label(j),
@@ -623,6 +661,7 @@ def _check_time(table: _Table, t: np.ndarray, j: int, name: str) -> None:
 
 __all__ = [
     "LAS_UNITS",
+    "MAX_ROWS",
     "MIN_SAMPLES",
     "NULL_VALUE",
     "SUFFIX_UNITS",
