@@ -54,7 +54,14 @@ import numpy as np
 
 from drillwave.errors import InputError
 from drillwave.io.files import read_text
-from drillwave.units import convert, unit_of, ureg
+from drillwave.io.timeseries_units import (
+    LAS_UNITS,
+    SUFFIX_UNITS,
+    same_unit,
+    si_unit,
+    unit_text,
+)
+from drillwave.units import convert, unit_of
 
 UNIFORM_TOLERANCE = 1e-3
 """Largest deviation of a time step from the mean step, relative [-] (as
@@ -79,64 +86,6 @@ TIME_NAMES = ("time", "t", "time_s", "elapsed time", "elapsed_time")
 DEFAULT_INPUT = "surface_rpm"
 DEFAULT_OUTPUT = "surface_torque_nm"
 """The input and output taken by default where a file has them (``simulate --csv``)."""
-
-SUFFIX_UNITS: dict[str, str] = {
-    "_s": "s",
-    "_ms": "ms",
-    "_rpm": "rpm",
-    "_rad_s": "rad/s",
-    "_nm": "N*m",
-    "_knm": "kN*m",
-    "_ftlbf": "ft*lbf",
-    "_n": "N",
-    "_kn": "kN",
-    "_m_s2": "m/s^2",
-    "_m_s": "m/s",
-    "_m": "m",
-}
-"""Name endings that carry a unit (drillwave's JSON and CSV keys), longest match first."""
-
-LAS_UNITS: dict[str, str] = {
-    "S": "s",
-    "SEC": "s",
-    "MS": "ms",
-    "MSEC": "ms",
-    "MIN": "min",
-    "RPM": "rpm",
-    "RAD/S": "rad/s",
-    "N.M": "N.m",
-    "NM": "N.m",
-    "KN.M": "kN.m",
-    "KNM": "kN.m",
-    "FT.LBF": "ft.lbf",
-    "FT-LBF": "ft.lbf",
-    "FTLBF": "ft.lbf",
-    "LBF.FT": "ft.lbf",
-    "FT.LB": "ft.lbf",
-    "KFT.LBF": "kft-lbf",
-    "N": "N",
-    "KN": "kN",
-    "LBF": "lbf",
-    "KLBF": "klbf",
-    "HZ": "Hz",
-}
-"""LAS unit mnemonics (written in capitals) → drillwave unit names; others go to
-:func:`drillwave.units.unit_of` as written."""
-
-_SI_TARGETS = (
-    ("[time]", False, "s"),
-    ("1 / [time]", True, "rad/s"),
-    ("1 / [time]", False, "Hz"),
-    ("[length] ** 2 * [mass] / [time] ** 2", False, "N*m"),
-    ("[length] * [mass] / [time] ** 2", False, "N"),
-    ("[length]", False, "m"),
-    ("[length] / [time]", False, "m/s"),
-    ("[length] / [time] ** 2", False, "m/s^2"),
-    ("[mass] / [length] / [time] ** 2", False, "Pa"),
-    ("", True, "rad"),
-    ("", False, "1"),
-)
-"""(pint dimensionality, counts an angle, SI unit) a signal's unit is converted to."""
 
 _BRACKETED = re.compile(r"^(.*?)\s*(?:\[([^\]]*)\]|\(([^)]*)\))\s*$")
 
@@ -453,40 +402,6 @@ def _las_table(text: str, name: str) -> _Table:
     return table
 
 
-def si_unit(unit: str) -> str:
-    """The SI unit a signal in ``unit`` is converted to (``rpm`` → ``rad/s``, ``ft.lbf`` →
-    ``N*m``, ``ms`` → ``s``).
-
-    Parameters
-    ----------
-    unit : str
-        A unit name drillwave knows (:func:`drillwave.units.unit_of`).
-
-    Returns
-    -------
-    str
-
-    Raises
-    ------
-    InputError
-        An unknown unit, or one of no quantity a signal is measured in.
-    """
-    u = unit_of(unit)
-    angular = "radian" in str(ureg.get_root_units(u)[1])
-    for dimensionality, counts_angle, target in _SI_TARGETS:
-        same = u.dimensionality == ureg.get_dimensionality(dimensionality or "dimensionless")
-        if same and (counts_angle == angular or dimensionality == "[time]"):
-            return target
-    raise InputError(
-        f"unit '{unit}' is not a unit of time, speed, torque, force, length, velocity, "
-        "acceleration or pressure"
-    )
-
-
-def _unit_text(unit: str, las: bool) -> str:
-    return LAS_UNITS.get(unit.strip().upper(), unit) if las else unit
-
-
 def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> TimeSeries:  # noqa: A002
     las = table.las
     roles: dict[str, int | None] = {}
@@ -529,7 +444,7 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> T
         header = table.units[j]
         given = mapped.get(j)
         label = table.label(j)
-        if header is not None and given is not None and not _same_unit(header, given, las):
+        if header is not None and given is not None and not same_unit(header, given, las):
             raise InputError(
                 f"the header says '{header}' but units gives '{given}'; drop one",
                 file=name,
@@ -540,7 +455,7 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> T
             unit = "s" if role == "time" else ""
         try:
             if unit:
-                text = _unit_text(unit, las)
+                text = unit_text(unit, las)
                 target = si_unit(text)
                 factor = convert(1.0, text, target)
             else:
@@ -573,13 +488,6 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> T
         output_unit=si_units["output"],
         source=name,
     )
-
-
-def _same_unit(a: str, b: str, las: bool) -> bool:
-    try:
-        return math.isclose(convert(1.0, _unit_text(a, las), _unit_text(b, las)), 1.0)
-    except InputError:
-        return False
 
 
 def _mapped_units(table: _Table, units: Mapping, roles: dict, name: str) -> dict[int, str]:
