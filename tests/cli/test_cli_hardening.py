@@ -256,6 +256,8 @@ def test_collar_length_names_the_option_in_the_case_units(capsys):
 def test_formation_stiffness_names_the_option(capsys):
     line = one_error_line(*run(capsys, "spectra", "vibounce", "--formations", "soft=-1"))
     assert line.startswith("error: <command line>:--formations: (given 'soft=-1') ")
+    # in the case's stiffness unit first: 1 lbf/in = 175.127 N/m
+    assert "got -1 lbf/in (-175.127 N/m)" in line and "--stiffness" not in line
 
 
 @pytest.mark.parametrize(

@@ -253,6 +253,17 @@ def default_bit_depths_m(case: Case, count: int = DEFAULT_DEPTH_COUNT) -> np.nda
     return np.linspace(start, td, count)
 
 
+def _stiffness_text(value_n_per_m: float, units: str) -> str:
+    """A bit-rock stiffness for a message in the case's unit system, with N/m beside."""
+    from drillwave.units import DEFAULT_UNITS, from_si
+
+    unit = DEFAULT_UNITS[units]["stiffness"]
+    si = f"{value_n_per_m:.6g} N/m"
+    if unit in ("N/m", "newton / meter") or not np.isfinite(value_n_per_m):
+        return si
+    return f"{float(from_si(value_n_per_m, 'stiffness', unit)):.6g} {unit} ({si})"
+
+
 def _check_quantity(quantity: str) -> str:
     if quantity not in QUANTITIES:
         raise InputError(
@@ -790,7 +801,8 @@ def formation_spectra(
     for name, k in springs.items():
         if not np.isfinite(k) or k <= 0:
             raise InputError(
-                f"the bit-rock stiffness of '{name}' must be finite and > 0 N/m, got {k:.6g}",
+                f"the bit-rock stiffness of '{name}' must be finite and > 0, got "
+                f"{_stiffness_text(k, case.units)}",
                 parameter="stiffnesses_n_per_m",
             )
     survey = well_survey(case)
