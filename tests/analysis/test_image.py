@@ -275,6 +275,8 @@ def test_missing_column_through_image(tmp_path):
         ({"n_cells": 10}, "n_cells"),  # not with transfer
         ({"nperseg": 64, "method": "xcorr"}, "nperseg"),
         ({"inertia_kg_m2": -5.0}, "inertia_kg_m2"),
+        ({"max_distance_m": 1e-3}, "max_distance_m"),  # not four samples of travel
+        ({"wave_speed_m_s": 1e300}, "wave_speed_m_s"),
     ],
 )
 def test_bad_arguments_name_the_parameter(fir, kwargs, parameter):

@@ -253,6 +253,9 @@ def test_bad_arguments(tmp_path):
         read_timeseries(path, input=2, output=2)
     assert info.value.parameter == "output"
     with pytest.raises(InputError) as info:
+        read_timeseries(path, input=1, output=2)  # column 1 is the time
+    assert info.value.parameter == "input" and "the time column 1" in info.value.message
+    with pytest.raises(InputError) as info:
         read_timeseries(tmp_path / "none.csv")
     assert "not found" in info.value.message
     (tmp_path / "empty.csv").write_text("\n\n")

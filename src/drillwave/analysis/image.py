@@ -120,6 +120,9 @@ MIN_ECHO = 0.02
 1 % (an impedance step of 2 %), below which the images' leakage, regularisation and noise
 make peaks of their own."""
 
+MIN_IMAGE_SAMPLES = 4
+"""Fewest samples of two-way travel an image may span [-]."""
+
 DEFAULT_MAX_DISTANCE_M = 12000.0
 """Longest image when no string length is known [m] (no drillstring is longer)."""
 
@@ -244,6 +247,13 @@ def _imaged(rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_ce
         reach = min(c * rec.duration_s / 4.0, DEFAULT_MAX_DISTANCE_M)
     check_duration(rec, c, length if max_distance_m is None and length else reach)
     lag_s = 2.0 * reach / c
+    if lag_s * rec.fs_hz < MIN_IMAGE_SAMPLES:
+        raise InputError(
+            f"an image to {reach:.4g} m is {lag_s:.3g} s of two-way travel at {c:.5g} m/s, "
+            f"less than {MIN_IMAGE_SAMPLES} samples of the record ({rec.fs_hz:.5g} Hz): "
+            "nothing to image; give a larger max_distance_m (or check the wave speed)",
+            parameter="max_distance_m" if max_distance_m is not None else "wave_speed_m_s",
+        )
     if method == "invert":
         return _inverted(rec, c, c_from, length, reach, sections, n_cells, bottom, the_case)
     if n_cells is not None or bottom is not None:
@@ -585,6 +595,7 @@ __all__ = [
     "LENGTH_MARGIN",
     "METHODS",
     "MIN_ECHO",
+    "MIN_IMAGE_SAMPLES",
     "check_duration",
     "image",
     "input_bandwidth_hz",

@@ -429,6 +429,12 @@ def _record(table: _Table, name: str, *, time, input, output, units, fs_hz) -> T
                 f"say which column is the {role} ({role}=NAME or number); {table.listing()}",
                 parameter=role,
             )
+    for role in ("input", "output"):
+        if roles[role] is not None and roles[role] == roles["time"]:
+            raise InputError(
+                f"the {role} is the time {table.label(roles[role])}; give another column",
+                parameter=role,
+            )
     if roles["input"] == roles["output"]:
         raise InputError(
             f"the input and the output are the same {table.label(roles['input'])}; give two "
