@@ -351,3 +351,13 @@ def test_echoes_weaker_than_the_floor_are_not_reported():
         .summary()
         .startswith("no reflector stands out")
     )
+
+
+def test_constant_signals_are_refused(fir):
+    for swap in ("input", "output"):
+        values = {"input": fir.input, "output": fir.output, swap: np.ones(fir.time_s.size)}
+        flat = record(fir.time_s, values["input"], values["output"], source="flat", truth=fir.truth)
+        with pytest.raises(InputError) as info:
+            image(flat, method="map")
+        assert info.value.parameter == "source"
+        assert info.value.message == f"the {swap} of flat is constant: there is no wave to image"

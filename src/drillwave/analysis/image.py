@@ -120,6 +120,10 @@ MIN_ECHO = 0.02
 1 % (an impedance step of 2 %), below which the images' leakage, regularisation and noise
 make peaks of their own."""
 
+RECORD_PARAMETERS = ("source", "record", "signal", "min_coherence")
+"""Parameters of the imaging functions whose errors are about the record itself: reported
+against ``source`` (the file, on the command line)."""
+
 MIN_IMAGE_SAMPLES = 4
 """Fewest samples of two-way travel an image may span [-]."""
 
@@ -223,16 +227,28 @@ def image(
     rec = record_of(source, synthetic, the_case, seed, input, output, units, time, fs_hz)
     rec = as_velocity(pipe_torque(rec, inertia_kg_m2))
     try:
+        _check_signals(rec)
         result = _imaged(
             rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_cells, bottom
         )
     except InputError as exc:
-        if exc.parameter == "source" and isinstance(source, str | os.PathLike):
-            raise InputError(exc.message, file=str(source)) from None  # the file's fault
+        if exc.parameter in RECORD_PARAMETERS:  # the imaging functions' names for the record
+            if isinstance(source, str | os.PathLike):
+                raise InputError(exc.message, file=str(source)) from None  # the file's fault
+            raise InputError(exc.message, parameter="source") from None
         raise
     if figure is not None:
         write_figure(result, figure, figure_units)
     return result
+
+
+def _check_signals(rec: Record) -> None:
+    for name, values in ((rec.input_name, rec.input), (rec.output_name, rec.output)):
+        if not np.ptp(values) > 0:
+            raise InputError(
+                f"the {name} of {rec.source} is constant: there is no wave to image",
+                parameter="source",
+            )
 
 
 def _imaged(rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_cells, bottom):
