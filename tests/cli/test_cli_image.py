@@ -181,3 +181,31 @@ def test_column_units_parser():
     assert column_units("torque=ft*lbf, 5=rpm", None) == {"torque": "ft*lbf", 5: "rpm"}
     with pytest.raises(InputError, match="COLUMN=UNIT"):
         column_units("torque", None)
+
+
+def test_a_real_1_hz_rig_log_cannot_place_a_reflector(capsys):
+    # 200 rows of a real rig log at 1 Hz (tests/data/imaging): 2cΔt is 6.4 km at 3200 m/s,
+    # coarser than the whole image, so no feature and a warning (exit 0)
+    from pathlib import Path
+
+    path = Path(__file__).resolve().parents[1] / "data" / "imaging" / "rig-surface-1hz-rotating.csv"
+    status, out, err = _run(
+        capsys,
+        path,
+        "--fs",
+        "1",
+        "--input",
+        "5",
+        "--output",
+        "9",
+        "--column-units",
+        "5=rpm,9=ft.lbf",
+        "--wave-speed",
+        "3200",
+        "--json",
+    )
+    assert status == 0
+    data = json.loads(out)
+    assert data["features_m"] == [] and data["resolution_m"] >= 6400.0
+    assert err.startswith("warning: the resolution") and len(data["warnings"]) == 1
+    assert data["input"] == {"name": "5", "unit": "rad/s"}
