@@ -192,7 +192,8 @@ def image(
     n_cells : int, optional
         Cells of the ``invert`` model; default one cell per sample's travel, ``c/fs``.
     bottom : {'free', 'fixed'}, optional
-        The ``invert`` model's bottom end; default the synthetic truth's, else free.
+        The ``invert`` model's bottom end; default the synthetic truth's (its ``bit``: a
+        stuck bit is fixed), else free.
     inertia_kg_m2 : float, optional
         The top drive's inertia between the speed sensor and the pipe [kg·m²], ≥ 0, when the
         torque is the drive's (VFD) torque: the record's torque becomes the pipe's,
@@ -430,7 +431,8 @@ def _inverted(rec, c, c_from, length, reach, sections, n_cells, bottom, case) ->
     from drillwave.imaging.resolution import reflection_coefficient
 
     if bottom is None:
-        bottom = rec.truth.get("bottom", "free")
+        told = rec.truth.get("bottom", rec.truth.get("bit"))  # a synthetic's stuck or free bit
+        bottom = told if told in ("free", "fixed") else "free"
     kwargs: dict = {"wave_speed_m_s": c, "bottom": bottom, "fit_decay": True}
     if n_cells is not None:
         kwargs["n_cells"] = n_cells
