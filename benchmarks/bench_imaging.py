@@ -30,7 +30,8 @@ NUMPY_FRACTION = 10
 
 def benchmarks() -> list[Benchmark]:
     from drillwave.imaging import mass_coordinate as mc
-    from drillwave.imaging.inversion import _Problem, invert_impedance
+    from drillwave.imaging.inversion import invert_impedance
+    from drillwave.imaging.inversion_fit import _Problem
     from drillwave.imaging.synthetic_string import laboratory_string
 
     rec = laboratory_string(duration_s=DURATION_S, fs_hz=FS_HZ)

@@ -23,7 +23,8 @@ from scipy.signal import butter, sosfiltfilt
 
 from drillwave.errors import InputError
 from drillwave.imaging import mass_coordinate as mc
-from drillwave.imaging.inversion import _Problem, find_steps, invert_impedance
+from drillwave.imaging.inversion import find_steps, invert_impedance
+from drillwave.imaging.inversion_fit import _Problem
 from drillwave.imaging.record import record
 from drillwave.model import build_model
 from drillwave.time import run_line, time_line

@@ -56,7 +56,15 @@ import math
 import numpy as np
 
 from drillwave.errors import InputError, number_argument
-from drillwave.imaging import mass_coordinate as _mc
+from drillwave.imaging import inversion_fit as _fit
+from drillwave.imaging.inversion_fit import (
+    CONTINUATION_GROWTH,
+    CONTINUATION_START,
+    STALL_FRACTION,
+    STALL_ITERATIONS,
+    TV_SMOOTHING,
+    WEIGHT_FACTOR,
+)
 from drillwave.imaging.inversion_result import (
     STEP_CELL_CHANGE,
     STEP_MIN_RATIO,
@@ -73,29 +81,9 @@ HOLDS = ("linear", "previous")
 BOTTOMS = ("free", "fixed")
 """Bottom ends of the model: free (zero torque, a bit off bottom), fixed (a stuck bit)."""
 
-TV_SMOOTHING = 0.01
-"""``δ`` of the smoothed total variation ``√(d² + δ²)`` [-]: differences of ln Z much larger
-than 1 % count by their size, smaller ones quadratically (a differentiable TV)."""
-
-WEIGHT_FACTOR = {"tv": 1e-3, "tikhonov": 1e-2, "none": 0.0}
-"""``f`` of the weight rule ``λ = f · J_data(uniform)`` per regularisation (module docstring)."""
-
 DEFAULT_BOUNDS = (0.02, 50.0)
 """Default bounds on ``Z/Z_1`` [-]: 0.02 behaves as a free end (speed-wave reflection 0.96),
 50 as a fixed one."""
-
-CONTINUATION_START = 2.0
-"""The first window of the continuation in time: this many two-way travel times [-]."""
-
-CONTINUATION_GROWTH = 2.0
-"""Each window of the continuation is this much longer than the last [-]."""
-
-STALL_ITERATIONS = 20
-"""A window's fit ends when its objective fell by less than :data:`STALL_FRACTION` of itself
-over this many iterations (the slow polishing of a fit that no longer changes the map)."""
-
-STALL_FRACTION = 0.01
-"""See :data:`STALL_ITERATIONS` [-]."""
 
 MAX_CELLS = 5000
 """Most cells of a model."""
@@ -153,138 +141,6 @@ def _grid(record, speed, n_cells, cell_length_m, length_m):
             parameter="length_m",
         )
     return n_cells, natural if cell_length_m is None else cell_length_m, False
-
-
-class _Problem:
-    """The discretised fit: interpolation operators, objective and adjoint gradient."""
-
-    def __init__(self, t, x, y, tau, n, bottom, scale, reg, free_mask, kappa_fixed, hold):
-        self.n = n
-        self.tau = tau
-        self.free_bottom = bottom == "free"
-        k = int(math.ceil(t[-1] / tau - 1e-9)) + 1
-        self.steps = np.arange(k + 1) * tau
-        if hold == "linear":
-            self.x = np.interp(self.steps, t, x)
-        else:  # "previous": each sample held until the next (a logged set point)
-            dt = t[1] - t[0]
-            self.x = x[np.minimum(np.floor(self.steps / dt + 1e-9).astype(np.int64), t.size - 1)]
-        pos = t / tau
-        idx = np.minimum(np.floor(pos).astype(np.int64), k - 1)
-        self.idx = idx
-        self.w = pos - idx
-        self.y = y
-        self.energy = float(np.sum((self.y - self.y.mean()) ** 2))
-        self.known_scale = scale
-        self.reg = reg
-        self.weight = 0.0
-        self.free = free_mask
-        self.kappa_fixed = kappa_fixed
-        self.normal = 1.0
-        self.every = _mc.checkpoint_interval(self.steps.size)
-
-    def theta(self, p):
-        theta = np.zeros(self.n)
-        theta[self.free] = p[: int(self.free.sum())]
-        return theta
-
-    def kappa(self, p, fit_decay):
-        """``κ = 1/(1 + γτ)``; the fitted parameter is ``γ N τ``, the decay over one way."""
-        return 1.0 / (1.0 + p[-1] / self.n) if fit_decay else self.kappa_fixed
-
-    def sample(self, y_steps):
-        return (1.0 - self.w) * y_steps[self.idx] + self.w * y_steps[self.idx + 1]
-
-    def unsample(self, g_rec):
-        size = self.steps.size
-        return np.bincount(self.idx, (1.0 - self.w) * g_rec, size) + np.bincount(
-            self.idx + 1, self.w * g_rec, size
-        )
-
-    def fit_linear(self, yhat):
-        """Impedance scale and torque offset minimising the misfit for a model output."""
-        if self.known_scale is not None:
-            scale = self.known_scale
-        else:
-            centred = yhat - yhat.mean()
-            denom = float(np.sum(centred * centred))  # not @: BLAS threads cost more here
-            scale = float(np.sum(centred * self.y)) / denom if denom > 0 else 0.0
-        offset = float(np.mean(self.y - scale * yhat))
-        return scale, offset
-
-    def regulariser(self, theta):
-        d = np.diff(theta)
-        if self.reg == "tv":
-            root = np.sqrt(d * d + TV_SMOOTHING**2)
-            value, dd = float(np.sum(root - TV_SMOOTHING)), d / root
-        elif self.reg == "tikhonov":
-            value, dd = float(np.sum(d * d)), 2.0 * d
-        else:
-            return 0.0, np.zeros_like(theta)
-        grad = np.zeros_like(theta)
-        grad[:-1] -= dd
-        grad[1:] += dd
-        return value, grad
-
-    def data_misfit(self, theta, kappa):
-        """(J_data, scale, offset, modelled torque at the record's samples)."""
-        yhat = self.sample(
-            _mc.forward(_mc.reflection_coefficients(theta), kappa, self.free_bottom, self.x)
-        )
-        scale, offset = self.fit_linear(yhat)
-        resid = self.y - scale * yhat - offset
-        return float(np.sum(resid * resid)) / self.energy, scale, offset, scale * yhat + offset
-
-    def evaluate(self, p, fit_decay):
-        """Objective and gradient with respect to the free parameters."""
-        theta = self.theta(p)
-        kappa = self.kappa(p, fit_decay)
-        refl = _mc.reflection_coefficients(theta)
-        y_steps, saved_a, saved_b = _mc.forward_checkpointed(
-            refl, kappa, self.free_bottom, self.x, self.every
-        )
-        yhat = self.sample(y_steps)
-        scale, offset = self.fit_linear(yhat)
-        resid = self.y - scale * yhat - offset
-        data = float(np.sum(resid * resid)) / self.energy
-        g_steps = self.unsample(-2.0 * scale * resid / self.energy)
-        d_refl, d_kappa = _mc.adjoint(
-            refl, kappa, self.free_bottom, self.x, g_steps, self.every, saved_a, saved_b
-        )
-        grad_theta = _mc.reflection_gradient_to_log_impedance(refl, d_refl)
-        reg_value, reg_grad = self.regulariser(theta)
-        grad_theta = grad_theta + self.weight * reg_grad
-        grad = grad_theta[self.free]
-        if fit_decay:
-            grad = np.append(grad, d_kappa * (-kappa * kappa / self.n))
-        value = (data + self.weight * reg_value) * self.normal
-        grad = grad * self.normal
-        return value, grad
-
-
-class _Monitor:
-    """L-BFGS-B's callback: the whole record's L2 misfit after each iteration, and the stall
-    rule (:data:`STALL_ITERATIONS`)."""
-
-    def __init__(self, full, fit_decay, history):
-        self.full = full
-        self.fit_decay = fit_decay
-        self.history = history
-        self.values: list[float] = []
-        self.stalled = False
-
-    def __call__(self, intermediate_result):
-        full = self.full
-        params = np.asarray(intermediate_result.x, dtype=float)
-        data = full.data_misfit(full.theta(params), full.kappa(params, self.fit_decay))[0]
-        self.history.append(math.sqrt(data * full.energy))
-        values = self.values
-        values.append(float(intermediate_result.fun))
-        if len(values) > STALL_ITERATIONS:
-            gain = values[-1 - STALL_ITERATIONS] - values[-1]
-            if gain < STALL_FRACTION * values[-1]:
-                self.stalled = True
-                raise StopIteration
 
 
 def invert_impedance(
@@ -369,7 +225,6 @@ def invert_impedance(
         How the input is read between its samples at the model's steps: linearly (a sampled
         speed) or each sample held until the next (a logged set point that steps at the
         samples, as the laboratory's white noise).
-
     Returns
     -------
     Inversion
@@ -382,7 +237,6 @@ def invert_impedance(
         Naming the parameter: no or a bad wave speed, ``n_cells`` < 2, a record shorter than
         the model's two-way time (``record``), out-of-range bounds, unknown choices.
     """
-    from scipy.optimize import minimize
 
     if not all(hasattr(record, name) for name in ("time_s", "input", "output", "dt_s")):
         raise InputError(
@@ -467,77 +321,25 @@ def invert_impedance(
     t = np.asarray(record.time_s, dtype=float) - float(record.time_s[0])
     x = np.asarray(record.input, dtype=float) - float(record.input[0])
     y = np.asarray(record.output, dtype=float)
-    kappa_fixed = 1.0 / (1.0 + gamma * tau)
-
-    def problem_until(t_end):
-        m = int(np.searchsorted(t, t_end * (1 + 1e-12), side="right"))
-        return _Problem(
-            t[:m],
-            x[:m],
-            y[:m],
-            tau,
-            n,
-            bottom,
-            scale,
-            regularisation,
-            free,
-            kappa_fixed,
-            input_hold,
-        )
-
-    full = problem_until(t[-1])
-    if full.energy <= 0:
+    if float(np.sum((y - y.mean()) ** 2)) <= 0:
         raise InputError("the measured torque is constant: nothing to fit", parameter="record")
-    windows = [t[-1]]
-    if continuation:
-        first = CONTINUATION_START * two_way
-        windows = [first * CONTINUATION_GROWTH**k for k in range(64)]
-        windows = [w for w in windows if w < t[-1] / CONTINUATION_GROWTH**0.5] + [t[-1]]
-
-    n_free = int(free.sum())
-    p = np.zeros(n_free)
-    box = [(math.log(low), math.log(high))] * n_free
-    if fit_decay:
-        p = np.append(p, gamma * tau * n)
-        box.append((0.0, 10.0))
-    theta = full.theta(p)
-    history = [math.sqrt(full.data_misfit(theta, full.kappa(p, fit_decay))[0] * full.energy)]
-    total_iterations = total_evaluations = 0
-    found = None
-    stalled = False
-    for t_end in windows:
-        problem = full if t_end == t[-1] else problem_until(t_end)
-        if problem.energy <= 0:
-            continue
-        start_data, *_ = problem.data_misfit(problem.theta(p), problem.kappa(p, fit_decay))
-        if regularisation == "none":
-            problem.weight = 0.0
-        elif weight is None:
-            uniform, *_ = problem.data_misfit(np.zeros(n), kappa_fixed)
-            problem.weight = WEIGHT_FACTOR[regularisation] * uniform
-        else:
-            problem.weight = weight
-        problem.normal = 1.0 / max(start_data, 1e-300)  # J / J_start: ftol relative to it
-
-        def objective(params, problem=problem):
-            return problem.evaluate(np.asarray(params, dtype=float), fit_decay)
-
-        monitor = _Monitor(full, fit_decay, history)
-        found = minimize(
-            objective,
-            p,
-            jac=True,
-            method="L-BFGS-B",
-            bounds=box,
-            callback=monitor,
-            options={"maxiter": iterations, "ftol": ftol, "gtol": 1e-12, "maxcor": 20},
-        )
-        stalled = monitor.stalled
-        p = np.asarray(found.x, dtype=float)
-        total_iterations += int(found.nit)
-        total_evaluations += int(found.nfev)
-    theta = full.theta(p)
-    kappa = full.kappa(p, fit_decay)
+    settings = _fit.Settings(
+        speed=speed,
+        bottom=bottom,
+        scale=scale,
+        regularisation=regularisation,
+        weight=weight,
+        log_bounds=(math.log(low), math.log(high)),
+        fit_decay=fit_decay,
+        iterations=iterations,
+        ftol=ftol,
+        continuation=continuation,
+        hold=input_hold,
+    )
+    history: list[float] = []
+    result = _fit.fit(t, x, y, n, cell, free, np.zeros(n), gamma, settings, history)
+    found, stalled, full, windows = result.found, result.stalled, result.full, result.windows
+    theta, kappa = result.theta, result.kappa
     data, z1, offset, modelled = full.data_misfit(theta, kappa)
     misfit = math.sqrt(data * full.energy)
     steps_m, ratios = find_steps(np.arange(1, n) * cell, theta)
@@ -562,17 +364,17 @@ def invert_impedance(
         length_known=length_prior,
         bottom=bottom,
         regularisation=regularisation,
-        regularisation_weight=float(problem.weight),
+        regularisation_weight=float(result.weight),
         windows_s=tuple(float(w) for w in windows),
         impedance_scale=float(z1),
         impedance_scale_fitted=scale is None,
         torque_offset_nm=float(offset),
-        decay_rate_1_s=float((1.0 / kappa - 1.0) / tau),
+        decay_rate_1_s=float(result.decay_rate_1_s),
         misfit_history_nm=np.asarray(history, dtype=float),
         misfit_nm=float(misfit),
         relative_misfit=float(data),
-        n_iterations=total_iterations,
-        n_evaluations=total_evaluations,
+        n_iterations=result.n_iterations,
+        n_evaluations=result.n_evaluations,
         converged=bool(found.success or stalled),
         message="the objective fell by less than "
         f"{STALL_FRACTION:.0%} over {STALL_ITERATIONS} iterations"
@@ -591,6 +393,10 @@ def invert_impedance(
 
 __all__ = [
     "BOTTOMS",
+    "CONTINUATION_GROWTH",
+    "CONTINUATION_START",
+    "STALL_FRACTION",
+    "STALL_ITERATIONS",
     "DEFAULT_BOUNDS",
     "MAX_CELLS",
     "REGULARISATIONS",
