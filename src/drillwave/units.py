@@ -12,6 +12,13 @@ nothing is matched by substring. A name written in other capitals (``GPM``, ``PP
 ``kg``), a name whose lower case is shared by different units, or a spelling that is itself
 another unit (``PA`` is the petaampere, ``Gal`` the galileo, ``Min`` the megainch).
 
+pint takes the radian as dimensionless; here an angle and a plain number are told apart by how
+many times a unit counts an angle (:func:`_angles_differ`): ``20 deg`` is no friction factor,
+``90 %`` and ``45 ft/ft`` are no angles, ``1/ft`` is no dogleg. Rates convert through a cycle
+of 2π rad (Hz and rpm), and a per-radian unit takes one without the radian (``N·m`` for
+``N·m/rad``). A conversion that overflows (``1e300 GPa``) or a number that underflows to 0
+(``1e-400 ft``) is refused.
+
 Numbers are decimals (``8.5``, ``2.85e6``) or, as engineers write diameters, a whole number
 and a fraction: ``8-1/2 in``, ``8 1/2 in``, ``2 13/16 in``, ``5/8 in``, ``1-1/2 ft`` (whole
 numbers only, a denominator > 0, the fraction of a mixed number below 1). ``"`` is the inch

@@ -22,6 +22,16 @@ name); ``19.5#/ft`` (no space) is not a comment either; a mapping handed to
 :func:`case_from_mapping` has no lines to look at; and a comment that does not start with
 ``#/`` (``19.5 # lb/ft``) is taken as a comment.
 
+Every quantity is checked after its unit is converted: it must be finite and within the
+physical range of its kind (:data:`drillwave.case.quantities.PHYSICAL_RANGES`, e.g. moduli
+0.1-1000 GPa, diameters 1 mm-10 m; 0 is left to each field's own rule), and the message states
+the range in the case's units. An angle field takes only angle units (a bare number is degrees)
+and a dimensionless field (friction factors, loss factors) takes no angle: ``20 deg`` is no
+friction factor, ``90 %`` no inclination. Whole-number fields (``lines``, ``lobes``, ``seed``)
+take no booleans and no fractions; number fields take no booleans. A case that passes the schema
+is placed at its operating bit depth (:mod:`drillwave.case.placement`), so that a case
+``drillwave check`` refuses is refused at load by every verb.
+
 Defaults that a field takes when it is left out are stated in its description below; nothing
 the user wrote is ever replaced. Friction factors have **no** default: an analysis that needs
 them refuses a case without a ``friction`` section.
