@@ -283,3 +283,18 @@ def test_row_limit(tmp_path, monkeypatch):
         read_timeseries(path)
     path.write_text("\n".join(f"{k / 100},{k},{k}" for k in range(100)))
     assert read_timeseries(path).time_s.size == 100
+
+
+def test_a_simulate_csv_reads_without_a_mapping(tmp_path):
+    # drillwave's own time series (simulate --csv): its surface speed and pipe torque are the
+    # defaults, their unit suffixes converted (rpm -> rad/s by 2π/60; _nm is N·m already)
+    import drillwave as dw
+
+    path = tmp_path / "run.csv"
+    run = dw.simulate("stickslip", duration_s=2.0, csv_path=path)
+    series = read_timeseries(path)
+    assert (series.input_name, series.output_name) == ("surface_rpm", "surface_torque_nm")
+    # the CSV holds the floats as Python writes them: the same numbers after the factor
+    np.testing.assert_allclose(series.input, run.surface_rad_s, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(series.output, run.surface_torque_nm, rtol=1e-12, atol=1e-9)
+    np.testing.assert_allclose(series.time_s, run.time_s, rtol=0, atol=1e-12)
