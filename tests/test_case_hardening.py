@@ -510,3 +510,24 @@ def test_a_field_of_two_types_says_both_on_one_line():
 def test_a_switch_says_true_or_false():
     problem = _refused(("damping",), {"mud": "maybe"})
     assert problem.message == "expected true or false, got 'maybe'"
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "where"),
+    [
+        ("youngs_modulus: 207 GPa", "youngs_modulus: 1e-300 Pa", "material.youngs_modulus"),
+        ("od: 5 in, id: 4 in", "od: 1e-160 in, id: 0", "string[0].od"),
+    ],
+)
+def test_modes_exits_2_where_it_divided_by_zero(tmp_path, capsys, old, new, where):
+    # `modes` ended in ZeroDivisionError (exit 1) on these; now the load refuses them.
+    from drillwave.cli import main
+
+    text = _vibounce_text()
+    assert old in text
+    path = tmp_path / "c.yaml"
+    path.write_text(text.replace(old, new, 1))
+    assert main(["modes", str(path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: ") and f":{where}: " in err[0]
+    assert "too small" in err[0]
