@@ -361,3 +361,18 @@ def test_constant_signals_are_refused(fir):
             image(flat, method="map")
         assert info.value.parameter == "source"
         assert info.value.message == f"the {swap} of flat is constant: there is no wave to image"
+
+
+def test_flexural_beam_by_dispersion_compensation():
+    # the Euler-Bernoulli beam, sensor 1.5 cm from the struck end: the far end 7.185 m away;
+    # within half the compensated band's resolution (0.196 m)
+    result = image(synthetic="beam-flexural", method="flexural")
+    end = result.features[-1]
+    assert end.distance_m == pytest.approx(7.185, abs=0.5 * result.resolution_m)
+    assert result.resolution_m == pytest.approx(0.196, abs=0.001)
+    assert end.label == "end" and end.impedance_ratio is None
+    assert np.all(result.impedance_relative == 1.0)
+    assert result.wave_speed_m_s == pytest.approx(2 * 2444.6, rel=1e-3)  # group = 2 x phase
+    with pytest.raises(InputError) as info:
+        image(_fir_record(n=2000), method="flexural", max_distance_m=500.0)
+    assert info.value.parameter == "case"  # no beam properties

@@ -26,6 +26,14 @@ Methods (``method=``)
     rate fitted with it (on 40 s of the laboratory string the relative misfit drops from
     0.36 to 0.005 and the collar step comes out 6.95 for 6.93), the known length as the
     model's end; its image is the torque reflection coefficient between neighbouring cells.
+``flexural``
+    A hammer record of flexural (bending) waves, whose speed grows with frequency: the
+    matched-filtered acceleration compensated for the Euler-Bernoulli dispersion (Wilcox
+    2003, the six steps of §6.4.1.1, :func:`drillwave.imaging.dispersion.flexural_image`)
+    with the beam's E, ρ, A and I from a synthetic beam's truth or the case's top section;
+    reflectors are the peaks of its envelope, the resolution that of the compensated band.
+    The sizes of those peaks are not reflection coefficients of one wave: no impedance step
+    is estimated (the features carry no ratio, the profile stays 1 along the image).
 ``deconvolution``
     The impulse response by Tikhonov-regularised least-squares deconvolution of the record
     itself (λ by generalised cross-validation,
@@ -95,6 +103,7 @@ from drillwave.analysis.image_inputs import (
     INPUT_BAND_DB,
     as_velocity,
     check_duration,
+    flexural_properties,
     input_bandwidth_hz,
     is_mobility,
     is_step,
@@ -109,7 +118,7 @@ from drillwave.case import as_case
 from drillwave.errors import InputError, number_argument, whole_number_argument
 from drillwave.imaging.record import Record
 
-METHODS = ("transfer", "map", "xcorr", "invert", "deconvolution")
+METHODS = ("transfer", "map", "xcorr", "invert", "deconvolution", "flexural")
 """The imaging methods (module docstring)."""
 
 END_REFLECTION = 0.8
@@ -162,7 +171,7 @@ def image(
     source : str, path-like or Record, optional
         A CSV or LAS file (:func:`drillwave.io.timeseries.read_timeseries`) or a record;
         None with ``synthetic``.
-    method : {'transfer', 'map', 'xcorr', 'invert', 'deconvolution'}
+    method : {'transfer', 'map', 'xcorr', 'invert', 'deconvolution', 'flexural'}
         How to image (module docstring).
     input, output : str or int, optional
         The file's excitation (surface speed) and response (surface torque) columns: a name or
@@ -226,7 +235,9 @@ def image(
     figure = _figure_target(figure_path)
     the_case = None if case is None else as_case(case)
     rec = record_of(source, synthetic, the_case, seed, input, output, units, time, fs_hz)
-    rec = as_velocity(pipe_torque(rec, inertia_kg_m2))
+    rec = pipe_torque(rec, inertia_kg_m2)
+    if method != "flexural":  # the dispersion compensation takes the acceleration itself
+        rec = as_velocity(rec)
     try:
         _check_signals(rec)
         result = _imaged(
@@ -279,6 +290,27 @@ def _imaged(rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_ce
             parameter="n_cells" if n_cells is not None else "bottom",
         )
     extra: dict = {}
+    if method == "flexural":
+        if nperseg is not None:
+            raise InputError("nperseg applies to method='transfer' only", parameter="nperseg")
+        from drillwave.imaging.dispersion import flexural_image
+
+        beam = flexural_properties(rec, the_case)
+        picture = flexural_image(rec, max_distance_m=reach, **beam)
+        return _result(
+            rec,
+            method,
+            picture,
+            float(picture.wave_speed_m_s),
+            "Euler-Bernoulli group speed at the band's top",
+            float(picture.bandwidth_hz),
+            reach,
+            length,
+            sections,
+            the_case,
+            extra,
+            resolution=float(picture.resolution_m),
+        )
     if method == "transfer":
         picture, bandwidth, extra = _transfer(rec, c, lag_s, nperseg)
     else:
@@ -486,10 +518,24 @@ def _inverted(rec, c, c_from, length, reach, sections, n_cells, bottom, case) ->
 # Features and the impedance profile
 
 
-def _result(rec, method, picture, c, c_from, bandwidth, reach, length, sections, case, extra):
+def _result(
+    rec,
+    method,
+    picture,
+    c,
+    c_from,
+    bandwidth,
+    reach,
+    length,
+    sections,
+    case,
+    extra,
+    resolution=None,
+):
     from drillwave.imaging.picking import pick_reflectors, resolution_limit
 
-    resolution = float(resolution_limit(c, rec.fs_hz, bandwidth))
+    if resolution is None:
+        resolution = float(resolution_limit(c, rec.fs_hz, bandwidth))
     distance, values = picture.distance_m, np.asarray(picture.image, dtype=float)
     keep = distance <= reach
     distance, values = distance[keep], values[keep]
@@ -516,6 +562,17 @@ def _result(rec, method, picture, c, c_from, bandwidth, reach, length, sections,
         strong = np.abs(picks.amplitude) >= MIN_ECHO  # below: leakage and noise
         at, peaks = picks.features_m[strong], picks.amplitude[strong]
         features = _features(at, peaks, resolution, sections, length, sign)
+        if method == "flexural":  # envelope peaks of a compensated band: no Γ to strip
+            features = tuple(
+                Feature(
+                    f.distance_m,
+                    f.uncertainty_m,
+                    f.reflection,
+                    None,
+                    "end" if f.impedance_ratio is None else "reflector",
+                )
+                for f in features
+            )
     else:
         features = ()
         warnings = (

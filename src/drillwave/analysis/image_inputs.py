@@ -271,6 +271,50 @@ def string_length(case: Case | None, rec: Record) -> float | None:
     return None if truth is None else float(truth)
 
 
+FLEXURAL_KEYS = ("youngs_modulus_pa", "density_kg_m3", "area_m2", "second_moment_m4")
+"""What flexural imaging needs of the beam (the keys of a synthetic beam's truth)."""
+
+
+def flexural_properties(rec: Record, case: Case | None) -> dict:
+    """The beam's E [Pa], ρ [kg/m³], A [m²] and I [m⁴] for flexural imaging: a synthetic
+    record's truth, else the case's top section (a tube: ``A = π(OD² − ID²)/4``,
+    ``I = π(OD⁴ − ID⁴)/64``).
+
+    Parameters
+    ----------
+    rec : Record
+        The record (its ``truth``).
+    case : Case or None
+        The case.
+
+    Returns
+    -------
+    dict
+        Keyed as :data:`FLEXURAL_KEYS`.
+
+    Raises
+    ------
+    InputError
+        Neither gives them (``case``).
+    """
+    if case is None and all(key in rec.truth for key in FLEXURAL_KEYS):
+        return {key: float(rec.truth[key]) for key in FLEXURAL_KEYS}
+    if case is None:
+        raise InputError(
+            "flexural imaging needs the beam's Young's modulus, density, area and second "
+            "moment: give a case (its top section) or image a synthetic beam",
+            parameter="case",
+        )
+    top = next(c for c in case.string if c.length > 0)
+    over = top.material
+    return {
+        "youngs_modulus_pa": (over and over.youngs_modulus) or case.material.youngs_modulus,
+        "density_kg_m3": (over and over.density) or case.material.density,
+        "area_m2": math.pi * (top.od**2 - top.id**2) / 4.0,
+        "second_moment_m4": math.pi * (top.od**4 - top.id**4) / 64.0,
+    }
+
+
 def string_sections(case) -> tuple[dict, ...]:
     """The case's string as sections of one impedance, from the sensor (surface) down.
 
@@ -418,7 +462,9 @@ def is_step(signal) -> bool:
 __all__ = [
     "INPUT_BAND_DB",
     "as_velocity",
+    "FLEXURAL_KEYS",
     "check_duration",
+    "flexural_properties",
     "input_bandwidth_hz",
     "is_mobility",
     "is_step",

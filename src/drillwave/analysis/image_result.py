@@ -16,6 +16,7 @@ METHOD_TITLES = {
     "transfer": "H1 transfer function (Welch) → impulse response",
     "map": "direct time-space map of the matched-filtered output",
     "deconvolution": "regularised deconvolution of the record → impulse response",
+    "flexural": "dispersion-compensated flexural map (Wilcox 2003)",
     "xcorr": "pre-whitened cross-correlation",
     "invert": "model-based impedance inversion (mass-coordinate wave equation)",
 }
@@ -100,7 +101,7 @@ class ImageResult(Result):
 
     Attributes
     ----------
-    method : {'transfer', 'map', 'xcorr', 'invert', 'deconvolution'}
+    method : {'transfer', 'map', 'xcorr', 'invert', 'deconvolution', 'flexural'}
         How the image was made (:data:`METHOD_TITLES`).
     distance_m : numpy.ndarray, shape (n,)
         One-way distance from the sensor [m] (two-way travel time × c / 2).

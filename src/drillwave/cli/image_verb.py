@@ -191,7 +191,8 @@ IMAGE_VERB = Verb(
             parameter="method",
             choices=METHODS,
             help="transfer (H1 + Welch, default), map (direct time-space map), xcorr "
-            "(pre-whitened cross-correlation), invert (impedance inversion) or deconvolution",
+            "(pre-whitened cross-correlation), invert (impedance inversion), deconvolution, "
+            "or flexural (dispersion-compensated bending waves of a hammer blow)",
         ),
         Option(
             "--input",
