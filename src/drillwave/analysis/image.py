@@ -93,7 +93,6 @@ refused.
 
 from __future__ import annotations
 
-import math
 import os
 from pathlib import Path
 
@@ -113,16 +112,22 @@ from drillwave.analysis.image_inputs import (
     string_sections,
     wave_speed,
 )
+from drillwave.analysis.image_methods import (
+    END_REFLECTION,
+    case_fields,
+    features_of,
+    impedance_profile,
+    inverted_result,
+    other_picture,
+    transfer_picture,
+)
 from drillwave.analysis.image_result import Feature, ImageResult
 from drillwave.case import as_case
-from drillwave.errors import InputError, number_argument, whole_number_argument
+from drillwave.errors import InputError, number_argument
 from drillwave.imaging.record import Record
 
 METHODS = ("transfer", "map", "xcorr", "invert", "deconvolution", "flexural")
 """The imaging methods (module docstring)."""
-
-END_REFLECTION = 0.8
-"""|Γ| at or above which a reflector is the string's end (a free or fixed bit) [-]."""
 
 MIN_ECHO = 0.02
 """Weakest echo reported, relative to the direct arrival [-]: 2 %, a torque reflection of
@@ -283,7 +288,7 @@ def _imaged(rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_ce
             parameter="max_distance_m" if max_distance_m is not None else "wave_speed_m_s",
         )
     if method == "invert":
-        return _inverted(rec, c, c_from, length, reach, sections, n_cells, bottom, the_case)
+        return inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, the_case)
     if n_cells is not None or bottom is not None:
         raise InputError(
             "n_cells and bottom apply to method='invert' only",
@@ -312,11 +317,11 @@ def _imaged(rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_ce
             resolution=float(picture.resolution_m),
         )
     if method == "transfer":
-        picture, bandwidth, extra = _transfer(rec, c, lag_s, nperseg)
+        picture, bandwidth, extra = transfer_picture(rec, c, lag_s, nperseg)
     else:
         if nperseg is not None:
             raise InputError("nperseg applies to method='transfer' only", parameter="nperseg")
-        picture, bandwidth = _other(rec, method, c, lag_s)
+        picture, bandwidth = other_picture(rec, method, c, lag_s)
     return _result(
         rec, method, picture, c, c_from, bandwidth, reach, length, sections, the_case, extra
     )
@@ -394,126 +399,6 @@ def write_figure(result: ImageResult, path, units: str | None = None) -> Path:
 # The methods
 
 
-def _transfer(rec: Record, c: float, lag_s: float, nperseg):
-    from drillwave.imaging.estimation import default_nperseg, transfer_function_h1
-    from drillwave.imaging.mapping import transfer_image
-
-    n = rec.time_s.size
-    if nperseg is None:
-        need = 2 ** math.ceil(math.log2(max(16, 2.0 * lag_s * rec.fs_hz + 1)))
-        nperseg = max(default_nperseg(n), need)
-        if nperseg > n:
-            raise InputError(
-                f"the record {rec.source} has {n} samples; a Welch segment twice the image's "
-                f"two-way time ({lag_s:.4g} s) needs {need}: give a longer record or a "
-                "smaller max_distance_m",
-                parameter="source",
-            )
-    nperseg = whole_number_argument(nperseg, "nperseg", minimum=16, maximum=n)
-    if lag_s * rec.fs_hz >= nperseg:
-        raise InputError(
-            f"a segment of {nperseg} samples is shorter than the image's two-way time "
-            f"{lag_s:.4g} s ({math.ceil(lag_s * rec.fs_hz)} samples); give a larger nperseg "
-            "or a smaller max_distance_m",
-            parameter="nperseg",
-        )
-    estimate = transfer_function_h1(rec, nperseg=nperseg)
-    picture = transfer_image(rec, wave_speed_m_s=c, nperseg=nperseg, max_lag_s=lag_s)
-    extra = {
-        "frequency_hz": estimate.frequency_hz,
-        "transfer_magnitude": np.abs(estimate.h),
-        "coherence": estimate.coherence,
-        "n_averages": estimate.n_averages,
-    }
-    return picture, float(picture.bandwidth_hz), extra
-
-
-def _other(rec: Record, method: str, c: float, lag_s: float):
-    """The image of ``map``, ``deconvolution`` or ``xcorr`` and its bandwidth [Hz]."""
-    from drillwave.imaging import mapping
-
-    if method == "xcorr":
-        picture = mapping.xcorr_image(rec, wave_speed_m_s=c, max_lag_s=lag_s)
-        return picture, float(picture.bandwidth_hz)
-    band = input_bandwidth_hz(rec)
-    if method == "map":
-        step = is_step(rec.input)  # a start-up: differentiated into a pulse
-        picture = mapping.map_image(
-            rec, wave_speed_m_s=c, differentiate=step, detrend=not step, max_lag_s=lag_s
-        )
-        return picture, band
-    at_rest = abs(rec.input[0]) <= 1e-6 * float(np.max(np.abs(rec.input)))
-    try:
-        picture = mapping.deconvolution_image(
-            rec, wave_speed_m_s=c, max_lag_s=lag_s, at_rest=at_rest
-        )
-    except InputError as exc:
-        if exc.parameter != "max_lag_s":
-            raise
-        raise InputError(
-            f"{exc.message} (the image's two-way time {lag_s:.4g} s): give a smaller "
-            "max_distance_m",
-            parameter="max_distance_m",
-        ) from None
-    return picture, band
-
-
-def _inverted(rec, c, c_from, length, reach, sections, n_cells, bottom, case) -> ImageResult:
-    from drillwave.imaging.inversion import invert_impedance
-    from drillwave.imaging.resolution import reflection_coefficient
-
-    if bottom is None:
-        told = rec.truth.get("bottom", rec.truth.get("bit"))  # a synthetic's stuck or free bit
-        bottom = told if told in ("free", "fixed") else "free"
-    kwargs: dict = {"wave_speed_m_s": c, "bottom": bottom, "fit_decay": True}
-    if n_cells is not None:
-        kwargs["n_cells"] = n_cells
-    if length is not None:
-        kwargs["length_m"] = length
-    elif n_cells is None:
-        kwargs["n_cells"] = max(2, round(reach * rec.fs_hz / c))
-    inv = invert_impedance(rec, **kwargs)
-    z = np.asarray(inv.impedance_relative, dtype=float)
-    refl = np.concatenate([[0.0], reflection_coefficient(z[1:] / z[:-1])])
-    features = []
-    half = 0.5 * inv.resolution_m
-    for at, ratio in zip(inv.steps_m, inv.step_ratios, strict=True):
-        gamma = float(reflection_coefficient(float(ratio)))
-        label = _label(float(at), half, gamma, sections, length, end=False)
-        features.append(Feature(float(at), half, gamma, float(ratio), label))
-    details = {
-        "relative_misfit": inv.relative_misfit,
-        "misfit_n_m": inv.misfit_nm,
-        "n_iterations": inv.n_iterations,
-        "converged": inv.converged,
-        "bottom": inv.bottom,
-        "regularisation": inv.regularisation,
-        "cell_length_m": inv.cell_length_m,
-    }
-    return ImageResult(
-        method="invert",
-        distance_m=np.asarray(inv.distance_m, dtype=float),
-        image=refl,
-        features=tuple(features),
-        impedance_relative=z,
-        wave_speed_m_s=c,
-        wave_speed_from=c_from,
-        resolution_m=float(inv.resolution_m),
-        bandwidth_hz=input_bandwidth_hz(rec),
-        fs_hz=rec.fs_hz,
-        duration_s=rec.duration_s,
-        source=rec.source,
-        input_name=rec.input_name,
-        output_name=rec.output_name,
-        input_unit=rec.input_unit,
-        output_unit=rec.output_unit,
-        length_m=length,
-        truth=dict(rec.truth),
-        details=details,
-        **_case_fields(case),
-    )
-
-
 # ---------------------------------------------------------------------------------------------
 # Features and the impedance profile
 
@@ -561,7 +446,7 @@ def _result(
         sign = -1.0 if is_mobility(rec) else 1.0
         strong = np.abs(picks.amplitude) >= MIN_ECHO  # below: leakage and noise
         at, peaks = picks.features_m[strong], picks.amplitude[strong]
-        features = _features(at, peaks, resolution, sections, length, sign)
+        features = features_of(at, peaks, resolution, sections, length, sign)
         if method == "flexural":  # envelope peaks of a compensated band: no Γ to strip
             features = tuple(
                 Feature(
@@ -585,7 +470,7 @@ def _result(
         distance_m=distance,
         image=values,
         features=features,
-        impedance_relative=_profile(distance, features),
+        impedance_relative=impedance_profile(distance, features),
         wave_speed_m_s=c,
         wave_speed_from=c_from,
         resolution_m=resolution,
@@ -601,65 +486,8 @@ def _result(
         truth=dict(rec.truth),
         warnings=warnings,
         **extra,
-        **_case_fields(case),
+        **case_fields(case),
     )
-
-
-def _case_fields(case) -> dict:
-    if case is None:
-        return {}
-    return {"case_units": case.units, "case_label": case.name}
-
-
-def _features(at, peaks, resolution, sections, length, sign=1.0) -> tuple[Feature, ...]:
-    """Γ of each picked reflector by first-order layer stripping (module docstring); ``sign``
-    −1 for a mobility record (velocity over force), whose echoes are −Γ."""
-    at = np.asarray(at, dtype=float)
-    half = 0.5 * resolution
-    out: list[Feature] = []
-    transmitted = 1.0
-    gammas = []
-    for peak in np.asarray(peaks, dtype=float):
-        gamma = float(np.clip(sign * peak / (2.0 * transmitted), -1.0, 1.0))
-        gammas.append(gamma)
-        transmitted *= max(1.0 - gamma * gamma, 1e-12)
-    end = None
-    if length is not None:  # the pick at the known length is the end, whatever its |Γ|
-        near = [k for k in range(at.size) if abs(at[k] - length) <= resolution]
-        end = min(near, key=lambda k: abs(at[k] - length)) if near else None
-    else:
-        ends = [k for k, g in enumerate(gammas) if abs(g) >= END_REFLECTION]
-        end = ends[-1] if ends else None
-    for k, (x, gamma) in enumerate(zip(at, gammas, strict=True)):
-        if end is not None and k > end:
-            break  # multiples and noise past the string's end
-        is_end = k == end
-        total = abs(gamma) >= 1.0  # an echo as large as a total reflection: no ratio
-        ratio = None if is_end or total else (1.0 + gamma) / (1.0 - gamma)
-        label = _label(float(x), half, gamma, sections, length, end=is_end)
-        out.append(Feature(float(x), half, gamma, ratio, label))
-    return tuple(out)
-
-
-def _label(x, half, gamma, sections, length, *, end: bool) -> str:
-    if end:
-        kind = "fixed: stuck" if gamma > 0 else "free: off bottom"
-        if sections:
-            return f"bit (string end, {kind})"
-        return "end (fixed)" if gamma > 0 else "end (free)"
-    for section in sections[1:]:
-        if abs(section["top_m"] - x) <= max(half, 1.0):
-            return f"{section['label']} top"
-    return "reflector"
-
-
-def _profile(distance, features) -> np.ndarray:
-    profile = np.ones_like(distance)
-    for f in features:
-        if f.impedance_ratio is None:
-            break
-        profile[distance >= f.distance_m] *= f.impedance_ratio
-    return profile
 
 
 __all__ = [
