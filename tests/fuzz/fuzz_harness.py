@@ -145,6 +145,8 @@ class Outcome:
             found.append(f"stderr line {other[0][:200]!r}")
         if self.code == 2 and not any(ln.startswith("error: ") for ln in lines):
             found.append("exit 2 without an error line")
+        if self.code == 0 and "--json" in self.argv:
+            found += _json_problems(self.stdout)
         return found
 
     def report(self) -> str:
@@ -156,6 +158,19 @@ class Outcome:
             f"{'; '.join(self.problems())}\n--- stderr ---\n{self.stderr[-2000:]}\n"
             f"--- input ---\n{text}"
         )
+
+
+def _refuse_constant(name: str):
+    raise ValueError(f"{name} in the JSON")
+
+
+def _json_problems(stdout: str) -> list[str]:
+    """A successful ``--json`` run prints one strict JSON object: no NaN, no Infinity."""
+    try:
+        json.loads(stdout, parse_constant=_refuse_constant)
+    except ValueError as exc:
+        return [f"--json output is not strict JSON ({str(exc)[:100]})"]
+    return []
 
 
 @dataclass
@@ -465,9 +480,45 @@ def yaml_tricks(draw):
     text = CASE_TEXTS[name]
     trick = draw(
         st.sampled_from(
-            ["bomb", "recursive", "deep", "octal", "sexagesimal", "duplicate", "bigint", "tab"]
+            [
+                "bomb",
+                "recursive",
+                "deep",
+                "octal",
+                "sexagesimal",
+                "duplicate",
+                "bigint",
+                "tab",
+                "tag",
+                "documents",
+                "merge",
+            ]
         )
     )
+    if trick == "tag":
+        tag = draw(
+            st.sampled_from(
+                [
+                    "!!binary aGVsbG8=",
+                    "!!set {a, b}",
+                    "!!omap [a: 1]",
+                    "!!timestamp 2024-01-01",
+                    "!!python/object:os.system ls",
+                    "!!str 5",
+                    "!!float 1",
+                    "!!int '010'",
+                    "!custom x",
+                ]
+            )
+        )
+        key = draw(st.sampled_from(["description", "name", "units"]))
+        kept = "\n".join(ln for ln in text.splitlines() if not ln.startswith(key + ":"))
+        return name, f"{kept}\n{key}: {tag}\n"
+    if trick == "documents":
+        return name, text + "\n---\n" + text
+    if trick == "merge":
+        merged = draw(st.sampled_from(["5", "[1, 2]", "*nothing", "{a: 1}"]))
+        return name, text + f"\nextra: {{<<: {merged}}}\n"
     if trick == "bomb":
         levels = draw(st.integers(3, 10))
         key = draw(st.sampled_from(["description", "damping", "name", "fluid"]))

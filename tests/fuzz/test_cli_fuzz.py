@@ -108,3 +108,25 @@ def test_the_issues_inputs_keep_the_contract(runner, label, argv, text):
     outcome = runner.run(argv, input_text=text or label, timeout_s=20)
     assert not outcome.problems(), outcome.report()
     assert outcome.code == 2  # every one is bad input
+
+
+@pytest.mark.parametrize(
+    "code, sig, stderr, stdout, argv, broken",
+    [
+        (0, None, "", "{}", ["check", "c"], None),
+        (2, None, "error: c: bad\nwarning: w\n", "", ["check", "c"], None),
+        (1, None, "error: internal failure (TypeError: x)\n", "", ["check", "c"], "exit 1"),
+        (None, 9, "", "", ["check", "c"], "signal SIGKILL"),
+        (None, 14, "", "", ["check", "c"], "longer than"),
+        (2, None, "Traceback (most recent call last):\n", "", ["check", "c"], "stderr line"),
+        (0, None, "x.py:3: RuntimeWarning: overflow\n", "", ["check", "c"], "stderr line"),
+        (2, None, "", "", ["check", "c"], "without an error line"),
+        (0, None, "", '{"a": NaN}', ["check", "c", "--json"], "not strict JSON"),
+        (0, None, "", '{"a": Infinity}', ["check", "c", "--json"], "not strict JSON"),
+    ],
+)
+def test_the_contract_check_sees_every_breach(code, sig, stderr, stdout, argv, broken):
+    # the harness itself: a breach that went unseen would make the campaign pass vacuously
+    outcome = fh.Outcome(argv, code, sig, 0.1, stdout, stderr)
+    problems = "; ".join(outcome.problems())
+    assert (broken in problems) if broken else not problems
