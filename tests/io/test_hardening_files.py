@@ -75,3 +75,21 @@ def test_setpoint_file_in_utf16_is_read(tmp_path):
     times, speeds = read_setpoint_file(_setpoint("sp.csv"), base_dir=tmp_path)
     assert list(times) == [0.0, 1.0]
     assert speeds[1] == pytest.approx(2 * 3.141592653589793, rel=1e-12)  # 60 rpm = 2π rad/s
+
+
+def test_a_fifo_swapped_in_after_the_check_is_refused_on_the_open_file(tmp_path, monkeypatch):
+    # the type is checked again on the descriptor (opened without blocking): a regular file
+    # replaced by a FIFO between stat() and open() cannot block the reader
+    fifo = tmp_path / "pipe.csv"
+    os.mkfifo(fifo)
+    real_stat = Path.stat
+    regular = (tmp_path / "regular.csv").resolve()
+    regular.write_text("x")
+
+    def stat_as_regular(self, *args, **kwargs):
+        return real_stat(regular if self == fifo else self, *args, **kwargs)
+
+    monkeypatch.setattr(Path, "stat", stat_as_regular)
+    with pytest.raises(InputError) as err:
+        read_bytes(fifo, what="survey file")
+    assert "not a regular file" in err.value.message

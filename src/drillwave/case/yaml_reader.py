@@ -26,7 +26,7 @@ from typing import Any
 
 import yaml
 
-from drillwave.errors import InputError, format_value
+from drillwave.errors import InputError, excerpt, format_value
 from drillwave.io.files import read_text
 
 MAX_CASE_BYTES = 1024 * 1024
@@ -62,11 +62,12 @@ class _CommentedInt(_CommentedNumber, int):
 
 
 def _comment_message(number: _CommentedNumber) -> str:
-    written = f"{number.text} {number.comment}"
+    comment = excerpt(number.comment, 40)
+    written = f"{number.text} {comment}"
     return (
         f"'{written}': `#` starts a YAML comment, so this was read as the bare number "
-        f"{number.text} and '{number.comment}' was lost; write '{number.text} "
-        f'lb{number.comment[1:]}\' (or quote it: "{written}")'
+        f"{number.text} and '{comment}' was lost; write '{number.text} "
+        f'lb{comment[1:]}\' (or quote it: "{written}")'
     )
 
 
@@ -94,6 +95,7 @@ def _comment_hint(text: str, line: int | None) -> str:
         match = _NUMBER_THEN_UNIT_COMMENT.search(lines[number])
         if match:
             value, comment = match.groups()
+            value, comment = excerpt(value, 40), excerpt(comment, 40)
             return (
                 f" (line {number + 1}: `#` starts a YAML comment, so '{value} {comment}' lost "
                 f"its unit and the rest of the line; write '{value} lb{comment[1:]}')"

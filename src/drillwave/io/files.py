@@ -69,10 +69,22 @@ def read_bytes(
             file=name,
         )
     try:
-        with p.open("rb") as stream:
-            data = stream.read(limit + 1)
+        # opened without blocking and checked again on the open descriptor: a file swapped for
+        # a FIFO after the stat() above is refused too, instead of blocking the open
+        descriptor = os.open(p, os.O_RDONLY | os.O_NONBLOCK | getattr(os, "O_CLOEXEC", 0))
     except OSError as exc:
         raise InputError(f"cannot read the {what} ({exc.strerror or exc})", file=name) from None
+    with os.fdopen(descriptor, "rb") as stream:
+        if not stat.S_ISREG(os.fstat(descriptor).st_mode):
+            raise InputError(
+                f"is not a regular file (a device, FIFO or socket); a {what} must be a regular "
+                "file",
+                file=name,
+            )
+        try:
+            data = stream.read(limit + 1)
+        except OSError as exc:
+            raise InputError(f"cannot read the {what} ({exc.strerror or exc})", file=name) from None
     if len(data) > limit:  # grew while being read
         raise InputError(f"the {what} is larger than {limit / 2**20:.0f} MiB", file=name)
     return data
