@@ -143,6 +143,8 @@ class Outcome:
         other = [ln for ln in lines if not ln.startswith(("error: ", "warning: "))]
         if other:
             found.append(f"stderr line {other[0][:200]!r}")
+        if any(ln.startswith(("error: forged", "warning: forged")) for ln in lines):
+            found.append("a value forged a line of its own")
         if self.code == 2 and not any(ln.startswith("error: ") for ln in lines):
             found.append("exit 2 without an error line")
         if self.code == 0 and "--json" in self.argv:
@@ -350,6 +352,8 @@ NASTY_TEXT = [
     "é",
     "\u202e" + "evil",
     "a\nerror: forged",
+    "b\rwarning: forged",
+    "c\u2028error: forged",
     "\x1b[31mred",
     "😀",
     "x" * 5000,
@@ -452,6 +456,9 @@ def booleans(draw):
 def unicode_text(draw):
     """A place (or a key) given nasty text: control characters, bidi, long, YAML syntax."""
     name, data, path, _ = draw(_place())
+    if draw(st.booleans()):  # a name: the case stays valid and the text reaches the results
+        names = [p for p, v in _paths(CASE_DATA[name]) if p and p[-1] in ("name", "description")]
+        path = draw(st.sampled_from(names))
     value = draw(st.one_of(st.sampled_from(NASTY_TEXT), st.text(max_size=30)))
     if draw(st.booleans()) and isinstance(path[-1], str):  # a key instead of a value
         parent = _get(data, path[:-1])

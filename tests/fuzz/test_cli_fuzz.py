@@ -121,6 +121,7 @@ def test_the_issues_inputs_keep_the_contract(runner, label, argv, text):
         (2, None, "Traceback (most recent call last):\n", "", ["check", "c"], "stderr line"),
         (0, None, "x.py:3: RuntimeWarning: overflow\n", "", ["check", "c"], "stderr line"),
         (2, None, "", "", ["check", "c"], "without an error line"),
+        (2, None, "error: c:x: bad\nerror: forged: x\n", "", ["check", "c"], "forged"),
         (0, None, "", '{"a": NaN}', ["check", "c", "--json"], "not strict JSON"),
         (0, None, "", '{"a": Infinity}', ["check", "c", "--json"], "not strict JSON"),
     ],
