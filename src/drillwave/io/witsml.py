@@ -62,9 +62,13 @@ def _check_station_parents(root, name: str) -> None:
     ):
         parent = parents.get(station)
         if parent is None or _local(parent.tag) != "trajectory":
-            inside = f"<{excerpt(_local(parent.tag), 40)}>" if parent is not None else "the root"
+            where = (
+                f"is inside <{excerpt(_local(parent.tag), 40)}>"
+                if parent is not None
+                else "is the document's root"
+            )
             raise InputError(
-                f"<trajectoryStation> number {count} of the file is inside {inside}, not a "
+                f"<trajectoryStation> number {count} of the file {where}, not inside a "
                 "<trajectory>: stations must be children of a <trajectory>",
                 file=name,
             )
