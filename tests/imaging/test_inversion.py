@@ -224,6 +224,30 @@ def test_inversion_of_the_laboratory_string(laboratory):
     assert inv.impedance_scale == pytest.approx(truth["impedance_n_m_s_rad"][0], rel=0.2)
 
 
+def test_laboratory_string_with_measurement_noise():
+    """The laboratory string with white noise of 50 N·m on the torque (its signal's standard
+    deviation is about 125 N·m), 40 s, length known: the ratio still within 20 % and the BHA
+    top within the resolution limit (188 m). The weight rule does not know the noise: at
+    200 N·m spurious steps appear (docs/models/imaging-inversion.md, Limits)."""
+    from drillwave.imaging.synthetic_string import laboratory_string
+
+    rec = laboratory_string(duration_s=40.0, noise_std=50.0)
+    truth = rec.truth
+    inv = invert_impedance(
+        rec,
+        wave_speed_m_s=truth["wave_speed_m_s"],
+        length_m=truth["length_m"],
+        input_hold="previous",
+        fit_decay=True,
+    )
+    z, d = inv.impedance_relative, inv.distance_m
+    bha, resolution = truth["bha_top_m"], truth["resolution_m"]
+    found = np.median(z[(d > bha + resolution) & (d < truth["length_m"])]) / np.median(z[d < bha])
+    assert found == pytest.approx(truth["impedance_relative"][1], rel=0.2)
+    main = inv.steps_m[np.argmax(np.abs(np.log(inv.step_ratios)))]
+    assert abs(main - bha) <= resolution
+
+
 def test_without_a_length_prior_the_bit_shows_as_a_free_end(laboratory):
     """The same record, the model run on to 250 cells (6405 m) past the bit: the BHA top is
     the strongest rise and the bit the strongest fall of the map (the cells beyond a free end
