@@ -43,7 +43,8 @@ from fractions import Fraction
 
 import pint
 
-from drillwave.errors import InputError
+from drillwave.errors import InputError, format_value
+from drillwave.errors import excerpt as _one_line
 
 ureg = pint.UnitRegistry(autoconvert_offset_to_baseunit=True)
 """The single unit registry of drillwave."""
@@ -737,9 +738,11 @@ _EXCERPT = 40
 
 
 def excerpt(value: object) -> str:
-    """A value for an error message: a float with at most 6 significant digits (``inf``,
+    """A value for an error message: a number with at most 6 significant digits (``inf``,
     ``1e+300``, never ``np.float64(inf)``), a whole number of at most 15 digits as written
-    (longer ones by their leading digits and length), a text cut to 40 characters.
+    (longer ones by their size), a text on one line cut to 40 characters with runs of more than
+    15 digits shortened (``111111...(300 digits)``). Numbers as
+    :func:`drillwave.errors.format_value` writes them; texts unquoted.
 
     Parameters
     ----------
@@ -750,21 +753,10 @@ def excerpt(value: object) -> str:
     -------
     str
     """
-    if isinstance(value, bool):
-        return str(value).lower()
-    if isinstance(value, int):
-        number = int(value)
-        if number.bit_length() <= 50:
-            return str(number)
-        digits = int(number.bit_length() * 0.30103) + 1
-        return f"{'-' if number < 0 else ''}a whole number of about {digits} digits"
-    if isinstance(value, float) or hasattr(value, "dtype"):
-        try:
-            return f"{float(value):.6g}"
-        except (TypeError, ValueError):
-            pass
-    text = _LONG_DIGITS.sub(lambda m: f"{m.group()[:6]}...({len(m.group())} digits)", str(value))
-    return text if len(text) <= _EXCERPT else text[: _EXCERPT - 3] + "..."
+    if isinstance(value, str):
+        digits = _LONG_DIGITS.sub(lambda m: f"{m.group()[:6]}...({len(m.group())} digits)", value)
+        return _one_line(digits, _EXCERPT)
+    return format_value(value, _EXCERPT)
 
 
 _LONG_DIGITS = re.compile(r"\d{16,}")
