@@ -241,6 +241,21 @@ def test_python_warnings_of_a_run_do_not_reach_stderr(capsys, monkeypatch):
 # ------------------------------------------------------------------------------------------
 
 
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ("spectra", "vibounce", "--bit-depths", "1e300"),
+        ("torque-drag", "vibounce", "--bit-depth", "1e300"),
+        ("aot", "horizontal-aot", "--bit-depths", "10000", "--aot-distances", "1e300"),
+    ],
+)
+def test_huge_lengths_are_shown_with_six_digits(capsys, argv):
+    # 1e300 ft printed with :.1f was 301 digits
+    line = one_error_line(*run(capsys, *argv))
+    assert "e+299" in line or "e+300" in line
+    assert "0000000000" not in line
+
+
 def test_bit_depth_beyond_the_well_names_the_option(capsys):
     line = one_error_line(*run(capsys, "torque-drag", "vibounce", "--bit-depth", "99999"))
     assert line.startswith("error: <command line>:--bit-depth: ")

@@ -15,6 +15,27 @@ from drillwave.limits import MAX_BIT_DEPTHS, MAX_SWEEP_CELLS, check_size
 from drillwave.units import MD_TOLERANCE, from_si
 
 
+def decimal_text(value: float, decimals: int) -> str:
+    """A number for a message with ``decimals`` decimals, or 6 significant digits when it is
+    too large for that to be short (``1e+300``, never 300 digits).
+
+    Parameters
+    ----------
+    value : float
+        The number.
+    decimals : int
+        Decimals of an ordinary value.
+
+    Returns
+    -------
+    str
+    """
+    value = float(value)
+    if abs(value) < 1e7:
+        return f"{value:.{decimals}f}"
+    return f"{value:.6g}"
+
+
 def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m") -> np.ndarray:
     """Bit depths [m] inside the well path and reachable by the string, or InputError.
 
@@ -58,8 +79,10 @@ def check_bit_depths(case, bit_depths_m, survey, parameter: str = "bit_depths_m"
     def shown(value_m: float) -> str:
         # In the case's length unit (the command line's), with metres beside for the API.
         if case.units == "si":
-            return f"{value_m:.2f} m"
-        return f"{from_si(value_m, 'length', 'ft'):.1f} ft ({value_m:.2f} m)"
+            return f"{decimal_text(value_m, 2)} m"
+        return (
+            f"{decimal_text(from_si(value_m, 'length', 'ft'), 1)} ft ({decimal_text(value_m, 2)} m)"
+        )
 
     fixed = case.string[0].kind != "drill_pipe"
     lowest = case.string_length_m if fixed else sum(c.length for c in case.string[1:])

@@ -23,7 +23,7 @@ from drillwave.case import as_case
 from drillwave.errors import InputError
 from drillwave.mechanics.damping import DampingBreakdown, DampingModel, damping_breakdown
 from drillwave.mechanics.torque_drag import MODES, TorqueDragResult
-from drillwave.model.depths import check_bit_depths
+from drillwave.model.depths import check_bit_depths, decimal_text
 from drillwave.model.friction import (
     FrictionFactors,
     WallFriction,
@@ -550,7 +550,8 @@ def as_model(
         1.0, model.bit_depth_m
     ):
         raise InputError(
-            f"the model is at bit depth {model.bit_depth_m:.2f} m, not {float(bit_depth_m):.2f} m;"
+            f"the model is at bit depth {decimal_text(model.bit_depth_m, 2)} m, not "
+            f"{decimal_text(bit_depth_m, 2)} m;"
             " build one for that depth or leave bit_depth_m out",
             parameter="bit_depth_m",
         )

@@ -38,6 +38,7 @@ from drillwave.errors import InputError, format_value
 from drillwave.frequency.greens import greens_function
 from drillwave.limits import MAX_PLACEMENT_POINTS, check_size
 from drillwave.model import AotTool, aot_node, check_bit_depths, models_for_depths
+from drillwave.model.depths import decimal_text
 from drillwave.results import Result
 from drillwave.string.builder import well_survey
 from drillwave.string.line import LineParameters
@@ -274,8 +275,8 @@ def _default_depths(case: Case, survey, min_depth: float) -> np.ndarray:
     start = max(start, min_depth)
     if start >= td:
         raise InputError(
-            f"no bit depth between {min_depth:.1f} m (needed for the AOT distances) and the end "
-            f"of the well path ({td:.1f} m)",
+            f"no bit depth between {decimal_text(min_depth, 1)} m (needed for the AOT distances) "
+            f"and the end of the well path ({decimal_text(td, 1)} m)",
             parameter="bit_depths_m",
         )
     return np.linspace(start, td, PLACEMENT_DEPTHS)
@@ -441,8 +442,8 @@ def aot(
         top = min(PLACEMENT_MAX_DISTANCE_M, 0.9 * shallowest)
         if top <= home:
             raise InputError(
-                f"the shallowest bit depth {shallowest:.1f} m leaves no room to move the AOT "
-                f"above its BHA ({home:.1f} m)",
+                f"the shallowest bit depth {decimal_text(shallowest, 1)} m leaves no room to move "
+                f"the AOT above its BHA ({decimal_text(home, 1)} m)",
                 parameter="bit_depths_m",
             )
         distances = np.linspace(home, top, PLACEMENT_DISTANCES)
@@ -452,16 +453,16 @@ def aot(
         if np.any(distances < home - tol):
             bad = float(distances[distances < home - tol][0])
             raise InputError(
-                f"an AOT {bad:.2f} m above the bit would overlap the BHA below it "
-                f"({', '.join(c.label for c in case.string[tool.index + 1 :])}: {home:.2f} m) "
-                "or sit below the bit; distances must be at least that",
+                f"an AOT {decimal_text(bad, 2)} m above the bit would overlap the BHA below it "
+                f"({', '.join(c.label for c in case.string[tool.index + 1 :])}: "
+                f"{decimal_text(home, 2)} m) or sit below the bit; distances must be at least that",
                 parameter="aot_distances_m",
             )
         if np.any(distances >= shallowest):
             bad = float(distances[distances >= shallowest][0])
             raise InputError(
-                f"an AOT {bad:.2f} m above the bit is above the surface for the bit depth "
-                f"{shallowest:.2f} m; distances must be below every bit depth",
+                f"an AOT {decimal_text(bad, 2)} m above the bit is above the surface for the bit "
+                f"depth {decimal_text(shallowest, 2)} m; distances must be below every bit depth",
                 parameter="aot_distances_m",
             )
     check_size(
