@@ -197,27 +197,28 @@ def test_stiff_pi_reflects_and_tuned_pi_absorbs_near_its_zero(result):
 
 def test_matching_controllers_of_the_case(result):
     """Shor (2016) §5.7.3.2, Fig. 5.37, with the case's observer (torque high pass 1 s, low
-    pass 1 s, first order, chosen by the time-domain calibration): a much wider band of
-    R < 1 than the PIs', deepening with the fraction (R at 0.16 Hz: 0.81, 0.60, 0.36, 0.11);
-    50 % and 100 % above 1 from 1.8 and 1.5 Hz, 100 % higher (the dissertation: 1.2 and
-    1.45 at 1 Hz; here 1.022 and 1.066 at 3.8 and 3.5 Hz — a first-order low pass cannot put
-    the observer's lag past 90° near 1 Hz, see the module docstring); 10 % and 25 % stay near
-    1 above 0.5 Hz (R ≥ 0.8) with a sensitivity below 2, while 50 % and 100 % exceed 2."""
+    pass 0.45 s in two stages, chosen so that these shapes appear: docs/models/control.md,
+    "Calibration of the stickslip case"): a much wider band of R < 1 than the PIs', deepening
+    with the fraction; 50 % and 100 % above 1 near 1 Hz, 100 % higher (the dissertation: 1.2
+    and 1.45; measured 1.206 and 1.476 at 0.77 and 0.78 Hz; bounds 1.1-1.3 and 1.35-1.6 within
+    0.5-1.5 Hz), their first absorbing band ending below 1 Hz (0.48 Hz; R < 1 again from 3.3
+    and 4.7 Hz, where the low pass has cut the observer); 10 % and 25 % stay near 1 above 0.5 Hz
+    (measured 0.984-1.022 and 0.988-1.088; bounds 0.95-1.1) with a sensitivity below 2
+    (measured 1.18 and 1.43), while 50 % and 100 % exceed 2 (2.89 and 5.82)."""
     lowest = [result.figures(f"matching-{p}").min_reflectivity for p in (10, 25, 50, 100)]
     assert lowest == sorted(lowest, reverse=True) and lowest[-1] < 0.2
     peaks = {}
     for p in (50, 100):
-        r, _ = _band(result, f"matching-{p}", 1.5, 5.0)
-        assert r.max() > 1.0
-        peaks[p] = result.figures(f"matching-{p}").peak_reflectivity
-        assert 1.0 < result.figures(f"matching-{p}").absorbing_bands_hz[-1][1] < 2.0
-    assert peaks[100] > peaks[50] > 1.0
+        figures = result.figures(f"matching-{p}")
+        peaks[p] = figures.peak_reflectivity
+        assert 0.5 < figures.peak_reflectivity_hz < 1.5
+        assert 0.2 < figures.absorbing_bands_hz[0][1] < 1.0  # 0.48 Hz, measured
+        assert figures.peak_sensitivity > 2.0
+    assert 1.1 < peaks[50] < 1.3 and 1.35 < peaks[100] < 1.6
     for p in (10, 25):
         r, _ = _band(result, f"matching-{p}", 0.5, 50.0)
-        assert r.min() >= 0.8 and r.max() < 1.01
+        assert r.min() > 0.95 and r.max() < 1.1
         assert result.figures(f"matching-{p}").peak_sensitivity < 2.0
-    for p in (50, 100):
-        assert result.figures(f"matching-{p}").peak_sensitivity > 2.0
 
 
 def test_a_speed_controller_is_a_rigid_top(result):
@@ -384,10 +385,9 @@ def test_a_second_order_observer_gives_the_published_shapes(stickslip, low_pass)
     0.78 Hz for 0.45 s, 1.192 / 1.443 at 0.71 / 0.72 Hz for 0.5 s: bounds 1.1–1.3 and
     1.35–1.6, peaks within 0.6–1.0 Hz); 10 % and 25 % stay near 1 above 0.5 Hz (measured
     R ≥ 0.983, max 1.09: bounds 0.95 and 1.1) with |S| below 2 (measured 1.18 and 1.26–1.43),
-    50 % and 100 % above 2 (2.55–5.82). The stickslip case keeps its first-order 1 s low pass
-    (docs/models/control.md, "Calibration of the stickslip case": with this one the time-domain
-    string's lightly damped modes near 0.7 Hz grow). The same time constant in one stage has
-    no R > 1 below 1.5 Hz."""
+    50 % and 100 % above 2 (2.55–5.82). The stickslip case uses the 0.45 s one
+    (docs/models/control.md, "Calibration of the stickslip case"). The same time constant in
+    one stage has no R > 1 below 1.5 Hz."""
     spec = {"kind": "impedance_matching", "kp": 38000, "ki": 100000, "high_pass": 1.0}
     order2 = {**spec, "low_pass": low_pass, "low_pass_order": 2}
     case = stickslip.replace(

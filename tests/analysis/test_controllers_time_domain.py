@@ -43,13 +43,13 @@ def _drive(params, state, buffers, inertia, viscous, amplitude, omega, dt, n):
     return out
 
 
-def _measured_mobility(case, name, f, z0):
+def _measured_mobility(case, name, f, z0, dt=DT_S):
     """ω/T of the time-domain top drive at f [rad/(N·m·s)], as a complex amplitude."""
     period = 1.0 / f
     periods = max(3, math.ceil(20.0 / period))
     duration = SETTLE_S + periods * period
-    n = int(round(duration / DT_S))
-    chain = pack_chain(case.top_drive, case.controllers[name], DT_S, z0)
+    n = int(round(duration / dt))
+    chain = pack_chain(case.top_drive, case.controllers[name], dt, z0)
     omega = 2.0 * math.pi * f
     speed = _drive(
         chain.params,
@@ -59,10 +59,10 @@ def _measured_mobility(case, name, f, z0):
         chain.viscous_quill_nm_s,
         TORQUE_NM,
         omega,
-        DT_S,
+        dt,
         n,
     )
-    t = (np.arange(n) + 1) * DT_S
+    t = (np.arange(n) + 1) * dt
     keep = t > t[-1] - periods * period
     basis = np.column_stack([np.sin(omega * t), np.cos(omega * t), np.ones_like(t), t])[keep]
     c, *_ = np.linalg.lstsq(basis, speed[keep], rcond=None)
@@ -93,13 +93,25 @@ def test_top_drive_mobility_is_the_time_domain_top_drive(every_kind, name):
     a sinusoidal pipe torque within 2 % in amplitude and phase from 0.05 to 5 Hz (the
     tolerance of the issue). Expected error: the quill's backward Euler is first order
     (ωΔt/2 = 1.6e-3 at 5 Hz), the FOH blocks O((ωΔt)²), z_torque's estimate a step late
-    (ωΔt): measured at most 2.6e-3 (stiff PI, 5 Hz), and below 1e-4 at 0.05 Hz."""
+    (ωΔt): measured at most 2.6e-3 (stiff PI, 5 Hz), and below 1e-4 at 0.05 Hz.
+
+    Where |Z_td| is far below the pipe's z0 the numerator 1 + P_T of Z_td nearly cancels
+    (matching-100 at 5 Hz, whose observer is then a phase-inverted copy of the torque: |Z_td| =
+    6.6e-4 z0), and the step's first-order error is magnified by that cancellation (phase
+    2.3e-2 at Δt = 1e-4 s, 1.1e-2 at 5e-5 s, 5.6e-3 at 2.5e-5 s): there the test runs at Δt/2
+    and Δt/4, asks for the 2 % at Δt/4 and for the error to halve with the step (first-order
+    convergence, within 20 %) — the discretisation, not the model, is what is left."""
     z0 = pipe_mobility(every_kind)
     controller = Controller.from_case(every_kind, name, pipe_mobility_rad_per_nm_s=z0)
     for f in FREQUENCIES_HZ:
-        measured = _measured_mobility(every_kind, name, f, z0)
         expected = complex(controller.top_drive_mobility(2j * np.pi * f))
-        ratio = measured / expected
+        if abs(expected) < 0.01 * z0:
+            half = _measured_mobility(every_kind, name, f, z0, dt=DT_S / 2) / expected
+            ratio = _measured_mobility(every_kind, name, f, z0, dt=DT_S / 4) / expected
+            assert abs(ratio - 1.0) == pytest.approx(abs(half - 1.0) / 2, rel=0.2), (name, f)
+            assert abs(ratio - 1.0) < 0.02, (name, f, abs(ratio - 1.0))
+            continue
+        ratio = _measured_mobility(every_kind, name, f, z0) / expected
         assert abs(abs(ratio) - 1.0) < 0.02, (name, f, abs(ratio))
         assert abs(np.angle(ratio)) < 0.02, (name, f, np.degrees(np.angle(ratio)))
         assert abs(ratio - 1.0) < 5 * 2 * np.pi * f * DT_S + 1e-4, (name, f, abs(ratio - 1))

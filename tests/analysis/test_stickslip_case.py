@@ -1,6 +1,7 @@
 """The embedded ``stickslip`` case against Shor (2016) §5.6: what its calibrated constants
 (bit_rock.cutoff_speed 0.2 rpm, bit_rock.bha_inertia 100 kg·m², the impedance-matching torque
-filters 1 s / 1 s; docs/models/control.md, "Calibration of the stickslip case") make the
+high pass 1 s and second-order low pass 0.45 s; docs/models/control.md, "Calibration of the
+stickslip case") make the
 compiled wave solver and the top-drive chain do over the 120 s of §5.6.5.
 
 The time-domain string damps as the frequency domain's loss factors do (relaxation mechanisms,
@@ -36,9 +37,10 @@ DURATION_S = 120.0
 LAST_30_S = (90.0, 120.0)
 """The window of the issue's stuck-fraction bound."""
 
-ENDING = ("tuned", "tuned-off-bottom", "second-order", "matching-25", "matching-50", "matching-100")
+ENDING = ("tuned", "tuned-off-bottom", "second-order", "matching-25", "matching-50")
 """Controllers that end the stick-slip at both cell lengths (matching-10 does not: it sticks
-0.47/0.44 over the last 30 s, as the stiff PI)."""
+0.47/0.45 over the last 30 s, as the stiff PI; matching-100 ends the sticking but drives the
+second mode: test_full_matching_trades_the_sticking_for_the_second_mode)."""
 
 
 @pytest.fixture(scope="module")
@@ -48,10 +50,11 @@ def case():
 
 @pytest.fixture(scope="module")
 def runs(case):
-    """120 s on bottom for the stiff PI and every controller of ENDING, at both cell lengths."""
+    """120 s on bottom for the stiff PI, every controller of ENDING and matching-100, at both
+    cell lengths."""
     out = {}
     for label, cell in CELLS.items():
-        for name in ("stiff", *ENDING):
+        for name in ("stiff", *ENDING, "matching-100"):
             out[name, label] = simulate(
                 case, controller=name, bit="on", duration_s=DURATION_S, cell_length_m=cell
             )
@@ -163,49 +166,71 @@ def test_the_stick_slip_on_bottom_is_slower_than_the_free_bit_oscillation(case, 
 def test_tuned_second_order_and_matching_controllers_end_the_stick_slip(runs, label, name):
     """Shor (2016) §5.6.5, Figs. 5.20-5.24: the tuned PI, the second-order PI and impedance
     matching mitigate the stick-slip the stiff PI keeps. Bounds: the bit's last stuck instant
-    before 30 s (measured 3.5-8.3 s), no stuck sample over the last 30 s (stiff: 0.48), and a
-    stick-slip index there below 0.1 (measured at most 0.001)."""
+    before 30 s (measured 3.5-5.4 s), no stuck sample over the last 30 s (stiff: 0.48), and a
+    stick-slip index there below 0.1 (measured at most 0.005) — 0.3 for matching-50, whose bit
+    keeps a small 1.31 Hz (second-mode) swing from the observer's R > 1 there (measured 0.15,
+    the noise of Fig. 5.23)."""
     run = runs[name, label]
     assert run.stable
     assert _last_stuck_s(run) < 30.0
     assert _stuck(run, *LAST_30_S) == 0.0
-    assert run.metrics.stick_slip_index < 0.1
+    assert run.metrics.stick_slip_index < (0.3 if name == "matching-50" else 0.1)
 
 
 @pytest.mark.parametrize("label", CELLS)
-def test_strong_matching_ends_the_stick_slip_almost_immediately(runs, label):
+def test_half_matching_ends_the_stick_slip_almost_immediately(runs, label):
     """Shor (2016) §5.6.4: "with 50% or 100% impedance matching, stick-slip oscillations
-    attenuate almost immediately". Measured last stuck instants: matching-50 5.3 s, matching-100
-    8.3 s (both cell lengths); bound 15 s. Not reproduced, and not asserted: that they end it
-    sooner than the tuned PIs (§5.6.5) — with the string's own damping the tuned and the
-    second-order PI end it at 4.0 and 4.7 s, matching-25 at 3.9 s."""
-    for name in ("matching-50", "matching-100"):
-        assert _last_stuck_s(runs[name, label]) < 15.0
+    attenuate almost immediately". Measured last stuck instant of matching-50: 5.4 s (both cell
+    lengths); bound 15 s. Not reproduced, and not asserted: that matching ends it sooner than
+    the tuned PIs (§5.6.5) — with the string's own damping the tuned and the second-order PI end
+    it at 4.0 and 4.7 s, matching-25 at 3.9 s."""
+    assert _last_stuck_s(runs["matching-50", label]) < 15.0
 
 
 @pytest.mark.parametrize("label", CELLS)
-def test_the_case_observer_leaves_little_vfd_noise(runs, label):
-    """With the case's first-order 1 s / 1 s observer and the string's own damping, the 100 %
-    top's reflectivity above 1 (at most 1.066, at 3.5 Hz) is outweighed by the string's damping
-    there (ζ ≈ 0.006-0.007, modes 3-5): the VFD torque's RMS above 1 Hz over the last 30 s is
-    small for every fraction (measured 1, 2 N·m for 50, 100 %; bound 100 N·m) and the VFD torque
-    stays well below Table 5.2's 40 kN·m (measured 17.7 kN·m at 100 %). Fig. 5.24's lasting
-    noise of 100 % matching needs the second-order observer (next test)."""
-    for name in ("matching-25", "matching-50", "matching-100"):
-        assert runs[name, label].metrics.vfd_torque_rms_above_1hz_nm < 100.0
-    assert np.abs(runs["matching-100", label].vfd_torque_nm).max() < 30000.0
+def test_matching_noise_above_1_hz_grows_with_the_fraction(runs, label):
+    """Shor (2016) §5.6.4-5.6.5, Figs. 5.22-5.24: matching brings high-frequency noise into the
+    VFD torque, the more the higher the fraction (eq. 5.29: 50 % and 100 % reflect more than
+    they receive near 1 Hz). VFD torque RMS above 1 Hz over the last 30 s, measured: 19 N·m
+    (25 %), 1.2 kN·m (50 %), 36.6/37.0 kN·m (100 %) at 30/15 ft; bounds: each at least 10x the
+    fraction below it."""
+    noise = {
+        p: runs[f"matching-{p}", label].metrics.vfd_torque_rms_above_1hz_nm for p in (25, 50, 100)
+    }
+    assert noise[50] > 10.0 * noise[25]
+    assert noise[100] > 10.0 * noise[50]
+
+
+@pytest.mark.parametrize("label", CELLS)
+def test_full_matching_trades_the_sticking_for_the_second_mode(case, runs, label):
+    """What 100 % matching does with the case's observer. Its R > 1 band (peak 1.48 at
+    0.78 Hz) covers the string's second mode at 1.31 Hz (R 1.27 there), whose damping ratio is
+    0.0057 (time domain; 0.0054 in the frequency domain): the top feeds that mode more than the
+    string dissipates, and it grows until Table 5.2's 40 kN·m limit holds the VFD torque. The
+    sticking of the stiff PI is gone (stuck fraction over the last 30 s 0.017/0.016 against
+    0.48; bound 0.1), but the bit now swings backwards (measured −72 rpm; bound below −10 rpm)
+    and the run carries simulate's saturation warning. This is Fig. 5.24's noise, bounded here
+    by the limiter: the dissertation's own damping model is not printed, and a string that
+    damped its second mode at ζ ≈ 0.015 (a loss factor near 0.03 in the HWDP) would keep it."""
+    run = runs["matching-100", label]
+    assert _stuck(run, *LAST_30_S) < 0.1 < _stuck(runs["stiff", label], *LAST_30_S)
+    limit = case.top_drive.vfd.torque_limit  # Table 5.2: 40 kN·m
+    assert limit - 1000.0 < np.abs(run.vfd_torque_nm).max() <= limit + 1e-6
+    assert run.bit_rad_s.min() < -10.0 * RPM
+    assert any("VFD's limit" in w for w in run.warnings)
 
 
 def test_reflectivity_orders_the_controllers_as_section_5_6_5(case):
     """The frequency-domain view of §5.6.5 (eq. 5.29, Controller.reflectivity, Table 5.2's
     chain): at the on-bottom stick-slip frequency (0.18 Hz, measured) the stiff PI reflects
-    nearly all (≥ 0.99), "the second order PI controller can be matched with a 25% impedance
-    matching controller" (R 0.64 and 0.60: within 0.1), 50 % and 100 % absorb more than the
-    tuned PI (0.36, 0.11 < 0.43). §5.7.3.2: 10 % and 25 % keep R near 1 at high frequencies
-    (max ≤ 1.01), 50 % and 100 % exceed 1 there (the noise), 100 % the most (measured 1.000,
-    1.003, 1.022, 1.066). Not reproduced, and not asserted: "a first order PI can be matched
-    with just 10 % impedance matching" (R 0.82 against 0.43; the 1 s low pass that keeps 100 %
-    bounded also weakens 10 %)."""
+    nearly all (≥ 0.99, measured 0.996), "the second order PI controller can be matched with a
+    25% impedance matching controller" (R 0.64 and 0.55: within 0.1), 50 % and 100 % absorb
+    more than the tuned PI (0.30, 0.07 < 0.43). §5.7.3.2, Fig. 5.37: 10 % and 25 % keep R near 1
+    above 0.5 Hz (measured 0.984-1.022 and 0.988-1.088; bounds 0.95-1.1), 50 % and 100 % peak
+    above 1 near 1 Hz, 100 % the higher (the dissertation 1.2 and 1.45; measured 1.206 and 1.476
+    at 0.77 and 0.78 Hz; bounds 1.1-1.3 and 1.35-1.6 within 0.5-1.5 Hz). Not reproduced, and
+    not asserted: "a first order PI can be matched with just 10 % impedance matching" (R 0.79
+    against the tuned PI's 0.43)."""
     f_ss = np.array([0.18])
     s_ss = 2j * np.pi * f_ss
     r = {
@@ -218,46 +243,46 @@ def test_reflectivity_orders_the_controllers_as_section_5_6_5(case):
     assert max(r["matching-50"], r["matching-100"]) < r["tuned"]
     assert r["stiff"] > r["matching-10"] > r["matching-25"] > r["matching-50"] > r["matching-100"]
     f = np.geomspace(0.01, 50.0, 2000)
-    peak = {
-        n: Controller.from_case(case, n).reflectivity(2j * np.pi * f).max()
-        for n in ("matching-10", "matching-25", "matching-50", "matching-100")
+    above = f > 0.5
+    reflect = {
+        p: Controller.from_case(case, f"matching-{p}").reflectivity(2j * np.pi * f)
+        for p in (10, 25, 50, 100)
     }
-    assert peak["matching-10"] <= 1.01 and peak["matching-25"] <= 1.01
-    assert 1.0 < peak["matching-50"] < peak["matching-100"]
+    for p in (10, 25):
+        assert 0.95 < reflect[p][above].min() and reflect[p][above].max() < 1.1
+    assert 1.1 < reflect[50].max() < 1.3 and 1.35 < reflect[100].max() < 1.6
+    for p in (50, 100):
+        assert 0.5 < f[reflect[p].argmax()] < 1.5
 
 
 @pytest.mark.parametrize("label", CELLS)
-def test_a_second_order_observer_is_not_adopted_in_the_time_domain(case, label):
-    """Why the case keeps the first-order 1 s torque low pass although ``low_pass_order: 2``
-    with 0.45 s gives Fig. 5.37's shapes (R peaks 1.21 and 1.48 at 0.77 Hz; the frequency
-    test in tests/analysis/test_controllers.py). With the string's own damping (relaxation
-    mechanisms) 25 % and 50 % now end the stick-slip with it (last stuck 3.9 and 5.4 s,
-    measured; bound: none stuck over the last 30 s), and 100 % keeps far more VFD noise above
-    1 Hz than 25 %, as Fig. 5.24 has it (measured 36.6/37.0 kN·m against 19 N·m; bound 10×).
-    But its R > 1 extends over the string's second mode (R 1.27 at 1.31 Hz), whose damping
-    ratio is 0.0057 in the time domain (0.0054 in the frequency domain, modal strain energy):
-    the 1.31 Hz oscillation grows until the VFD torque reaches Table 5.2's 40 kN·m limit and the
-    bit turns backwards (measured −72 rpm at both cell lengths; bounds: within 1 kN·m of the
-    limit, below −10 rpm)."""
-    spec = {"kind": "impedance_matching", "kp": 38000, "ki": 100000, "high_pass": 1.0}
-    order2 = {**spec, "low_pass": 0.45, "low_pass_order": 2}
-    trial = case.replace(
-        controllers={f"order2-{p}": {**order2, "fraction": p / 100} for p in (25, 50, 100)}
-    )
-    runs = {
-        p: simulate(
-            trial,
-            controller=f"order2-{p}",
-            bit="on",
-            duration_s=DURATION_S,
-            cell_length_m=CELLS[label],
-        )
-        for p in (25, 50, 100)
+def test_a_first_order_observer_keeps_full_matching_quiet_but_loses_fig_5_37(case, label):
+    """The sensitivity of the observer choice: with a first-order 1 s low pass instead (high
+    pass 1 s) the 100 % top reflects at most 1.066 (at 3.5 Hz) — not Fig. 5.37's 1.45 near
+    1 Hz — and the string's damping there (ζ 0.006-0.007, modes 3-5) outweighs it: 100 % ends
+    the sticking (no stuck sample over the last 30 s), its VFD torque stays far from the limit
+    (measured 17.7 kN·m; bound 30 kN·m) and almost free of noise above 1 Hz (measured 2 N·m;
+    bound 100 N·m). The case keeps the second-order observer because the published shapes are
+    the frequency-domain result the issue pins; this is the alternative a user can choose."""
+    first = {
+        "kind": "impedance_matching",
+        "kp": 38000,
+        "ki": 100000,
+        "fraction": 1.0,
+        "high_pass": 1.0,
+        "low_pass": 1.0,
     }
-    for p in (25, 50):
-        assert _stuck(runs[p], *LAST_30_S) == 0.0
-    noise = runs[100].metrics.vfd_torque_rms_above_1hz_nm
-    assert noise > 10.0 * runs[25].metrics.vfd_torque_rms_above_1hz_nm
-    limit = case.top_drive.vfd.torque_limit
-    assert np.abs(runs[100].vfd_torque_nm).max() > limit - 1000.0
-    assert runs[100].bit_rad_s.min() < -10.0 * RPM
+    trial = case.replace(controllers={"first-order-100": first})
+    f = np.geomspace(0.01, 50.0, 2000)
+    r = Controller.from_case(trial, "first-order-100").reflectivity(2j * np.pi * f)
+    assert r.max() < 1.1 and f[r.argmax()] > 2.0
+    run = simulate(
+        trial,
+        controller="first-order-100",
+        bit="on",
+        duration_s=DURATION_S,
+        cell_length_m=CELLS[label],
+    )
+    assert _stuck(run, *LAST_30_S) == 0.0
+    assert np.abs(run.vfd_torque_nm).max() < 30000.0
+    assert run.metrics.vfd_torque_rms_above_1hz_nm < 100.0

@@ -85,8 +85,9 @@ def test_very_stiff_pi_reflects_everything_and_matching_fraction_f_reflects_clos
 def test_a_pi_top_drive_without_delays_is_passive(stickslip):
     """With no delays a PI top drive (Is + kp + ki/s on the measured speed, low passes only)
     absorbs energy at every frequency it is tested at: Re Z_td < 0, R ≤ 1 (§5.7.3.1: a PI only
-    damps); with Table 5.2's 2 ms delay the matching-100 top injects energy somewhere above
-    1 Hz (R > 1, §5.7.3.2), the mechanism of the high-frequency torque noise."""
+    damps); the stickslip case's matching-100 top, whose observer lags past 90° there, injects
+    energy above 0.5 Hz (R > 1, peak at 0.78 Hz, §5.7.3.2), the mechanism of the torque
+    noise."""
     f = np.geomspace(0.01, 50.0, 400)
     s = 2j * np.pi * f
     case = _ideal(stickslip, tuned={"kind": "pi", "kp": 850, "ki": 1061.65})
@@ -95,8 +96,8 @@ def test_a_pi_top_drive_without_delays_is_passive(stickslip):
     assert np.all(tuned.reflectivity(s) <= 1.0 + 1e-12)
     matching = Controller.from_case(stickslip, "matching-100")
     r = matching.reflectivity(s)
-    assert r.max() > 1.0 and f[r.argmax()] > 1.0
-    low = f < 0.5
+    assert r.max() > 1.0 and f[r.argmax()] > 0.5
+    low = f < 0.3  # below the 100 % top's band of R > 1 (from 0.48 Hz)
     assert np.all(r[low] < Controller.from_case(stickslip, "matching-25").reflectivity(s)[low])
 
 

@@ -32,17 +32,17 @@ controllers:                        # section 5.6; the first is simulate's defau
   # Impedance matching (Fig. 5.14): the dissertation prints no filter constants. Torque high
   # pass 1 s: a stuck bit is still wound up (the top turns at 60 rpm / (1 + fraction * 1 s /
   # 0.38 s), 0.38 s the pipe's one-way travel time; 5 s would hold it 14x slower at 100 %).
-  # Low pass 1 s, first order: the 100 % top's reflectivity stays at most 1.07 (3.5 Hz), which
-  # the string's own damping there outweighs (damping ratios 0.006-0.007). low_pass_order 2
-  # with 0.45 s gives Fig. 5.37's peaks (1.21 / 1.48 at 0.77 Hz) and with the string's damping
-  # 25 % and 50 % end the stick-slip with it, but its R > 1 covers the 1.31 Hz second mode
-  # (R 1.27 at 100 %; the mode's damping ratio 0.0057): 100 % grows that mode to the 40 kN.m
-  # torque limit, so it is not used. See docs/models/control.md, "Calibration of the
-  # stickslip case".
-  matching-10: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.10, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16a, 5.22
-  matching-25: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.25, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.16b
-  matching-50: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.50, high_pass: 1 s, low_pass: 1 s}   # Fig. 5.15a, 5.23
-  matching-100: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 1.00, high_pass: 1 s, low_pass: 1 s}  # Fig. 5.15b, 5.24
+  # Low pass 0.45 s, second order: Fig. 5.37's shapes (R peaks 1.21 / 1.48 at 0.77 Hz for
+  # 50 / 100 %; 10 % and 25 % within 0.02 / 0.09 of 1 above 0.5 Hz, sensitivity below 1.5).
+  # 25 % and 50 % end the stick-slip; 100 % ends the sticking but its R > 1 covers the 1.31 Hz
+  # second mode (R 1.27; the mode's damping ratio 0.0057), which grows until the VFD's 40 kN.m
+  # limit holds it: Fig. 5.24's noise, here bounded by the limiter (simulate warns). A first
+  # order 1 s low pass keeps 100 % quiet but loses Fig. 5.37 (peaks 1.02 / 1.07 at 3.5 Hz).
+  # See docs/models/control.md, "Calibration of the stickslip case".
+  matching-10: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.10, high_pass: 1 s, low_pass: 0.45 s, low_pass_order: 2}   # Fig. 5.16a, 5.22
+  matching-25: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.25, high_pass: 1 s, low_pass: 0.45 s, low_pass_order: 2}   # Fig. 5.16b
+  matching-50: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 0.50, high_pass: 1 s, low_pass: 0.45 s, low_pass_order: 2}   # Fig. 5.15a, 5.23
+  matching-100: {kind: impedance_matching, kp: 38000, ki: 100000, fraction: 1.00, high_pass: 1 s, low_pass: 0.45 s, low_pass_order: 2}  # Fig. 5.15b, 5.24
   ideal: {kind: speed}              # the top follows the set point exactly (a reference)
 bit_rock:                           # Table 5.3, eq. 5.17; cutoff and BHA inertia are not in it
   kind: stribeck
