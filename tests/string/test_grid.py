@@ -212,7 +212,8 @@ def test_component_wider_than_the_hole_is_refused():
 
 
 def test_well_path_must_start_at_the_surface():
-    c = case(well={"stations": [[100, 0, 0], [12000, 0, 0]], "hole_diameter": 8.5})
+    """Refused when the case is loaded (the placement rules run at load, so every verb refuses
+    it before any work), with the same message and place build_grid gives."""
     with pytest.raises(InputError, match="must start at the surface") as info:
-        build_grid(c)
+        case(well={"stations": [[100, 0, 0], [12000, 0, 0]], "hole_diameter": 8.5})
     assert info.value.where == "well.stations"

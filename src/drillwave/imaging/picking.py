@@ -11,6 +11,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.imaging.resolution import resolution_limit_m
 from drillwave.results import Result, heading, length_text
 
 MIN_RELATIVE_HEIGHT = 0.25
@@ -34,9 +35,9 @@ def resolution_limit(wave_speed_m_s: float, fs_hz: float, bandwidth_hz: float | 
     -------
     float
     """
-    c, fs = float(wave_speed_m_s), float(fs_hz)
-    band = fs / 2 if bandwidth_hz is None else min(float(bandwidth_hz), fs / 2)
-    return max(2.0 * c / fs, c / (2.0 * band))
+    fs = float(fs_hz)
+    band = fs / 2 if bandwidth_hz is None else float(bandwidth_hz)
+    return float(resolution_limit_m(float(wave_speed_m_s), fs, band))
 
 
 @dataclass(frozen=True, eq=False, kw_only=True)
