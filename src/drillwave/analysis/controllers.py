@@ -37,7 +37,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from drillwave.errors import InputError, number_argument, whole_number_argument
+from drillwave.errors import InputError, format_value, number_argument, whole_number_argument
+from drillwave.limits import MIN_FREQUENCY_HZ
 from drillwave.results import Result, heading
 
 DEFAULT_FMIN_HZ = 0.01
@@ -74,7 +75,8 @@ def log_frequency_grid(
     Parameters
     ----------
     fmin_hz : float
-        Lowest frequency [Hz], > 0.
+        Lowest frequency [Hz], at least :data:`drillwave.limits.MIN_FREQUENCY_HZ` (1e-6 Hz:
+        below it the controllers' integrators overflow in double precision).
     fmax_hz : float
         Highest frequency [Hz], above ``fmin_hz`` and at most :data:`MAX_FREQUENCY_HZ`.
     n : int
@@ -91,6 +93,12 @@ def log_frequency_grid(
     """
     low = number_argument(fmin_hz, "fmin_hz", above=0.0)
     high = number_argument(fmax_hz, "fmax_hz", above=0.0)
+    if low < MIN_FREQUENCY_HZ:
+        raise InputError(
+            f"the lowest frequency must be at least {MIN_FREQUENCY_HZ:g} Hz, got "
+            f"{format_value(low)} Hz",
+            parameter="fmin_hz",
+        )
     if high <= low:
         raise InputError(
             f"fmax_hz ({high:g} Hz) must be above fmin_hz ({low:g} Hz)", parameter="fmax_hz"

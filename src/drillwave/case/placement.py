@@ -16,10 +16,8 @@ import math
 import numpy as np
 
 from drillwave.errors import InputError
+from drillwave.limits import MAX_ELEMENTS  # one limit for the package (20 000 elements)
 from drillwave.units import MD_TOLERANCE
-
-MAX_ELEMENTS = 20_000
-"""Most elements a grid may have (a 20 km string at 1 m elements)."""
 
 
 def shallowest_bit_depth_m(case) -> float:
