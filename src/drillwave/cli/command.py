@@ -192,8 +192,14 @@ def _under_option(exc: InputError, verb: Verb, flag: str, args) -> InputError:
 
 
 def _check_figure_path(verb: Verb, args) -> None:
-    """Refuse ``-o`` for a verb without a figure, and a figure type ``-o`` cannot write,
-    before any work."""
+    """Refuse ``-o`` for a verb without a figure, a figure type ``-o`` cannot write, and
+    ``--figure`` without ``-o``, before any work."""
+    if getattr(args, "figure", None) and not getattr(args, "output", None):
+        raise InputError(
+            "chooses the figure -o writes: give -o FILE or a folder with it",
+            file=CLI,
+            where="--figure",
+        )
     if "-o" in verb.flags or not getattr(args, "output", None):
         return
     if not verb.figure:
@@ -214,14 +220,19 @@ def _check_figure_path(verb: Verb, args) -> None:
 
 def _save_figure(result, args, name: str) -> None:
     """Write ``result.plot()`` to ``-o PATH``: a .png/.pdf/.svg file, or a folder for
-    ``<name>.png`` (a path without a suffix)."""
+    ``<name>.png`` (a path without a suffix); with ``--figure KIND`` (a verb whose result
+    draws more than one figure) ``result.plot(kind=KIND)`` into ``<name>-<KIND>.png``."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
+    kind = getattr(args, "figure", None)
+    extra = {} if kind is None else {"kind": kind}
+    if kind is not None:
+        name = f"{name}-{kind}"
     try:
-        fig = result.plot(units=result.display_units(args.units))
+        fig = result.plot(units=result.display_units(args.units), **extra)
     except InputError as exc:
         if exc.parameter != "plot":
             raise

@@ -926,6 +926,13 @@ VERBS: tuple[Verb, ...] = (
                 "control) or a free top",
             ),
             Option(
+                "--figure",
+                choices=("depths", "spectrogram"),
+                help="the figure -o writes: mobility curves for several depths beside the well "
+                "path (Fig. 5.27-5.30, default) or the stacked spectrogram over depth "
+                "(Fig. 5.31-5.35)",
+            ),
+            Option(
                 "--coulomb-regime",
                 parameter="coulomb_regime",
                 choices=("reversing", "from_operation"),
