@@ -116,38 +116,46 @@ def test_beam_length_from_the_dispersion_compensated_flexural_image():
     assert found.features_m[0] == pytest.approx(far_end, rel=0.02)
 
 
-@functools.lru_cache(maxsize=1)
-def _rig_start_up_features():
-    # The stickslip case's start-up with the bit stuck, 10 s at 100 Hz, the VFD torque less
-    # J dΩ/dt (eq. 6.10, J = 1200 kg·m²), deconvolved from rest (every lag of the record,
-    # λ by GCV). Resolution 2cΔt = 2·3178.4/100 = 63.6 m (the deconvolution's band is the
-    # record's own).
-    rec = rig("startup")
+@functools.lru_cache(maxsize=2)
+def _rig_start_up_features(torque):
+    # The default start-up (the T700-like land well of synthetic_rig.startup_case: 2880 m
+    # of 5 in pipe, HWDP to the BHA top at 3020 m, collars to the bit at 3200 m), the bit
+    # stuck, 10 s logged at 100 Hz, seed 0. The drive's torque less J dΩ/dt (eq. 6.10,
+    # J = 1200 kg·m²), or the pipe torque of a sub below the top drive; deconvolved from
+    # rest (every lag of the record, λ by GCV) and mapped with the case's √(G/ρ), not the
+    # line's own speed. Resolution 2cΔt = 2·3178.4/100 = 63.6 m (the deconvolution's band
+    # is the record's own). Picks out to 1.3 L (the bit's echo and its multiples beyond).
+    rec = rig("startup", torque=torque)
     t = rec.truth
-    corrected = inertia_correction(rec, inertia_kg_m2=t["top_drive_inertia_kg_m2"])
-    image = deconvolution_image(corrected, wave_speed_m_s=t["wave_speed_m_s"], at_rest=True)
+    if torque == "vfd":
+        rec = inertia_correction(rec, inertia_kg_m2=t["top_drive_inertia_kg_m2"])
+    image = deconvolution_image(rec, wave_speed_m_s=t["wave_speed_m_s"], at_rest=True)
     assert image.resolution_m == pytest.approx(63.6, abs=0.1)
     found = image.reflectors(max_distance_m=1.3 * t["length_m"])
     return found.features_m, t
 
 
-def test_rig_start_up_bha_top_within_ten_percent():
-    features, t = _rig_start_up_features()
-    # BHA top at 1463.0 m: within 146.3 m (measured 1447 m)
-    _assert_found(features, [t["bha_top_m"]], 0.10 * t["bha_top_m"], "BHA top")
+# Measured picks (m) inside the string: VFD torque corrected 2210, 2355, 2456 (ghosts of the
+# correction's 313 N·m error at the ramp's corners, 1.5 s apart), 3000.4, 3183.4; pipe
+# torque 2871.2, 3003.7, 3192.7. A map at the case's speed places the line's steps at
+# c × its travel times, 2871.2, 3008.4 and 3191.3 m: its relaxation mechanisms run the waves
+# 0.27 % faster than √(G/ρ) (synthetic_rig.STARTUP_LOSS_FACTOR).
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason=(
-        "the stickslip case's collars run 61 m, from the BHA top at 1463 m to the bit at "
-        "1524 m: closer than the 100 Hz log's resolvable size 2cΔt = 63.6 m, so the BHA top "
-        "and the bit are one pick (1447 m, 5 % short of the bit). Measured with the pipe "
-        "torque logged at 200 Hz instead: the two separate (1437 m and 1483 m) but every "
-        "pick of the rig line lies 1-3 % short of its truth (1199 m for the 1219 m step), "
-        "so the bit is still 2.7 % short"
-    ),
-)
-def test_rig_start_up_string_length_within_two_percent():
-    features, t = _rig_start_up_features()
-    _assert_found(features, [t["length_m"]], 0.02 * t["length_m"], "string length")
+@pytest.mark.parametrize("torque", ["vfd", "pipe"])
+def test_rig_start_up_bha_top_within_ten_percent(torque):
+    features, t = _rig_start_up_features(torque)
+    # BHA top at 3020.0 m: within 302.0 m (measured 3000.4 m from the VFD, 3003.7 m pipe)
+    assert t["bha_top_m"] == pytest.approx(3020.0)
+    _assert_found(features, [t["bha_top_m"]], 302.0, "BHA top")
+
+
+@pytest.mark.parametrize("torque", ["vfd", "pipe"])
+def test_rig_start_up_string_length_within_two_percent(torque):
+    features, t = _rig_start_up_features(torque)
+    # the bit at 3200.0 m: within 64.0 m (measured 3183.4 m from the VFD, 3192.7 m pipe)
+    assert t["length_m"] == pytest.approx(3200.0)
+    _assert_found(features, [t["length_m"]], 64.0, "string length")
+    # the 180 m of collars are resolved: the BHA top and the bit are two picks
+    near = np.asarray(features)[np.abs(np.asarray(features) - 3110.0) < 200.0]
+    assert near.size == 2, features

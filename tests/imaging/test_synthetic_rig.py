@@ -13,9 +13,12 @@ import pytest
 from drillwave.errors import InputError
 from drillwave.imaging.record import Record
 from drillwave.imaging.synthetic import SYNTHETIC, synthetic
-from drillwave.imaging.synthetic_rig import rig
+from drillwave.imaging.synthetic_rig import rig, startup_case
 
 FT = 0.3048
+
+
+IN = 0.0254
 
 
 @pytest.fixture(scope="module")
@@ -23,18 +26,85 @@ def startup():
     return rig("startup")
 
 
-def test_startup_truth_is_the_stickslip_string(startup):
+@pytest.fixture(scope="module")
+def stickslip_startup():
+    return rig("startup", case="stickslip")
+
+
+def _polar(od_in, id_in):
+    return np.pi / 32 * ((od_in * IN) ** 4 - (id_in * IN) ** 4)
+
+
+def test_startup_default_is_the_t700_like_land_well(startup):
     truth = startup.truth
+    # STARTUP_CASE: 2880 m of 5 in x 4.276 in pipe, 140 m of 5 x 3 in HWDP, 180 m of
+    # 6.5 x 2.8125 in collars to 3200 m; one steel, so the impedance ratios are the polar
+    # moments' ratios (closed form J = π/32 (OD⁴ − ID⁴))
+    np.testing.assert_allclose(truth["features_m"], [2880.0, 3020.0, 3200.0], atol=1e-6)
+    assert truth["length_m"] == pytest.approx(3200.0)
+    assert truth["bha_top_m"] == pytest.approx(3020.0)
+    pipe = _polar(5, 4.276)
+    np.testing.assert_allclose(
+        truth["impedance_relative"], [1.0, _polar(5, 3) / pipe, _polar(6.5, 2.8125) / pipe]
+    )
+    # the Table 5.2 top drive and the stiff PI of the stickslip case
+    assert truth["top_drive_inertia_kg_m2"] == pytest.approx(1200.0)
+    assert truth["controller"] == "stiff" and truth["case"] == "rig-startup"
+    assert truth["bit"] == "fixed" and truth["excitation"] == "startup"
+    assert startup.fs_hz == pytest.approx(100.0)
+    assert startup.duration_s == pytest.approx(10.0)
+    assert startup.source == "<synthetic:rig-startup>"
+    # the collars span 2.8 resolvable sizes of the 100 Hz log (2cΔt = 63.6 m, eq. 6.8)
+    assert (truth["length_m"] - truth["bha_top_m"]) / truth["sampling_resolution_m"] > 2.5
+    assert startup_case().name == "rig-startup"
+
+
+def test_startup_truth_is_the_stickslip_string(stickslip_startup):
+    truth = stickslip_startup.truth
     # stickslip.yaml: 4000 ft HWDP, 800 ft of 6 in pipe, 200 ft of collars to 5000 ft
     assert truth["length_m"] == pytest.approx(5000 * FT)
     assert truth["bha_top_m"] == pytest.approx(4800 * FT)
     np.testing.assert_allclose(truth["features_m"], [4000 * FT, 4800 * FT, 5000 * FT], atol=1e-6)
     assert truth["impedance_relative"][0] == 1.0 and truth["impedance_relative"][2] > 20
-    assert truth["bit"] == "fixed" and truth["excitation"] == "startup"
-    assert truth["top_drive_inertia_kg_m2"] == pytest.approx(1200.0)
-    assert startup.fs_hz == pytest.approx(100.0)
-    assert startup.duration_s == pytest.approx(10.0)
-    assert startup.source == "<synthetic:rig-startup>"
+    assert truth["case"] == "stickslip" and truth["bit"] == "fixed"
+
+
+@pytest.mark.parametrize(
+    ("which", "case", "loss_factors", "shortfall"),
+    [
+        ("startup", None, [0.002] * 3, 0.0027),
+        ("stickslip_startup", "stickslip", [0.01, 0.02, 0.1], 0.028),
+    ],
+)
+def test_truth_travel_times_are_the_lines(which, case, loss_factors, shortfall, request):
+    """The truth's travel times are the line's cells (drillwave.time cuts each section at
+    the unrelaxed speed √(G_U/G) c of its relaxation mechanisms), not the case's L/c: the
+    record's echoes run on them. Independent sources: the relaxation fit's own unrelaxed
+    ratio (drillwave.time.relaxation.fit_relaxation at the line's reference frequency) and
+    Σ L/c from the truth's section ends and speed."""
+    from drillwave.model import build_model
+    from drillwave.time import time_line
+    from drillwave.time.relaxation import fit_relaxation
+
+    truth = request.getfixturevalue(which).truth
+    line = time_line(build_model(startup_case() if case is None else case, motion="torsional"))
+    c = truth["wave_speed_m_s"]
+    lengths = np.diff([0.0, *truth["section_ends_m"]])
+    assert truth["nominal_travel_time_s"] == pytest.approx(np.sum(lengths) / c)  # one steel
+    assert truth["travel_time_s"] == pytest.approx(line.travel_time_s)
+    assert truth["travel_time_s"] == pytest.approx(truth["features_travel_time_s"][-1])
+    times = np.diff([0.0, *truth["features_travel_time_s"]])
+    np.testing.assert_allclose(truth["line_wave_speed_m_s"], lengths / times)
+    ratios = [
+        fit_relaxation(eta, reference_hz=line.damping_frequency_hz).unrelaxed_ratio
+        for eta in loss_factors
+    ]
+    unrelaxed = np.sum(lengths / (c * np.sqrt(ratios)))
+    # every section end is put within half a wave step of its unrelaxed time, so the bit too
+    assert truth["travel_time_s"] == pytest.approx(unrelaxed, abs=line.time_step_s / 2)
+    # measured: the start-up string's line 0.27 % faster than L/c, stickslip's 2.8 %
+    measured = 1 - truth["travel_time_s"] / truth["nominal_travel_time_s"]
+    assert measured == pytest.approx(shortfall, abs=0.001)
 
 
 def test_startup_winds_the_stuck_string_up_quasi_statically(startup):
@@ -44,7 +114,8 @@ def test_startup_winds_the_stuck_string_up_quasi_statically(startup):
     stiffness = 1.0 / np.sum(lengths / gj)
     twist = np.cumsum(startup.input) / startup.fs_hz
     late = startup.time_s > 6.0
-    # the fixed-fixed modes (about 1 Hz) ring about K θ; over 4 s they average to within 5 %
+    # the fixed-fixed modes (0.5 Hz and up) ring about K θ; over 4 s they average to within
+    # 5 % (measured 0.1 %)
     pipe = truth["pipe_torque_nm"][late]
     assert np.mean(pipe) == pytest.approx(stiffness * np.mean(twist[late]), rel=0.05)
     # the set point reaches the case's 60 rpm after the 1.5 s ramp that starts at 1 s
@@ -53,7 +124,7 @@ def test_startup_winds_the_stuck_string_up_quasi_statically(startup):
 
 
 def test_vfd_torque_carries_the_top_drive_inertia(startup):
-    """Eq. 6.10: τ_vfd − τ_pipe = J_td dω/dt (the stickslip top drive has no friction), so its
+    """Eq. 6.10: τ_vfd − τ_pipe = J_td dω/dt (Table 5.2's top drive has no friction), so its
     integral over the ramp is J_td Δω."""
     truth = startup.truth
     difference = startup.output - truth["pipe_torque_nm"]

@@ -14,6 +14,10 @@ rig's drilling-data system. Three excitations of the set point:
   (held: the bit end is fixed), the set point ramping from 0 to the case's speed over
   ``ramp_s`` (one to two seconds on the rig of §6.5.3).
 
+The noise and square-wave records run the embedded ``stickslip`` case by default. The
+start-up runs :func:`startup_case` by default: a land well like §6.5.3's T700 field case,
+whose 180 m of collars a 100 Hz log resolves (the stickslip case's 61 m it does not).
+
 The record's input is the surface (quill) speed [rad/s]; its output the torque the VFD reports
 (``torque="vfd"``, the motor torque: the pipe torque plus the top drive's inertia torque,
 Shor 2016 eq. 6.10) or the pipe torque below the top drive (``torque="pipe"``).
@@ -42,10 +46,99 @@ DEFAULT_DURATION_S = {"white_noise": 120.0, "square": 120.0, "startup": 10.0}
 DEFAULT_SPEED_RPM = 60.0
 """Speed of a case that gives none [rpm]."""
 
+DEFAULT_CASE = "stickslip"
+"""Case of the noise and square-wave records when none is given."""
 
-def _case(case):
+STARTUP_LOSS_FACTOR = 0.002
+"""Material loss factor η of the start-up string's steel [-]. drillwave.time carries a loss
+factor by relaxation mechanisms whose waves run at the unrelaxed speed, √(G_U/G) times the
+case's √(G/ρ) (1.0036 at η = 0.002, 1.018 at 0.01, 1.075 at 0.04: the Kramers–Kronig price of a
+causal constant loss); the string's damping is therefore put mostly in the mud."""
+
+STARTUP_CASE = {
+    "name": "rig-startup",
+    "description": (
+        "A land well like the T700 field case of Shor (2016) section 6.5.3: 3200 m vertical, "
+        "5 in drill pipe, 140 m of 5 in HWDP and 180 m of 6.5 in collars to the bit, in "
+        "1200 kg/m3 mud of 20 cP; the top drive and controllers of Table 5.2 (the stickslip "
+        "case's)."
+    ),
+    "units": "si",
+    "well": {"plan": {"type": "vertical", "total_depth": "3200 m"}, "hole_diameter": "8.5 in"},
+    "string": [
+        {
+            "kind": "drill_pipe",
+            "name": "DP 5 in 19.5 lb/ft",
+            "length": "2880 m",
+            "od": "5 in",
+            "id": "4.276 in",
+            "material": {"loss_factor": STARTUP_LOSS_FACTOR},
+        },
+        {
+            "kind": "drill_pipe",
+            "name": "HWDP 5x3",
+            "length": "140 m",
+            "od": "5 in",
+            "id": "3 in",
+            "material": {"loss_factor": STARTUP_LOSS_FACTOR},
+        },
+        {
+            "kind": "collar",
+            "name": "DC 6.5x2.8125",
+            "length": "180 m",
+            "od": "6.5 in",
+            "id": "2.8125 in",
+            "material": {"loss_factor": STARTUP_LOSS_FACTOR},
+        },
+        {"kind": "bit", "od": "8.5 in"},
+    ],
+    "fluid": {"density": "1200 kg/m^3", "viscosity": "20 cP"},
+    "damping": {"mud": True},
+    "operation": {"rpm": 60},
+}
+"""The start-up string of :func:`startup_case` as a case mapping (``top_drive`` and
+``controllers`` are added from the ``stickslip`` case)."""
+
+_STARTUP_CASES: dict = {}
+
+
+def startup_case():
+    """The default rig of a start-up: a land well like Shor (2016) §6.5.3's T700 field case.
+
+    3200 m vertical: 2880 m of 5 in 19.5 lb/ft drill pipe (4.276 in bore), 140 m of 5 in
+    HWDP (3 in bore, about 15 joints) and 180 m of 6.5 in collars (2.8125 in bore, about 20
+    joints) to an 8.5 in bit; 1200 kg/m³ mud of 20 cP with its shear damping on the pipe
+    (Lee 1991), steel's own loss factor :data:`STARTUP_LOSS_FACTOR`; 60 rpm. The top drive
+    (1200 kg·m², VFD, filters and delays of Table 5.2) and the controllers are the
+    ``stickslip`` case's. Impedance relative to the pipe: HWDP 1.87, collars 5.93 (reflection
+    coefficients 0.30 and 0.52, eq. 6.9); the collars' 180 m is 2.8 times the 63.6 m a 100 Hz
+    log resolves (2 c Δt, eq. 6.8).
+
+    Built by :func:`drillwave.case.case_from_mapping` from :data:`STARTUP_CASE` (no embedded
+    case file).
+
+    Returns
+    -------
+    drillwave.case.Case
+    """
+    from drillwave.case import as_case, case_from_mapping
+
+    if "case" not in _STARTUP_CASES:
+        table = as_case(DEFAULT_CASE)
+        mapping = {
+            **STARTUP_CASE,
+            "top_drive": table.top_drive,
+            "controllers": table.controllers,
+        }
+        _STARTUP_CASES["case"] = case_from_mapping(mapping, source="<synthetic:rig-startup>")
+    return _STARTUP_CASES["case"]
+
+
+def _case(case, excitation):
     from drillwave.case import Case, as_case
 
+    if case is None:
+        return startup_case() if excitation == "startup" else as_case(DEFAULT_CASE)
     if isinstance(case, Case):
         return case
     if isinstance(case, str):
@@ -132,7 +225,7 @@ def _bha_top_m(model) -> float:
 
 def rig(
     excitation: str = "white_noise",
-    case="stickslip",
+    case=None,
     duration_s: float | None = None,
     fs_hz: float = 100.0,
     seed: int = 0,
@@ -167,13 +260,15 @@ def rig(
     ----------
     excitation : {'white_noise', 'square', 'startup'}
         The set point's excitation.
-    case : drillwave.case.Case or str
-        The rig: a case or the name of one (default the embedded ``stickslip``). Its
-        ``operation.rpm`` is the speed (60 rpm when 0).
+    case : drillwave.case.Case or str, optional
+        The rig: a case or the name of one; default the embedded ``stickslip`` for
+        ``white_noise`` and ``square``, :func:`startup_case` (the T700-like land well) for
+        ``startup``. Its ``operation.rpm`` is the speed (60 rpm when 0).
     duration_s : float, optional
         Record length [s], > 0, at most 3600 s; default 120 s, or 10 s for ``startup``
-        (a stuck bit winds the string up without end: the stickslip case reaches about
-        28 kN·m in 10 s, below its 40 kN·m VFD limit).
+        (a stuck bit winds the string up without end: the start-up string reaches about
+        16.6 kN·m in 10 s, the stickslip case about 28 kN·m, both below the 40 kN·m VFD
+        limit).
     fs_hz : float
         Logging rate [Hz], 100 Hz (as §6.5.3) to 10 kHz.
     seed : int
@@ -204,7 +299,12 @@ def rig(
         impedance section: the steps and the bit, one way from the surface), ``length_m``
         (the bit), ``bha_top_m`` (top of the first collar), ``section_ends_m``,
         ``impedance_n_m_s_rad`` and ``impedance_relative`` per section, ``wave_speed_m_s``
-        (of the top section), ``travel_time_s`` (one way, surface to bit),
+        (the case's √(G/ρ) of the top section), ``travel_time_s`` (one way, surface to
+        bit, on the line: what the record's echoes carry), ``nominal_travel_time_s``
+        (Σ L/c with the case's speeds), ``features_travel_time_s`` (the line's one-way time
+        to each feature), ``line_wave_speed_m_s`` (per section: its length over its cells'
+        travel time, the unrelaxed speed of the relaxation mechanisms, to the cutting's
+        rounding),
         ``top_drive_inertia_kg_m2``, ``controller``, ``bit`` (``"free"`` or ``"fixed"``),
         ``excitation``, ``speed_rad_s`` (the mean set point), ``setpoint_rad_s``,
         ``pipe_torque_nm`` and ``vfd_torque_nm`` (arrays, the record's samples),
@@ -235,7 +335,7 @@ def rig(
         settle_s,
         torque,
     )
-    the_case = _case(case)
+    the_case = _case(case, excitation)
     name, spec = controller_spec(the_case, controller)
     model = build_model(the_case, motion="torsional")
     line = time_line(model)
@@ -305,6 +405,12 @@ def rig(
     sections = [s for s in line.sections if s.cells > 0]
     ends = [float(s.md_bottom_m) for s in sections]
     impedance = [float(s.impedance) for s in sections]
+    # the line's own travel times: its cells of equal time dt, cut at the unrelaxed speed
+    # (drillwave.time.time_line), not the case's L/c
+    section_times = [float(s.model_travel_time_s) for s in sections]
+    line_speeds = [
+        float(s.md_bottom_m - s.md_top_m) / t for s, t in zip(sections, section_times, strict=True)
+    ]
     setpoint_at = setpoint_of(run.time_s[sl])
     inertia = getattr(the_case.top_drive, "inertia", None) if the_case.top_drive else None
     truth = {
@@ -315,7 +421,10 @@ def rig(
         "impedance_n_m_s_rad": impedance,
         "impedance_relative": [z / impedance[0] for z in impedance],
         "wave_speed_m_s": c,
-        "travel_time_s": float(np.sum(model.line.length_m / model.line.wave_speed_m_s)),
+        "travel_time_s": float(line.travel_time_s),
+        "nominal_travel_time_s": float(np.sum(model.line.length_m / model.line.wave_speed_m_s)),
+        "features_travel_time_s": np.cumsum(section_times).tolist(),
+        "line_wave_speed_m_s": line_speeds,
         "top_drive_inertia_kg_m2": None if inertia is None else float(inertia),
         "controller": name,
         "bit": bit,
