@@ -34,7 +34,7 @@ from pathlib import Path
 
 from drillwave.cli.parse import CLI, error_lines, typed
 from drillwave.cli.table import VERBS, Verb
-from drillwave.errors import InputError, InputErrors
+from drillwave.errors import InputError, InputErrors, single_line
 from drillwave.io.json import jsonable
 from drillwave.results import WARNING_PREFIX, plain_summary
 
@@ -312,8 +312,8 @@ def print_warnings(result, stream=None) -> None:
         return
     sys.stdout.flush()  # the result first, then what is suspect about it
     out = sys.stderr if stream is None else stream
-    for text in warnings:
-        print(f"{WARNING_PREFIX}{text}", file=out)
+    for text in warnings:  # user text inside a warning cannot forge a line of its own
+        print(f"{WARNING_PREFIX}{single_line(text)}", file=out)
 
 
 def _debug_warnings(caught) -> None:

@@ -204,6 +204,10 @@ class Verb:
     keywords : callable, optional
         ``keywords(args) -> dict``: arguments the command line passes that no option sets
         (``progress`` of ``report``).
+    figure_kinds : tuple of str
+        The figures ``result.plot(kind=...)`` draws when there are several (the first is the
+        default); the verb then takes the command line's ``--figure KIND``, which chooses the
+        one ``-o`` writes.
     """
 
     name: str
@@ -216,6 +220,7 @@ class Verb:
     exclusive: tuple[tuple[str, ...], ...] = ()
     figure: bool = True
     keywords: Callable | None = None
+    figure_kinds: tuple[str, ...] = ()
 
     @property
     def flags(self) -> set[str]:
@@ -231,6 +236,15 @@ class Verb:
         """
         own = self.flags
         common = tuple(o for o in COMMON_OPTIONS if not own.intersection(o.names))
+        if self.figure_kinds:
+            kinds = ", ".join(self.figure_kinds)
+            common += (
+                Option(
+                    "--figure",
+                    choices=self.figure_kinds,
+                    help=f"the figure -o writes: {kinds} (default {self.figure_kinds[0]})",
+                ),
+            )
         return self.options + common
 
     def api_for(self, given: set[str]) -> Callable:
@@ -926,13 +940,6 @@ VERBS: tuple[Verb, ...] = (
                 "control) or a free top",
             ),
             Option(
-                "--figure",
-                choices=("depths", "spectrogram"),
-                help="the figure -o writes: mobility curves for several depths beside the well "
-                "path (Fig. 5.27-5.30, default) or the stacked spectrogram over depth "
-                "(Fig. 5.31-5.35)",
-            ),
-            Option(
                 "--coulomb-regime",
                 parameter="coulomb_regime",
                 choices=("reversing", "from_operation"),
@@ -940,6 +947,7 @@ VERBS: tuple[Verb, ...] = (
                 "damping.coulomb_regime)",
             ),
         ),
+        figure_kinds=("depths", "spectrogram"),  # Fig. 5.27-5.30; Fig. 5.31-5.35
     ),
 )
 """Every verb, in the order of ``drillwave --help``."""
