@@ -159,7 +159,7 @@ RevPerVolume = Annotated[float, _quantity("revolutions_per_volume")]
 Dimensionless = Annotated[float, _quantity("dimensionless")]
 
 
-_BOOLEAN_HINT = "YAML reads yes/no, true/false and on/off as booleans"
+_BOOLEAN_HINT = "true and false are booleans, not numbers"
 
 
 def _whole_number(value: Any) -> int:
