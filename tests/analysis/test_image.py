@@ -376,3 +376,17 @@ def test_flexural_beam_by_dispersion_compensation():
     with pytest.raises(InputError) as info:
         image(_fir_record(n=2000), method="flexural", max_distance_m=500.0)
     assert info.value.parameter == "case"  # no beam properties
+
+
+def test_rig_start_up_with_the_bit_stuck_by_deconvolution():
+    # imaging-physics's rig start-up (3200 m string, BHA top at 3020 m, bit stuck; the drive's
+    # torque less J dΩ/dt, done by image itself from the record's truth), deconvolved from
+    # rest over every lag. The criteria: the string length within 2 % (64 m), the BHA
+    # top within 10 % (302 m); the stuck bit's echo is a torque reflection of +1 (fixed)
+    from drillwave.imaging.synthetic_rig import rig
+
+    result = image(rig("startup"), method="deconvolution")
+    end = result.features[-1]
+    assert end.label == "end (fixed)" and end.reflection > 0
+    assert end.distance_m == pytest.approx(3200.0, rel=0.02)
+    assert min(abs(f.distance_m - 3020.0) for f in result.features[:-1]) <= 302.0

@@ -38,17 +38,20 @@ Methods (``method=``)
     The impulse response by Tikhonov-regularised least-squares deconvolution of the record
     itself (λ by generalised cross-validation,
     :func:`drillwave.imaging.mapping.deconvolution_image`, no taper: the regularisation
-    keeps the unexcited band's noise down); the system is taken at rest before the record
-    when the input starts at zero. A stuck bit makes the response a spring's, which never
-    decays: the last lags of the deconvolution absorb it, beyond the image's reach.
+    keeps the unexcited band's noise down, and the band is the record's own, ``fs/2``). When
+    the input starts at zero the system is taken at rest before the record and every lag of
+    it is solved for: a stuck bit makes the response a spring's, which never decays, and
+    lags cut at the image's end would have to absorb it (the rig start-up with the bit
+    stuck: the bit at 3183 m for 3200 m, the BHA top at 3000 m for 3020 m).
 
 Every image is mapped to distance by ``d = c t / 2`` (two-way travel time to one-way
 distance, :func:`drillwave.imaging.mapping.time_space_map`) and normalised by its direct
 arrival (the peak within half a resolution of the sensor), then its reflectors are picked
 (:func:`drillwave.imaging.picking.pick_reflectors`) with an uncertainty of ± half the
-resolution limit ``max(2 c Δt, c/(2B))`` (eq. 6.8), ``B`` the usable bandwidth (the coherence
-band for ``transfer``, else the band where the input's power is within
-:data:`INPUT_BAND_DB` dB of its peak).
+resolution limit ``max(2 c Δt, c/(2B))`` (eq. 6.8), ``B`` the usable bandwidth: the
+coherence band for ``transfer`` and ``xcorr``, the record's ``fs/2`` for ``deconvolution``,
+the compensated band for ``flexural``, and for ``map`` and ``invert`` the band where the
+input's power is within :data:`INPUT_BAND_DB` dB of its peak.
 
 Impedance profile
 -----------------

@@ -105,9 +105,12 @@ def other_picture(rec: Record, method: str, c: float, lag_s: float):
         )
         return picture, band
     at_rest = abs(rec.input[0]) <= 1e-6 * float(np.max(np.abs(rec.input)))
+    # From rest (a start-up) every lag of the record is solved for: a stuck bit's spring
+    # never lets the response decay, and lags cut at the image's end would have to absorb it.
+    lags = None if at_rest else lag_s
     try:
         picture = mapping.deconvolution_image(
-            rec, wave_speed_m_s=c, max_lag_s=lag_s, at_rest=at_rest
+            rec, wave_speed_m_s=c, max_lag_s=lags, at_rest=at_rest
         )
     except InputError as exc:
         if exc.parameter != "max_lag_s":
@@ -117,7 +120,7 @@ def other_picture(rec: Record, method: str, c: float, lag_s: float):
             "max_distance_m",
             parameter="max_distance_m",
         ) from None
-    return picture, band
+    return picture, 0.5 * rec.fs_hz  # the regularised deconvolution's band: the record's
 
 
 def inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, case) -> ImageResult:
