@@ -52,8 +52,9 @@ DEFAULT_CASE = "stickslip"
 STARTUP_LOSS_FACTOR = 0.002
 """Material loss factor η of the start-up string's steel [-]. drillwave.time carries a loss
 factor by relaxation mechanisms whose waves run at the unrelaxed speed, √(G_U/G) times the
-case's √(G/ρ) (1.0036 at η = 0.002, 1.018 at 0.01, 1.075 at 0.04: the Kramers–Kronig price of a
-causal constant loss); the string's damping is therefore put mostly in the mud."""
+case's √(G/ρ) (at a 0.2 Hz reference 1.0036 at η = 0.002, 1.018 at 0.01, 1.075 at 0.04: the
+Kramers–Kronig price of a causal constant loss), so a map at the case's speed puts features
+short by that ratio; the string's damping is therefore put mostly in the mud."""
 
 STARTUP_CASE = {
     "name": "rig-startup",
