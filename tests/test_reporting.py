@@ -53,8 +53,9 @@ def test_a_case_with_controllers_reports_a_run_and_their_comparison(tmp_path):
         "mobility-spectrogram",
         "controller-assessment",
         "top-drive-inertia",
+        "image",
     } <= set(names)
-    for name in ("controller-comparison", "mobility-spectrogram", "top-drive-inertia"):
+    for name in ("controller-comparison", "mobility-spectrogram", "top-drive-inertia", "image"):
         assert (tmp_path / "ss" / f"{name}.png").exists()
     # stickslip's bit law has no WOB to scale from (Table 5.3 gives none): no envelope over
     # WOB, and the report says why instead of drawing one bit five times
@@ -63,6 +64,7 @@ def test_a_case_with_controllers_reports_a_run_and_their_comparison(tmp_path):
     assert "stick-slip index" in index and "matching-50" in index
     other = dw.report("vibounce", tmp_path / "vb")
     assert other.skipped["simulate"] == "the case has no controllers section"
+    assert other.skipped["image"] == "the case has no controllers section"
 
 
 def test_the_envelope_joins_a_report_when_the_bit_law_scales_with_wob(monkeypatch):

@@ -28,7 +28,8 @@ arguments are SI numbers (``bit_depths_m=[2500.0, 3000.0]``); a bad argument rai
 
 Verbs: :func:`survey` (a survey file), :func:`check`, :func:`torque_drag`, :func:`modes`,
 :func:`bounce`, :func:`spectra`, :func:`aot`, :func:`attenuation`, :func:`recorder`,
-:func:`simulate`, :func:`controllers`, :func:`mobility`, :func:`report`, :func:`demo`; and
+:func:`simulate`, :func:`controllers`, :func:`mobility`, :func:`image` (a time-series file or a
+synthetic experiment), :func:`report`, :func:`demo`; and
 :func:`compare_controllers` (``simulate --compare``), :func:`stick_slip_map`,
 :func:`stick_slip_envelope`, :func:`top_drive_inertia`, :func:`controller_assessment`,
 :func:`broomstick`, :func:`formation_spectra`, :func:`aot_response`, :func:`aot_benefit` (in the
@@ -43,6 +44,7 @@ from drillwave.analysis.bounce import bounce
 from drillwave.analysis.check import check
 from drillwave.analysis.controllers import controllers
 from drillwave.analysis.envelope import stick_slip_envelope
+from drillwave.analysis.image import image
 from drillwave.analysis.mobility import mobility
 from drillwave.analysis.modes import modes
 from drillwave.analysis.simulate import compare_controllers, simulate
@@ -82,6 +84,7 @@ __all__ = [
     "demo_cases",
     "embedded_case_names",
     "formation_spectra",
+    "image",
     "load_case",
     "mobility",
     "modes",

@@ -205,6 +205,22 @@ def _top_drive_inertia(case: Case):
     return _applies(top_drive_inertia, case)
 
 
+def _image(case: Case):
+    from drillwave.analysis.image import image
+    from drillwave.imaging.synthetic import rig
+
+    _needs_controllers(case)
+    if case.top_drive is None:
+        raise NotApplicable(
+            "imaging drives the case's rig (top drive and controller) with white-noise speed"
+        )
+
+    def run(c):
+        return image(rig("white_noise", case=c, torque="pipe"), case=c, method="transfer")
+
+    return _applies(run, case)
+
+
 ENVELOPE_RPM = (20.0, 40.0, 60.0, 90.0, 120.0)
 """Surface speeds of the report's stick-slip envelope [rpm]."""
 
@@ -304,6 +320,12 @@ ANALYSES: tuple[Analysis, ...] = (
         "Stick-slip severity over surface RPM x WOB per controller, time domain against the "
         "frequency-domain prediction",
         _envelope,
+    ),
+    Analysis(
+        "image",
+        "Torsional image of the string: the rig under white-noise speed, the H1 transfer "
+        "function against one-way distance (Shor 2016 §6.5.3, Fig. 6.20-6.22)",
+        _image,
     ),
 )
 """The analyses a report runs, in order."""

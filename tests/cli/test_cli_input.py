@@ -17,6 +17,7 @@
 from __future__ import annotations
 
 import argparse
+import inspect
 import json
 
 import pytest
@@ -163,7 +164,7 @@ def _inapplicable():
             switch = next(o for o in verb.options if o.flag == variant.flag)
             choices.append((variant.api, [variant.flag, *_value(switch)], variant.flag))
         for api, switch_argv, chosen in choices:
-            taken = set(table.inspect.signature(api).parameters)
+            taken = set(inspect.signature(api).parameters)
             for option in verb.options:
                 if option.parameter is None or option.flag in switches:
                     continue
@@ -248,8 +249,8 @@ def test_figure_verbs_return_results_that_draw():
     # figure=False: the verb's -o is its own (a folder), so no -o is ever silently dropped.
     for verb in VERBS:
         for function in (verb.api, *(v.api for v in verb.variants)):
-            annotation = table.inspect.signature(function).return_annotation
-            module = table.inspect.getmodule(function)
+            annotation = inspect.signature(function).return_annotation
+            module = inspect.getmodule(function)
             cls = getattr(module, annotation) if isinstance(annotation, str) else annotation
             draws = "plot" in vars(cls)
             if verb.figure:

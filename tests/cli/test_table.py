@@ -146,7 +146,8 @@ def _fake_verb(error_parameter):
         ("bit_depths_m", [], "--bit-depths"),
         ("sensor", [], "--sensor"),  # not given: the first option that sets it
         ("sensor", ["--sensor-md", "5"], "--sensor-md"),  # the one given
-        ("case", [], None),  # no option sets it: as the API said
+        ("case", [], "CASE"),  # the positional argument: under its name as the help spells it
+        ("elsewhere", [], None),  # nothing on the command line sets it: as the API said
     ],
 )
 def test_parameter_errors_map_to_the_option_given(parameter, argv, where):

@@ -65,7 +65,8 @@ def record_of(
     if synthetic is not None:
         if source is not None:
             raise InputError(
-                "give a record (a file) or synthetic=NAME, not both", parameter="synthetic"
+                "give a source (a file or a record) or a synthetic experiment, not both",
+                parameter="synthetic",
             )
         from drillwave.imaging.synthetic import SYNTHETIC
 
@@ -82,7 +83,8 @@ def record_of(
         return SYNTHETIC[synthetic](case, seed)
     if source is None:
         raise InputError(
-            "give a CSV or LAS file of the input and output, a Record, or synthetic=NAME",
+            "give a source (a CSV or LAS file of the input and output, or a record) or the "
+            "name of a synthetic experiment",
             parameter="source",
         )
     if isinstance(source, Record):

@@ -34,7 +34,7 @@ from pathlib import Path
 
 from drillwave.cli.parse import CLI, error_lines, typed
 from drillwave.cli.table import VERBS, Verb
-from drillwave.errors import InputError, InputErrors, single_line
+from drillwave.errors import ARGUMENT, InputError, InputErrors, single_line
 from drillwave.io.json import jsonable
 from drillwave.results import WARNING_PREFIX, plain_summary
 
@@ -78,7 +78,8 @@ def build_parser() -> argparse.ArgumentParser:
     for verb in VERBS:
         p = sub.add_parser(verb.name, help=verb.help, allow_abbrev=False)
         if verb.argument is not None:
-            p.add_argument(verb.argument.name, help=verb.argument.help)
+            optional = {"nargs": "?"} if getattr(verb.argument, "optional", False) else {}
+            p.add_argument(verb.argument.name, help=verb.argument.help, **optional)
         for option in verb.all_options():
             kwargs: dict = {"help": option.help, "dest": option.dest}
             if option.action:
@@ -177,6 +178,14 @@ def call(verb: Verb, args):
     except InputError as exc:
         flag = verb.flag_for(exc.parameter, given) if exc.parameter else None
         if flag is None:
+            argument = verb.argument
+            if (
+                argument is not None
+                and exc.parameter == argument.parameter
+                and exc.file == ARGUMENT
+            ):
+                # about the positional argument: under its name, as the help spells it
+                raise InputError(exc.message, file=CLI, where=argument.name.upper()) from None
             raise
         raise _under_option(exc, verb, flag, args) from None
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 from drillwave.analysis.image import METHODS, image
 from drillwave.cli.parse import case_parser, integer
-from drillwave.cli.table import Argument, Option, Verb
+from drillwave.cli.verbs import Argument, Option, Verb
 from drillwave.errors import InputError
 from drillwave.imaging.synthetic import SYNTHETIC
 
