@@ -379,7 +379,7 @@ def test_flexural_beam_by_dispersion_compensation():
 
 
 def test_rig_start_up_with_the_bit_stuck_by_deconvolution():
-    # imaging-physics's rig start-up (3200 m string, BHA top at 3020 m, bit stuck; the drive's
+    # the synthetic rig start-up (3200 m string, BHA top at 3020 m, bit stuck; the drive's
     # torque less J dΩ/dt, done by image itself from the record's truth), deconvolved from
     # rest over every lag. The criteria: the string length within 2 % (64 m), the BHA
     # top within 10 % (302 m); the stuck bit's echo is a torque reflection of +1 (fixed)

@@ -209,3 +209,13 @@ def test_a_real_1_hz_rig_log_cannot_place_a_reflector(capsys):
     assert data["features_m"] == [] and data["resolution_m"] >= 6400.0
     assert err.startswith("warning: the resolution") and len(data["warnings"]) == 1
     assert data["input"] == {"name": "5", "unit": "rad/s"}
+
+
+def test_a_synthetic_image_writes_its_figure_with_o_alone(capsys, tmp_path):
+    """``-o`` is the image verb's own figure option (``--output`` names the output column):
+    given alone, with no column options, it writes the figure (it was once mistaken for the
+    mobility verb's figure-kind switch and refused)."""
+    figure = tmp_path / "beam.png"
+    status, out, err = _run(capsys, "--synthetic", "beam-axial", "--method", "map", "-o", figure)
+    assert status == 0, err
+    assert figure.stat().st_size > 1000

@@ -8,8 +8,8 @@ errors of ``drillwave --help``). There is no tolerance: a run keeps the contract
 
 CI runs a bounded, reproducible sample (``derandomize=True``: the same examples every run,
 about 60 runs of 0.1-1 s each); ``tests/fuzz/campaign.py`` runs the long campaign. A family
-whose failures lie in code other engineers own is marked ``xfail(strict=True)`` with the
-owner in the reason, so that the mark must go when the fix lands.
+with a known, not yet fixed failure is marked ``xfail(strict=True)`` with the reason, so that
+the mark must go when the fix lands (none today).
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ CI_SETTINGS = settings(
 )
 
 XFAIL: dict[str, str] = {}
-"""Family -> the reason its CI sample still fails outside this engineer's files (owner)."""
+"""Family -> the reason its CI sample still fails (a known defect awaiting its fix)."""
 
 
 def _family(name: str):

@@ -9,7 +9,7 @@ Sources, each independent of the code under test:
   a small problem);
 - noise-free synthetic records from drillwave's time-domain characteristics solver
   (:func:`drillwave.time.run_line`, a pipe + collar string built from a case) and from
-  engineer imaging-physics's laboratory string (:func:`laboratory_string`, §6.5.2), whose
+  the synthetic laboratory string (:func:`laboratory_string`, §6.5.2), whose
   truth gives the impedances and the step location.
 """
 
@@ -174,7 +174,7 @@ def test_inversion_recovers_pipe_and_collars_from_the_characteristics_solver(pip
 
 @pytest.fixture(scope="module")
 def laboratory():
-    """40 s of imaging-physics's laboratory string, noise-free."""
+    """40 s of the synthetic laboratory string, noise-free."""
     from drillwave.imaging.synthetic_string import laboratory_string
 
     return laboratory_string(duration_s=40.0)
@@ -198,7 +198,7 @@ def test_fixed_bottom_inversion_of_a_stuck_bit(uniform_pipe_case):
 
 
 def test_inversion_of_the_laboratory_string(laboratory):
-    """imaging-physics's laboratory string (§6.5.2: 4500 m pipe, collars to 5750 m, ±2 rpm
+    """the synthetic laboratory string (§6.5.2: 4500 m pipe, collars to 5750 m, ±2 rpm
     telegraph speed logged at 125 Hz, waves losing half their amplitude per round trip), 40 s
     noise-free, length known, its held set point read as held, the decay fitted: the
     impedance ratio within 20 %, the BHA top within the truth's resolution limit (188 m at
@@ -228,7 +228,7 @@ def test_laboratory_string_with_measurement_noise():
     """The laboratory string with white noise of 50 N·m on the torque (its signal's standard
     deviation is about 125 N·m), 40 s, length known: the ratio still within 20 % and the BHA
     top within the resolution limit (188 m). The weight rule does not know the noise: at
-    200 N·m spurious steps appear (docs/models/imaging-inversion.md, Limits)."""
+    200 N·m spurious steps appear (docs/models/imaging.md, Limits)."""
     from drillwave.imaging.synthetic_string import laboratory_string
 
     rec = laboratory_string(duration_s=40.0, noise_std=50.0)

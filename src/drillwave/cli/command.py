@@ -203,7 +203,7 @@ def _under_option(exc: InputError, verb: Verb, flag: str, args) -> InputError:
 def _check_figure_path(verb: Verb, args) -> None:
     """Refuse ``-o`` for a verb without a figure, a figure type ``-o`` cannot write, and
     ``--figure`` without ``-o``, before any work."""
-    if getattr(args, "figure", None) and not getattr(args, "output", None):
+    if verb.figure_kinds and getattr(args, "figure", None) and not getattr(args, "output", None):
         raise InputError(
             "chooses the figure -o writes: give -o FILE or a folder with it",
             file=CLI,

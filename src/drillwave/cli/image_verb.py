@@ -2,7 +2,7 @@
 [--wave-speed V | --case CASE] [--synthetic NAME]`` (:func:`drillwave.analysis.image.image`).
 
 ``--output`` is the output *column* here, as the interface reference gives it, so the figure
-is written with ``-o PATH`` / ``--figure PATH`` (a .png/.pdf/.svg file, or a folder for
+is written with ``-o PATH`` / ``--figure-file PATH`` (a .png/.pdf/.svg file, or a folder for
 ``image.png``). ``FILE`` may be left out with ``--synthetic NAME`` (where the command line
 supports an optional positional argument, :class:`OptionalArgument`). ``--units`` sets the
 figure's unit system too (passed as ``figure_units``).
@@ -280,7 +280,7 @@ IMAGE_VERB = Verb(
             "at the drive (VFD): pipe torque = VFD torque - J dw/dt (eq. 6.10)",
         ),
         Option(
-            ("-o", "--figure"),
+            ("-o", "--figure-file"),
             parameter="figure_path",
             metavar="PATH",
             help="write the figure (.png/.pdf/.svg, or a folder for image.png)",

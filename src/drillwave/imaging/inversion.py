@@ -168,7 +168,7 @@ def invert_impedance(
 
     The model, its boundary conditions, the objective, the weight rule and the adjoint
     gradient are in the module docstrings (:mod:`drillwave.imaging.inversion`,
-    :mod:`drillwave.imaging.mass_coordinate`) and ``docs/models/imaging-inversion.md``.
+    :mod:`drillwave.imaging.mass_coordinate`) and ``docs/models/imaging.md``.
 
     Parameters
     ----------

@@ -1,7 +1,7 @@
 """The fitting loop of :func:`drillwave.imaging.inversion.invert_impedance`: the discretised
 objective with its adjoint gradient (:class:`_Problem`), L-BFGS-B over growing time windows
 (:func:`fit`) and the constants of the fit. The method is described in
-:mod:`drillwave.imaging.inversion` and ``docs/models/imaging-inversion.md``.
+:mod:`drillwave.imaging.inversion` and ``docs/models/imaging.md``.
 """
 
 from __future__ import annotations

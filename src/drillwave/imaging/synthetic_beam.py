@@ -19,7 +19,7 @@ sensor: the velocity change over the interval divided by it), which is the sampl
 band-limited instrument without aliasing of the pulse's sharp start and end; both signals go
 through the same average, so their ratio, the transfer function, is untouched.
 
-Derivations and the set-up: ``docs/models/imaging-physics.md``.
+Derivations and the set-up: ``docs/models/imaging.md``.
 """
 
 from __future__ import annotations

@@ -13,7 +13,7 @@ junction, so the solver is exact for this line up to the sampling of the speed a
 steps; :func:`laboratory_transfer_function` gives the same line's transfer function in closed
 form (transfer matrices), the independent reference of the tests.
 
-Derivation and the choices made: ``docs/models/imaging-physics.md``.
+Derivation and the choices made: ``docs/models/imaging.md``.
 """
 
 from __future__ import annotations
