@@ -72,7 +72,7 @@ def _rig_square(case=None, seed: int = 0):
 
 
 def _rig_startup(case=None, seed: int = 0):
-    return rig("startup", case=case or "stickslip", seed=seed)
+    return rig("startup", case=case, seed=seed)  # default: the start-up string (3200 m)
 
 
 SYNTHETIC = {
@@ -85,7 +85,8 @@ SYNTHETIC = {
 }
 """Name -> ``function(case_or_None, seed) -> Record`` with each experiment's defaults. The
 beam and the laboratory string have their own set-up (a case is refused); the rig runs the
-case given, or the embedded ``stickslip`` case."""
+case given, or by default the embedded ``stickslip`` case (noise, square waves) and the
+3200 m land-rig string of :func:`~drillwave.imaging.synthetic_rig.startup_case` (start-up)."""
 
 
 def synthetic(name: str, case=None, seed: int = 0):
