@@ -32,7 +32,12 @@ import numpy as np
 from drillwave.errors import InputError, number_argument, whole_number_argument
 from drillwave.imaging.record import Record, record
 from drillwave.imaging.resolution import resolvable_feature_m
-from drillwave.imaging.synthetic_string import INPUT_BANDWIDTH_HZ, RPM, telegraph_speed
+from drillwave.imaging.synthetic_string import (
+    INPUT_BANDWIDTH_HZ,
+    RPM,
+    record_timing,
+    telegraph_speed,
+)
 
 EXCITATIONS = ("white_noise", "square", "startup")
 """Set-point excitations of :func:`rig`."""
@@ -170,22 +175,7 @@ def _check(
         )
     if duration_s is None:
         duration_s = DEFAULT_DURATION_S[excitation]
-    duration = number_argument(duration_s, "duration_s", above=0)
-    fs = number_argument(fs_hz, "fs_hz", above=0)
-    if not 100.0 <= fs <= 1e4:
-        raise InputError(
-            f"fs_hz must be from 100 Hz to 10 kHz (the solver's output rates); got {fs:g}",
-            parameter="fs_hz",
-        )
-    if duration * fs < 16:
-        raise InputError(
-            f"duration_s × fs_hz must give at least 16 samples; got {duration * fs:.3g}",
-            parameter="duration_s",
-        )
-    if duration > 3600.0:
-        raise InputError(
-            f"duration_s must be at most 3600 s; got {duration:g}", parameter="duration_s"
-        )
+    duration, fs = record_timing(duration_s, fs_hz)
     seed_value = whole_number_argument(seed, "seed", minimum=0)
     noise = number_argument(noise_std, "noise_std", minimum=0)
     amplitude = number_argument(amplitude_rpm, "amplitude_rpm", above=0)

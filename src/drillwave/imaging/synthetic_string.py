@@ -229,16 +229,27 @@ def _line(cell_length_m, round_trip_loss):
     return line, c, z_pipe, z_collar, alpha
 
 
-def _check_args(
-    duration_s,
-    fs_hz,
-    noise_std,
-    amplitude_rpm,
-    period_range_s,
-    cell_length_m,
-    round_trip_loss,
-    seed,
-):
+def record_timing(duration_s, fs_hz) -> tuple[float, float]:
+    """A synthetic record's length [s] and rate [Hz], checked: 100 Hz to 10 kHz (the solver's
+    output rates), at least 16 samples, at most an hour.
+
+    Parameters
+    ----------
+    duration_s : float
+        Length of the record [s].
+    fs_hz : float
+        Sampling rate [Hz].
+
+    Returns
+    -------
+    tuple of float
+        ``(duration_s, fs_hz)``.
+
+    Raises
+    ------
+    InputError
+        Naming ``fs_hz`` or ``duration_s``.
+    """
     duration = number_argument(duration_s, "duration_s", above=0)
     fs = number_argument(fs_hz, "fs_hz", above=0)
     if not 100.0 <= fs <= 1e4:
@@ -253,9 +264,22 @@ def _check_args(
         )
     if duration > 3600.0:
         raise InputError(
-            f"duration_s must be at most 3600 s (an hour of 125 Hz data); got {duration:g}",
-            parameter="duration_s",
+            f"duration_s must be at most 3600 s; got {duration:g}", parameter="duration_s"
         )
+    return duration, fs
+
+
+def _check_args(
+    duration_s,
+    fs_hz,
+    noise_std,
+    amplitude_rpm,
+    period_range_s,
+    cell_length_m,
+    round_trip_loss,
+    seed,
+):
+    duration, fs = record_timing(duration_s, fs_hz)
     noise = number_argument(noise_std, "noise_std", minimum=0)
     amplitude = number_argument(amplitude_rpm, "amplitude_rpm", above=0)
     try:
