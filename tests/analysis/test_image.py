@@ -390,3 +390,38 @@ def test_rig_start_up_with_the_bit_stuck_by_deconvolution():
     assert end.label == "end (fixed)" and end.reflection > 0
     assert end.distance_m == pytest.approx(3200.0, rel=0.02)
     assert min(abs(f.distance_m - 3020.0) for f in result.features[:-1]) <= 302.0
+
+
+@pytest.mark.parametrize(
+    ("name", "method"),
+    [
+        ("laboratory", "transfer"),
+        ("beam-axial", "map"),
+        ("beam-flexural", "flexural"),
+        ("rig-noise", "transfer"),
+        ("rig-square", "transfer"),
+        ("rig-startup", "deconvolution"),
+    ],
+)
+def test_every_synthetic_is_imaged_right_with_the_default_method(name, method):
+    """Each synthetic experiment, imaged with no method asked for, gets the method made for it
+    (default_method) and a pick within the resolution limit of every reflector its truth
+    holds (the laboratory string's truth 4500/5750 m, the beam's end, the rig's section tops
+    and bit). The bound is the larger of the reported resolution and 2cΔt (one-way), as the
+    issue's must-holds state it. rig-square also shows one spurious pick (753 m), not
+    asserted against; rig-startup three (2210-2456 m) from the inertia correction's error at
+    the ramp corners, and of its truth only the BHA top and the bit are asked for (the issue's
+    start-up must-hold): the weak HWDP step (×1.87) at 2880 m is not found from the drive's
+    torque."""
+    import drillwave as dw
+
+    result = dw.image(synthetic=name)
+    assert result.method == method
+    truth = np.asarray(result.truth["features_m"], dtype=float)
+    if name == "rig-startup":
+        truth = np.asarray([result.truth["bha_top_m"], result.truth["length_m"]], dtype=float)
+    found = np.asarray(result.features_m, dtype=float)
+    bound = max(result.resolution_m, 2.0 * result.wave_speed_m_s / result.fs_hz)
+    assert found.size >= 1
+    for target in truth:
+        assert np.min(np.abs(found - target)) <= bound, (name, target, found, bound)

@@ -117,6 +117,7 @@ from drillwave.analysis.image_inputs import (
 )
 from drillwave.analysis.image_methods import (
     END_REFLECTION,
+    MIN_RESOLUTION_CELLS,
     case_fields,
     features_of,
     impedance_profile,
@@ -154,7 +155,7 @@ LENGTH_MARGIN = 1.25
 def image(
     source=None,
     *,
-    method: str = "transfer",
+    method: str | None = None,
     input=None,  # noqa: A002 - the signal's name in the dissertation's terms
     output=None,
     units=None,
@@ -179,8 +180,11 @@ def image(
     source : str, path-like or Record, optional
         A CSV or LAS file (:func:`drillwave.io.timeseries.read_timeseries`) or a record;
         None with ``synthetic``.
-    method : {'transfer', 'map', 'xcorr', 'invert', 'deconvolution', 'flexural'}
-        How to image (module docstring).
+    method : {'transfer', 'map', 'xcorr', 'invert', 'deconvolution', 'flexural'}, optional
+        How to image (module docstring). Default: chosen from the record
+        (:func:`default_method`) — ``flexural`` for a hammer's bending waves, ``deconvolution``
+        for a step of speed from rest (a start of rotation), ``transfer`` otherwise (noise-like
+        speed).
     input, output : str or int, optional
         The file's excitation (surface speed) and response (surface torque) columns: a name or
         a 1-based number (file only).
@@ -236,13 +240,15 @@ def image(
         than two travel times over the image's length (``source``), bad numbers; the file's
         own errors (a missing column, a non-uniform time column, missing values).
     """
-    if method not in METHODS:
+    if method is not None and method not in METHODS:
         raise InputError(
             f"method must be one of {', '.join(METHODS)}, got {method!r}", parameter="method"
         )
     figure = _figure_target(figure_path)
     the_case = None if case is None else as_case(case)
     rec = record_of(source, synthetic, the_case, seed, input, output, units, time, fs_hz)
+    if method is None:
+        method = default_method(rec)
     rec = pipe_torque(rec, inertia_kg_m2)
     if method != "flexural":  # the dispersion compensation takes the acceleration itself
         rec = as_velocity(rec)
@@ -260,6 +266,34 @@ def image(
     if figure is not None:
         write_figure(result, figure, figure_units)
     return result
+
+
+def default_method(rec: Record) -> str:
+    """The method a record is imaged with when none is asked for.
+
+    ``flexural`` for a record of bending waves (a synthetic flexural beam: the other methods
+    take its dispersive echoes for many reflectors); ``map`` for a synthetic hammer blow on an
+    axial beam, the direct time-space map it is made for; ``deconvolution`` for a step of
+    speed (:func:`is_step`: a start of rotation, whose few averages leave an H1 estimate
+    biased); ``transfer`` (H1 with Welch averaging) otherwise, the noise-like speed it is made
+    for. A measured pulse is imaged with ``method="map"`` when asked.
+
+    Parameters
+    ----------
+    rec : Record
+        The record.
+
+    Returns
+    -------
+    str
+    """
+    if rec.truth.get("kind") == "flexural":
+        return "flexural"
+    if rec.truth.get("kind") == "axial":
+        return "map"
+    if is_step(rec.input):
+        return "deconvolution"
+    return "transfer"
 
 
 def _check_signals(rec: Record) -> None:
@@ -438,7 +472,7 @@ def _result(
     values = values / direct
     farthest = reach if length is None else min(reach, length + 0.5 * resolution)
     warnings: tuple[str, ...] = ()
-    if farthest > resolution:
+    if farthest >= MIN_RESOLUTION_CELLS * resolution:
         picks = pick_reflectors(
             distance,
             values,
@@ -464,7 +498,7 @@ def _result(
     else:
         features = ()
         warnings = (
-            f"the resolution ({resolution:.3g} m) is no finer than the image's "
+            f"the resolution ({resolution:.3g} m) is coarser than a quarter of the image's "
             f"{farthest:.3g} m: no reflector can be placed (sample faster, or excite a wider "
             "band)",
         )
@@ -500,6 +534,7 @@ __all__ = [
     "INPUT_BAND_DB",
     "LENGTH_MARGIN",
     "METHODS",
+    "default_method",
     "MIN_ECHO",
     "MIN_IMAGE_SAMPLES",
     "check_duration",

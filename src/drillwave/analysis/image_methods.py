@@ -171,7 +171,17 @@ def inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, ca
     refl = np.concatenate([[0.0], reflection_coefficient(z[1:] / z[:-1])])
     features = []
     half = 0.5 * inv.resolution_m
-    for at, ratio in zip(inv.steps_m, inv.step_ratios, strict=True):
+    span = float(inv.length_m)
+    warnings: tuple[str, ...] = ()
+    steps = zip(inv.steps_m, inv.step_ratios, strict=True)
+    if span < MIN_RESOLUTION_CELLS * inv.resolution_m:  # as every other method: no feature
+        steps = ()
+        warnings = (
+            f"the resolution ({inv.resolution_m:.3g} m) is coarser than a quarter of the "
+            f"image's {span:.3g} m: no reflector can be placed (sample faster, or excite a "
+            "wider band)",
+        )
+    for at, ratio in steps:
         gamma = float(reflection_coefficient(float(ratio)))
         label = _label(float(at), half, gamma, sections, length, end=False)
         features.append(Feature(float(at), half, gamma, float(ratio), label))
@@ -204,8 +214,13 @@ def inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, ca
         length_m=length,
         truth=dict(rec.truth),
         details=details,
+        warnings=warnings,
         **case_fields(case),
     )
+
+
+MIN_RESOLUTION_CELLS = 4
+"""Resolution cells an image must span for any feature to be placed in it [-]."""
 
 
 def case_fields(case) -> dict:

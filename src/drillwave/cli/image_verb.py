@@ -190,7 +190,9 @@ IMAGE_VERB = Verb(
             "--method",
             parameter="method",
             choices=METHODS,
-            help="transfer (H1 + Welch, default), map (direct time-space map), xcorr "
+            help="default: chosen from the record (flexural for bending waves, deconvolution for "
+            "a start from rest, else transfer); transfer (H1 + Welch), map (direct time-space "
+            "map), xcorr "
             "(pre-whitened cross-correlation), invert (impedance inversion), deconvolution, "
             "or flexural (dispersion-compensated bending waves of a hammer blow)",
         ),

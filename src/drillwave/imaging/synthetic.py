@@ -64,11 +64,11 @@ def _laboratory(case=None, seed: int = 0):
 
 
 def _rig_noise(case=None, seed: int = 0):
-    return rig("white_noise", case=case or "stickslip", seed=seed)
+    return rig("white_noise", case=case or "stickslip", seed=seed, torque="pipe")
 
 
 def _rig_square(case=None, seed: int = 0):
-    return rig("square", case=case or "stickslip", seed=seed)
+    return rig("square", case=case or "stickslip", seed=seed, torque="pipe")
 
 
 def _rig_startup(case=None, seed: int = 0):
