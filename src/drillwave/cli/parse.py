@@ -226,7 +226,14 @@ def whole_number(maximum: int | None = None, why: str = "") -> CaseParser:
         try:
             value = int(text)
         except ValueError:
-            raise InputError(f"{typed(text)} is not a whole number") from None
+            hint = ""
+            try:
+                number = float(text)
+            except ValueError:
+                number = None
+            if number is not None and math.isfinite(number) and number.is_integer():
+                hint = " (write it with digits only, without an exponent or a decimal point)"
+            raise InputError(f"{typed(text)} is not a whole number{hint}") from None
         if maximum is not None and value > maximum:
             reason = f" ({why})" if why else ""
             raise InputError(f"{value} is more than the {maximum} allowed{reason}")
