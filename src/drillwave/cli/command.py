@@ -353,7 +353,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser = build_parser()
     try:
         with warnings.catch_warnings(record=True) as caught:
-            warnings.simplefilter("always")
+            # once per place, not per occurrence: a warning raised in a loop must not fill
+            # the memory with millions of records
+            warnings.simplefilter("default")
             run(parser.parse_args(argv))
         _debug_warnings(caught)
     except InputError as exc:
