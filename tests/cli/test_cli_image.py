@@ -124,7 +124,7 @@ def test_summary_and_figure(capsys, log, tmp_path):
         ),
         (
             ["--input", "2", "--output", "3", "--wave-speed", "3200", "--n-cells", "9"],
-            "<command line>:--n-cells: n_cells and bottom apply to method='invert' only",
+            "<command line>:--n-cells: --n-cells applies to the invert method only",
         ),
     ],
 )

@@ -327,10 +327,8 @@ def _imaged(rec, method, wave_speed_m_s, the_case, max_distance_m, nperseg, n_ce
     if method == "invert":
         return inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, the_case)
     if n_cells is not None or bottom is not None:
-        raise InputError(
-            "n_cells and bottom apply to method='invert' only",
-            parameter="n_cells" if n_cells is not None else "bottom",
-        )
+        name = "n_cells" if n_cells is not None else "bottom"
+        raise InputError(f"{name} applies to the invert method only", parameter=name)
     extra: dict = {}
     if method == "flexural":
         if nperseg is not None:

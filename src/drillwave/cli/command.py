@@ -176,6 +176,7 @@ def call(verb: Verb, args):
     try:
         return api(**kwargs)
     except InputError as exc:
+        exc = _in_flags(exc, verb, given)
         flag = verb.flag_for(exc.parameter, given) if exc.parameter else None
         if flag is None:
             argument = verb.argument
@@ -186,8 +187,29 @@ def call(verb: Verb, args):
             ):
                 # about the positional argument: under its name, as the help spells it
                 raise InputError(exc.message, file=CLI, where=argument.name.upper()) from None
-            raise
+            raise exc from None
         raise _under_option(exc, verb, flag, args) from None
+
+
+_API_NAME = re.compile(r"\b[a-z][a-z0-9]*(?:_[a-z0-9]+)+\b")
+"""A parameter name of the API in a message (``max_distance_m``, ``fs_hz``): words joined by
+underscores, which no English word of a message is."""
+
+
+def _in_flags(exc: InputError, verb: Verb, given: set[str]) -> InputError:
+    """The API's error with each of the verb's parameter names in its text replaced by the
+    option that sets it (``give a larger max_distance_m`` → ``give a larger
+    --max-distance``): the command line's user typed flags, not keyword arguments."""
+
+    def flag(match: re.Match) -> str:
+        return verb.flag_for(match.group(0), given) or match.group(0)
+
+    message = _API_NAME.sub(flag, exc.message)
+    if message == exc.message:
+        return exc
+    out = InputError(message, file=exc.file, where=exc.where)
+    out.parameter = exc.parameter
+    return out
 
 
 def _under_option(exc: InputError, verb: Verb, flag: str, args) -> InputError:
