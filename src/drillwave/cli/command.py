@@ -191,9 +191,10 @@ def call(verb: Verb, args):
         raise _under_option(exc, verb, flag, args) from None
 
 
-_API_NAME = re.compile(r"\b[a-z][a-z0-9]*(?:_[a-z0-9]+)+\b")
+_API_NAME = re.compile(r"(?<![\w.\-])[a-z][a-z0-9]*(?:_[a-z0-9]+)+(?![\w\[\-]|\.\w)")
 """A parameter name of the API in a message (``max_distance_m``, ``fs_hz``): words joined by
-underscores, which no English word of a message is."""
+underscores, which no English word of a message is; not a part of a case's field path
+(``damping.coulomb_regime``, ``string[2].od``) or of a file name."""
 
 
 def _in_flags(exc: InputError, verb: Verb, given: set[str]) -> InputError:
