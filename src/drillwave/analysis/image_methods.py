@@ -204,15 +204,8 @@ def inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, ca
         wave_speed_from=c_from,
         resolution_m=float(inv.resolution_m),
         bandwidth_hz=input_bandwidth_hz(rec),
-        fs_hz=rec.fs_hz,
-        duration_s=rec.duration_s,
-        source=rec.source,
-        input_name=rec.input_name,
-        output_name=rec.output_name,
-        input_unit=rec.input_unit,
-        output_unit=rec.output_unit,
         length_m=length,
-        truth=dict(rec.truth),
+        **record_fields(rec),
         details=details,
         warnings=warnings,
         **case_fields(case),
@@ -221,6 +214,31 @@ def inverted_result(rec, c, c_from, length, reach, sections, n_cells, bottom, ca
 
 MIN_RESOLUTION_CELLS = 4
 """Resolution cells an image must span for any feature to be placed in it [-]."""
+
+
+def record_fields(rec) -> dict:
+    """The :class:`~drillwave.analysis.image_result.ImageResult` fields that describe the
+    record imaged: its rate and length, source, signal names and units, and truth.
+
+    Parameters
+    ----------
+    rec : drillwave.imaging.record.Record
+        The record.
+
+    Returns
+    -------
+    dict
+    """
+    return {
+        "fs_hz": rec.fs_hz,
+        "duration_s": rec.duration_s,
+        "source": rec.source,
+        "input_name": rec.input_name,
+        "output_name": rec.output_name,
+        "input_unit": rec.input_unit,
+        "output_unit": rec.output_unit,
+        "truth": dict(rec.truth),
+    }
 
 
 def case_fields(case) -> dict:
@@ -329,6 +347,7 @@ def impedance_profile(distance, features) -> np.ndarray:
 __all__ = [
     "END_REFLECTION",
     "case_fields",
+    "record_fields",
     "features_of",
     "impedance_profile",
     "inverted_result",
