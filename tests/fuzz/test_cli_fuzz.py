@@ -7,9 +7,8 @@ Independent source: the command line's documented contract (exit statuses and th
 errors of ``drillwave --help``). There is no tolerance: a run keeps the contract or not.
 
 CI runs a bounded, reproducible sample (``derandomize=True``: the same examples every run,
-about 60 runs of 0.1-1 s each); ``tests/fuzz/campaign.py`` runs the long campaign. A family
-with a known, not yet fixed failure is marked ``xfail(strict=True)`` with the reason, so that
-the mark must go when the fix lands (none today).
+about 60 runs of 0.1-1 s each); ``tests/fuzz/campaign.py`` runs the long campaign. Every
+family must pass: none is marked as an expected failure.
 """
 
 from __future__ import annotations
@@ -36,14 +35,6 @@ CI_SETTINGS = settings(
     suppress_health_check=list(HealthCheck),
 )
 
-XFAIL: dict[str, str] = {}
-"""Family -> the reason its CI sample still fails (a known defect awaiting its fix)."""
-
-
-def _family(name: str):
-    marks = [pytest.mark.xfail(strict=True, reason=XFAIL[name])] if name in XFAIL else []
-    return pytest.param(name, marks=marks, id=name)
-
 
 @pytest.fixture(scope="module")
 def runner():
@@ -51,7 +42,7 @@ def runner():
         yield worker
 
 
-@pytest.mark.parametrize("family", [_family(name) for name in fh.CASE_FAMILIES])
+@pytest.mark.parametrize("family", fh.CASE_FAMILIES)
 def test_mutated_cases_keep_the_contract(runner, family):
     @CI_SETTINGS
     @given(st.data())
@@ -64,7 +55,7 @@ def test_mutated_cases_keep_the_contract(runner, family):
     one()
 
 
-@pytest.mark.parametrize("family", [_family(name) for name in fh.SURVEY_FAMILIES])
+@pytest.mark.parametrize("family", fh.SURVEY_FAMILIES)
 def test_mutated_surveys_keep_the_contract(runner, family):
     @CI_SETTINGS
     @given(st.data())
@@ -77,7 +68,7 @@ def test_mutated_surveys_keep_the_contract(runner, family):
     one()
 
 
-@pytest.mark.parametrize("family", [_family(name) for name in fh.OPTION_FAMILIES])
+@pytest.mark.parametrize("family", fh.OPTION_FAMILIES)
 def test_extreme_options_keep_the_contract(runner, family):
     @CI_SETTINGS
     @given(st.data())
